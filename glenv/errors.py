@@ -1,0 +1,38 @@
+"""GLError: the exception every GL entry point raises, shaped like PyOpenGL's."""
+from . import enums
+
+_DESCRIPTIONS = {
+    enums.GL_INVALID_ENUM: "invalid enumerant",
+    enums.GL_INVALID_VALUE: "invalid value",
+    enums.GL_INVALID_OPERATION: "invalid operation",
+    enums.GL_STACK_OVERFLOW: "stack overflow",
+    enums.GL_STACK_UNDERFLOW: "stack underflow",
+    enums.GL_OUT_OF_MEMORY: "out of memory",
+    enums.GL_INVALID_FRAMEBUFFER_OPERATION: "invalid framebuffer operation",
+}
+
+ERROR_NAMES = {
+    enums.GL_INVALID_ENUM: "GL_INVALID_ENUM",
+    enums.GL_INVALID_VALUE: "GL_INVALID_VALUE",
+    enums.GL_INVALID_OPERATION: "GL_INVALID_OPERATION",
+    enums.GL_STACK_OVERFLOW: "GL_STACK_OVERFLOW",
+    enums.GL_STACK_UNDERFLOW: "GL_STACK_UNDERFLOW",
+    enums.GL_OUT_OF_MEMORY: "GL_OUT_OF_MEMORY",
+    enums.GL_INVALID_FRAMEBUFFER_OPERATION: "GL_INVALID_FRAMEBUFFER_OPERATION",
+}
+
+
+class GLError(Exception):
+    """A GL error. `.err` is the GL code (as glGetError would give), like PyOpenGL's GLError."""
+
+    def __init__(self, err, function="", message=""):
+        self.err = err
+        self.function = function
+        self.message = message
+        self.description = _DESCRIPTIONS.get(err, "unknown error").encode()
+        self.baseOperation = function
+        super().__init__(f"{function}: {ERROR_NAMES.get(err, hex(err))}: {message}")
+
+
+class ContextError(RuntimeError):
+    """No usable GL context: none current, closed, owned by another thread, or no backend."""
