@@ -1,0 +1,135 @@
+"""GPU conversion on moderngl: one draw per output face, the same math as sampling.convert_cpu."""
+import numpy as np
+
+from . import params as P
+from . import sampling as S
+from .shaderpath import load_source
+
+PARAM_IDS = {"cube": 0, "sphere": 1, "mirrorball": 1, "angular": 2, "latlong": 3,
+             "dualparaboloid": 4, "octahedral": 5, "cylindrical": 6}
+WRAP_IDS = {"clamp": 0, "cube": 0, "latlong": 1, "octahedral": 2, "cylindrical": 3}
+FILTER_IDS = {"nearest": 0, "bilinear": 1, "supersampled": 2, "area": 3}
+
+_standalone = None
+
+
+def get_context(ctx=None):
+    """A moderngl.Context: `ctx` itself, `ctx.mgl` (a glenv.Context), or a shared standalone
+    EGL context created on first use."""
+    global _standalone
+    if ctx is not None:
+        return getattr(ctx, "mgl", ctx)
+    if _standalone is None:
+        import moderngl  # only the GPU path needs it
+
+        _standalone = moderngl.create_standalone_context(require=330, backend="egl")
+    return _standalone
+
+
+class Converter:
+    """Compiled programs for one moderngl context, keyed by (source, target, wrap, filter)."""
+
+    _per_context = {}
+
+    def __init__(self, ctx):
+        self.ctx = ctx
+        self.programs = {}
+        self.vao = None
+
+    @classmethod
+    def for_context(cls, ctx):
+        mgl = get_context(ctx)
+        conv = cls._per_context.get(id(mgl))
+        if conv is None or conv.ctx is not mgl:
+            conv = cls._per_context[id(mgl)] = cls(mgl)
+        return conv
+
+    def program(self, src, dst, filter):
+        key = (src.name, dst.name, filter)
+        if key not in self.programs:
+            defines = {"SRC_PARAM": PARAM_IDS[src.name], "DST_PARAM": PARAM_IDS[dst.name],
+                       "SRC_WRAP": WRAP_IDS[src.wrap], "FILTER": FILTER_IDS[filter]}
+            self.programs[key] = self.ctx.program(
+                vertex_shader=load_source("convert.vert"),
+                fragment_shader=load_source("convert.frag", defines))
+        return self.programs[key]
+
+    def upload_source(self, data, src, filter):
+        import moderngl
+
+        f, h, w, c = data.shape
+        raw = np.ascontiguousarray(data, np.float32)
+        if src.faces == 6:
+            tex = self.ctx.texture_cube((w, h), c, raw.tobytes(), dtype="f4")
+        else:
+            tex = self.ctx.texture_array((w, h, f), c, raw.tobytes(), dtype="f4")
+            tex.repeat_x = src.wrap in ("latlong", "cylindrical")
+            tex.repeat_y = False
+        if filter == "area":
+            tex.build_mipmaps()
+            tex.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
+        elif filter == "nearest":
+            tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        else:
+            tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        return tex
+
+    def run(self, data, src, dst, size, filter, samples, jitter, seed, progress):
+        ctx = self.ctx
+        c = data.shape[3]
+        dh, dw = dst.face_shape(size)
+        k = samples if filter == "supersampled" else 1
+        prog = self.program(src, dst, filter)
+        tex = self.upload_source(data, src, filter)
+        target = ctx.texture((dw, dh), 4, dtype="f4")
+        fbo = ctx.framebuffer(color_attachments=[target])
+        vao = ctx.vertex_array(prog, [])
+        out = np.empty((dst.faces, dh, dw, c), np.float32)
+        try:
+            tex.use(0)
+            name = "src_cube" if src.faces == 6 else "src_tex"
+            if name in prog:
+                prog[name].value = 0
+            uniforms = {
+                "src_rot": _rot(src), "dst_rot": _rot(dst),
+                "src_height": getattr(src, "height", 2.0), "dst_height": getattr(dst, "height", 2.0),
+                "src_size": (data.shape[2], data.shape[1]), "dst_size": (dw, dh),
+                "samples": k, "jitter": bool(jitter and k > 1), "seed": int(seed) & 0xFFFFFFFF,
+                "max_lod": float(len(S.build_mips_shapes(data.shape)) - 1),
+            }
+            for key, value in uniforms.items():
+                if key in prog:  # the compiler drops uniforms a variant does not use
+                    prog[key].value = value
+            fbo.use()
+            ctx.viewport = (0, 0, dw, dh)
+            for face in range(dst.faces):
+                if "dst_face" in prog:
+                    prog["dst_face"].value = face
+                fbo.clear()
+                vao.render(mode=ctx.TRIANGLES, vertices=3)
+                # Framebuffer row 0 is gl_FragCoord.y = 0.5, which the shader made texel row 0.
+                out[face] = np.frombuffer(fbo.read(components=4, dtype="f4"),
+                                          np.float32).reshape(dh, dw, 4)[..., :c]
+                if progress:
+                    progress(face + 1, dst.faces)
+        finally:
+            for obj in (vao, fbo, target, tex):
+                obj.release()
+        return out
+
+
+def _rot(param):
+    r = getattr(param, "rotation", None)
+    r = np.eye(3) if r is None else r
+    # GLSL reads a mat3 column by column: these bytes make the shader's matrix equal r.
+    return tuple(np.asarray(r, np.float64).T.ravel())
+
+
+def convert_gpu(data, src, dst, size, filter="bilinear", samples=4, jitter=False, seed=0,
+                ctx=None, progress=None):
+    """GPU twin of sampling.convert_cpu; returns (F, size, width, C) float32."""
+    src, dst = P.get(src), P.get(dst)
+    filter = S.filter_name(filter)
+    data = np.asarray(data, np.float32)
+    return Converter.for_context(ctx).run(data, src, dst, size, filter, samples, jitter, seed,
+                                          progress)
