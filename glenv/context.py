@@ -1,0 +1,244 @@
+"""Headless GL contexts (EGL by default, OSMesa as fallback), the framebuffer and readback.
+
+A glenv Context owns a moderngl core-profile context, an RGBA8 + depth24/stencil8
+framebuffer, the fixed-function State that glenv.gl mutates, and the program cache.
+"""
+import ctypes
+import ctypes.util
+import os
+import threading
+
+import numpy as np
+
+from . import enums as E
+from .errors import ContextError
+from .rawgl import RawGL
+from .state import State
+
+BACKENDS = ("egl", "osmesa")
+_INSTALL_HINT = {
+    "egl": "Mesa's EGL (Debian/Ubuntu: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)",
+    "osmesa": "OSMesa (Debian/Ubuntu: apt-get install libosmesa6)",
+}
+
+
+class _NoContext:
+    """Stands in for the current state while no context is current: any GL call says so."""
+
+    def __getattr__(self, name):
+        raise ContextError("no current glenv context: create one with glenv.Context(width, height) "
+                           "(or glutCreateWindow) before calling GL functions")
+
+
+_NO_CONTEXT = _NoContext()
+_local = threading.local()
+
+
+def current_context():
+    """The glenv Context current on this thread, or None."""
+    return getattr(_local, "context", None)
+
+
+def current():
+    """The current Context, or a stand-in whose every attribute raises ContextError."""
+    return getattr(_local, "context", None) or _NO_CONTEXT
+
+
+def _egl_context():
+    import moderngl
+
+    libegl = ctypes.util.find_library("EGL") or "libEGL.so.1"
+    egl = ctypes.CDLL(libegl)
+    get_proc = ctypes.CFUNCTYPE(ctypes.c_void_p, ctypes.c_char_p)(("eglGetProcAddress", egl))
+    mgl = moderngl.create_standalone_context(backend="egl", require=330)
+    return mgl, lambda name: get_proc(name.encode()), None
+
+
+class _OSMesaLoader:
+    """moderngl's loader protocol over an OSMesa core-profile context rendering to client memory."""
+
+    OSMESA_FORMAT, OSMESA_DEPTH_BITS, OSMESA_STENCIL_BITS = 0x22, 0x30, 0x31
+    OSMESA_PROFILE, OSMESA_CORE_PROFILE = 0x33, 0x34
+    OSMESA_CONTEXT_MAJOR_VERSION, OSMESA_CONTEXT_MINOR_VERSION = 0x36, 0x37
+    OSMESA_RGBA = 0x1908
+
+    def __init__(self, lib):
+        self.lib = lib
+        lib.OSMesaCreateContextAttribs.restype = ctypes.c_void_p
+        lib.OSMesaCreateContextAttribs.argtypes = [ctypes.POINTER(ctypes.c_int), ctypes.c_void_p]
+        lib.OSMesaMakeCurrent.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_uint, ctypes.c_int,
+                                          ctypes.c_int]
+        lib.OSMesaGetProcAddress.restype = ctypes.c_void_p
+        lib.OSMesaGetProcAddress.argtypes = [ctypes.c_char_p]
+        lib.OSMesaDestroyContext.argtypes = [ctypes.c_void_p]
+        attribs = (ctypes.c_int * 13)(
+            self.OSMESA_FORMAT, self.OSMESA_RGBA, self.OSMESA_DEPTH_BITS, 24, self.OSMESA_STENCIL_BITS, 8,
+            self.OSMESA_PROFILE, self.OSMESA_CORE_PROFILE, self.OSMESA_CONTEXT_MAJOR_VERSION, 3,
+            self.OSMESA_CONTEXT_MINOR_VERSION, 3, 0)
+        self.handle = lib.OSMesaCreateContextAttribs(attribs, None)
+        if not self.handle:
+            raise RuntimeError("OSMesaCreateContextAttribs failed")
+        # We render into our own framebuffer object; this 1×1 buffer only satisfies MakeCurrent.
+        self.buffer = (ctypes.c_ubyte * 4)()
+        self.__enter__()
+
+    def load_opengl_function(self, name):
+        return self.lib.OSMesaGetProcAddress(name.encode()) or 0
+
+    def __enter__(self):
+        if not self.lib.OSMesaMakeCurrent(self.handle, self.buffer, E.GL_UNSIGNED_BYTE, 1, 1):
+            raise RuntimeError("OSMesaMakeCurrent failed")
+
+    def __exit__(self, *args):
+        pass
+
+    def release(self):
+        if self.handle:
+            self.lib.OSMesaDestroyContext(self.handle)
+            self.handle = None
+
+
+def _osmesa_context():
+    import moderngl
+
+    name = ctypes.util.find_library("OSMesa") or "libOSMesa.so.8"
+    loader = _OSMesaLoader(ctypes.CDLL(name))
+    moderngl.init_context(loader)
+    mgl = moderngl.get_context()
+    return mgl, loader.load_opengl_function, loader
+
+
+_FACTORIES = {"egl": _egl_context, "osmesa": _osmesa_context}
+
+
+def _create_backend(backend):
+    if backend is not None:
+        order = [backend]
+    elif os.environ.get("GLENV_BACKEND"):
+        order = [os.environ["GLENV_BACKEND"]]
+    else:
+        order = list(BACKENDS)
+    failures = []
+    for name in order:
+        if name not in _FACTORIES:
+            raise ValueError(f"unknown glenv backend {name!r}: choose one of {', '.join(BACKENDS)}")
+        try:
+            return name, _FACTORIES[name]()
+        except Exception as error:  # each backend fails in its own way; report them all together
+            failures.append(f"{name}: {error}".strip().splitlines()[0])
+    hints = " or ".join(_INSTALL_HINT[name] for name in order)
+    raise ContextError(f"no headless GL context could be created ({'; '.join(failures)}); install {hints}")
+
+
+class Context:
+    """A headless GL context with an RGBA8 + depth24/stencil8 framebuffer of width × height.
+
+    It is made current for glenv.gl on creation; `make_current()` switches back to it.
+    `texgen` is the default evaluation of sphere/reflection/normal-map texgen: "vertex" (GL's
+    behaviour) or "fragment" (accurate); glHint(GLENV_TEXGEN_HINT, ...) overrides it.
+    """
+
+    def __init__(self, width, height, backend=None, texgen="vertex"):
+        width, height = int(width), int(height)
+        if width < 1 or height < 1:
+            raise ValueError(f"context size must be positive, got {width}x{height}")
+        if texgen not in ("vertex", "fragment"):
+            raise ValueError(f"texgen must be 'vertex' or 'fragment', got {texgen!r}")
+        self.width, self.height, self.texgen = width, height, texgen
+        self.backend, (self.mgl, load, self._osmesa) = _create_backend(backend)
+        self.raw = RawGL(load)
+        self.owner_thread = threading.get_ident()
+        self.closed = False
+        self.state = State()
+        self.state.viewport = (0, 0, width, height)
+        self.state.scissor_box = (0, 0, width, height)
+        # per-context GL bookkeeping that is not fixed-function state (gl.py owns it)
+        self.gl_error = E.GL_NO_ERROR
+        self.immediate = None  # the glBegin in progress
+        self.compiler = None  # the display list being compiled
+        self.lists = {}
+        self.next_list = 1
+        self.list_base = 0
+        self.client_arrays = {}
+        self.client_enables = set()
+        self._make_framebuffer()
+        from .renderer import Renderer  # the renderer needs a live context to exist
+        from .texture import TextureRegistry
+
+        self.textures = TextureRegistry(self)
+        self.renderer = Renderer(self)
+        _local.context = self
+
+    def _make_framebuffer(self):
+        raw = self.raw
+        names = (ctypes.c_uint * 2)()
+        raw.glGenRenderbuffers(2, names)
+        self._renderbuffers = (names[0], names[1])
+        for name, internal_format in ((names[0], E.GL_RGBA8), (names[1], E.GL_DEPTH24_STENCIL8)):
+            raw.glBindRenderbuffer(E.GL_RENDERBUFFER, name)
+            raw.glRenderbufferStorage(E.GL_RENDERBUFFER, internal_format, self.width, self.height)
+        fbo = ctypes.c_uint()
+        raw.glGenFramebuffers(1, ctypes.byref(fbo))
+        self.framebuffer = fbo.value
+        raw.glBindFramebuffer(E.GL_FRAMEBUFFER, self.framebuffer)
+        raw.glFramebufferRenderbuffer(E.GL_FRAMEBUFFER, E.GL_COLOR_ATTACHMENT0, E.GL_RENDERBUFFER, names[0])
+        raw.glFramebufferRenderbuffer(E.GL_FRAMEBUFFER, E.GL_DEPTH_STENCIL_ATTACHMENT, E.GL_RENDERBUFFER, names[1])
+        status = raw.glCheckFramebufferStatus(E.GL_FRAMEBUFFER)
+        if status != E.GL_FRAMEBUFFER_COMPLETE:
+            raise ContextError(f"framebuffer incomplete (status {status:#x})")
+
+    def client_enabled(self):
+        """The GL client-array capabilities enabled now (texture arrays of the client-active unit)."""
+        from .gl import _CLIENT_CAPS
+
+        unit = self.state.client_active_texture
+        kinds = {k if not isinstance(k, tuple) else ("texcoord" if k[1] == unit else None) for k in self.client_enables}
+        return {cap for cap, kind in _CLIENT_CAPS.items() if kind in kinds}
+
+    def check_usable(self):
+        if self.closed:
+            raise ContextError("this glenv context is closed")
+        if threading.get_ident() != self.owner_thread:
+            raise ContextError("this glenv context belongs to another thread: create one context per thread")
+
+    def make_current(self):
+        self.check_usable()
+        self.mgl.__enter__()
+        self.raw.glBindFramebuffer(E.GL_FRAMEBUFFER, self.framebuffer)
+        self.renderer.invalidate()
+        _local.context = self
+        return self
+
+    def read_pixels(self):
+        """The colour buffer as an (H, W, 4) uint8 array, top row first."""
+        self.check_usable()
+        if current_context() is not self:
+            self.make_current()
+        return self.renderer.read_pixels(0, 0, self.width, self.height)[::-1].copy()
+
+    def close(self):
+        if self.closed:
+            return
+        if current_context() is not self and threading.get_ident() == self.owner_thread:
+            self.mgl.__enter__()
+        for display_list in self.lists.values():
+            if display_list is not None:
+                display_list.release()
+        self.renderer.release()
+        self.textures.release()
+        self.mgl.release()
+        if self._osmesa is not None:
+            self._osmesa.release()
+        self.closed = True
+        if current_context() is self:
+            _local.context = None
+
+    def __enter__(self):
+        return self.make_current()
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __repr__(self):
+        status = "closed" if self.closed else self.backend
+        return f"<glenv.Context {self.width}x{self.height} {status}>"

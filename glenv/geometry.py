@@ -1,0 +1,142 @@
+"""Vertex batches: what one glBegin/glEnd, glDrawArrays or display list draws.
+
+Every GL primitive is decomposed into triangles, lines or points exactly as Mesa does it
+here (QUADS → (v0,v1,v2),(v0,v2,v3); POLYGON → a fan from v0), with the provoking vertex of
+each source primitive kept for GL_FLAT. Vertex data lives in float32 arrays; GPU buffers are
+made once per batch by the renderer and cached on it.
+"""
+import numpy as np
+
+from . import enums as E
+
+TRIANGLES, LINES, POINTS = "triangles", "lines", "points"
+
+
+def _strip_triangles(n):
+    i = np.arange(max(n - 2, 0))
+    even = (i % 2) == 0
+    a = np.where(even, i, i + 1)
+    b = np.where(even, i + 1, i)
+    return np.stack([a, b, i + 2], axis=1), i + 2
+
+
+def _fan_triangles(n):
+    i = np.arange(max(n - 2, 0))
+    return np.stack([np.zeros_like(i), i + 1, i + 2], axis=1), i + 2
+
+
+def _quad_triangles(n):
+    q = np.arange(n // 4) * 4
+    tris = np.stack([np.stack([q, q + 1, q + 2], 1), np.stack([q, q + 2, q + 3], 1)], 1).reshape(-1, 3)
+    return tris, np.repeat(q + 3, 2)
+
+
+def _quad_strip_triangles(n):
+    # quad k is (2k, 2k+1, 2k+3, 2k+2) in ring order; its provoking vertex is 2k+3
+    k = np.arange(max(n // 2 - 1, 0)) * 2
+    tris = np.stack([np.stack([k, k + 1, k + 3], 1), np.stack([k, k + 3, k + 2], 1)], 1).reshape(-1, 3)
+    return tris, np.repeat(k + 3, 2)
+
+
+def _polygon_triangles(n):
+    tris, _ = _fan_triangles(n)
+    return tris, np.zeros(len(tris), dtype=np.int64)  # POLYGON's flat colour is its first vertex
+
+
+def decompose(mode, n):
+    """(kind, index array of shape (primitives, vertices per primitive), provoking vertex per primitive)."""
+    if mode == E.GL_POINTS:
+        i = np.arange(n)
+        return POINTS, i[:, None], i
+    if mode == E.GL_LINES:
+        i = np.arange(n // 2) * 2
+        return LINES, np.stack([i, i + 1], 1), i + 1
+    if mode in (E.GL_LINE_STRIP, E.GL_LINE_LOOP):
+        i = np.arange(max(n - 1, 0))
+        segments = np.stack([i, i + 1], 1)
+        if mode == E.GL_LINE_LOOP and n >= 2:
+            segments = np.vstack([segments, [[n - 1, 0]]])
+        return LINES, segments, segments[:, 1]
+    if mode == E.GL_TRIANGLES:
+        i = np.arange(n // 3) * 3
+        return TRIANGLES, np.stack([i, i + 1, i + 2], 1), i + 2
+    builders = {
+        E.GL_TRIANGLE_STRIP: _strip_triangles,
+        E.GL_TRIANGLE_FAN: _fan_triangles,
+        E.GL_QUADS: _quad_triangles,
+        E.GL_QUAD_STRIP: _quad_strip_triangles,
+        E.GL_POLYGON: _polygon_triangles,
+    }
+    tris, provoking = builders[mode](n)
+    return TRIANGLES, tris.reshape(-1, 3), provoking
+
+
+class Batch:
+    """Vertices (positions (n,4), normals (n,3), colors (n,4), texcoords (units, n, 4)) and primitives.
+
+    `indices` is (primitives, k) with k = 3, 2 or 1; `provoking` names each primitive's
+    provoking vertex. `gpu` caches the renderer's buffers per shading variant.
+    """
+
+    __slots__ = ("kind", "positions", "normals", "colors", "texcoords", "indices", "provoking", "gpu",
+                 "__weakref__")
+
+    def __init__(self, kind, positions, normals, colors, texcoords, indices, provoking):
+        self.kind = kind
+        self.positions = np.ascontiguousarray(positions, dtype=np.float32)
+        self.normals = np.ascontiguousarray(normals, dtype=np.float32)
+        self.colors = np.ascontiguousarray(colors, dtype=np.float32)
+        self.texcoords = np.ascontiguousarray(texcoords, dtype=np.float32)
+        self.indices = np.ascontiguousarray(indices, dtype=np.int32)
+        self.provoking = np.ascontiguousarray(provoking, dtype=np.int32)
+        self.gpu = {}
+
+    @classmethod
+    def from_primitive(cls, mode, positions, normals, colors, texcoords):
+        kind, indices, provoking = decompose(mode, len(positions))
+        return cls(kind, positions, normals, colors, texcoords, indices, provoking)
+
+    @property
+    def empty(self):
+        return len(self.indices) == 0
+
+    def can_merge(self, other):
+        return self.kind == other.kind and self.texcoords.shape[0] == other.texcoords.shape[0]
+
+    def merged(self, other):
+        """One batch drawing self then other (display lists merge consecutive draws)."""
+        offset = len(self.positions)
+        return Batch(self.kind,
+                     np.concatenate([self.positions, other.positions]),
+                     np.concatenate([self.normals, other.normals]),
+                     np.concatenate([self.colors, other.colors]),
+                     np.concatenate([self.texcoords, other.texcoords], axis=1),
+                     np.concatenate([self.indices, other.indices + offset]),
+                     np.concatenate([self.provoking, other.provoking + offset]))
+
+    def release(self):
+        for gpu in self.gpu.values():
+            gpu.release()
+        self.gpu.clear()
+
+
+class Immediate:
+    """glBegin … glEnd accumulation: each vertex stores its coordinates and the current attributes.
+
+    Attributes are tuples shared between vertices, so a glVertex call costs one append.
+    """
+
+    __slots__ = ("mode", "vertices")
+
+    def __init__(self, mode):
+        self.mode = mode
+        self.vertices = []  # (x, y, z, w, normal, color, texcoords-list)
+
+    def to_batch(self, units):
+        vertices = self.vertices
+        n = len(vertices)
+        positions = np.array([v[:4] for v in vertices], dtype=np.float32).reshape(n, 4)
+        normals = np.array([v[4] for v in vertices], dtype=np.float32).reshape(n, 3)
+        colors = np.array([v[5] for v in vertices], dtype=np.float32).reshape(n, 4)
+        texcoords = np.array([v[6][:units] for v in vertices], dtype=np.float32).reshape(n, units, 4)
+        return Batch.from_primitive(self.mode, positions, normals, colors, texcoords.transpose(1, 0, 2))

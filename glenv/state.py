@@ -1,0 +1,201 @@
+"""The fixed-function state of one context, as plain data, and glPushAttrib's groups.
+
+gl.py validates and then mutates this; shadergen.key_of reads it; nothing here talks to GL.
+Colours and vectors are tuples of floats (immutable, so snapshots can share them).
+"""
+import copy
+from dataclasses import dataclass, field
+
+from . import enums as E
+from .matrix import MatrixStack
+
+MAX_LIGHTS = 8
+MAX_TEXTURE_UNITS = 4
+MAX_MODELVIEW_DEPTH = 32
+MAX_PROJECTION_DEPTH = 32
+MAX_TEXTURE_DEPTH = 10
+MAX_ATTRIB_DEPTH = 16
+MAX_CLIENT_ATTRIB_DEPTH = 16
+MAX_LIST_NESTING = 64
+
+# Capabilities stored per texture unit: enables dict keys are (cap, unit) for these.
+UNIT_CAPS = frozenset({
+    E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP,
+    E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q,
+})
+GLOBAL_CAPS = frozenset({
+    E.GL_LIGHTING, E.GL_COLOR_MATERIAL, E.GL_NORMALIZE, E.GL_RESCALE_NORMAL,
+    E.GL_DEPTH_TEST, E.GL_CULL_FACE, E.GL_BLEND, E.GL_ALPHA_TEST, E.GL_SCISSOR_TEST,
+    E.GL_STENCIL_TEST, E.GL_FOG, E.GL_DITHER, E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE,
+    E.GL_POLYGON_OFFSET_POINT, E.GL_LINE_SMOOTH, E.GL_POINT_SMOOTH, E.GL_POLYGON_SMOOTH,
+    E.GL_LINE_STIPPLE, E.GL_POLYGON_STIPPLE, E.GL_COLOR_LOGIC_OP, E.GL_MULTISAMPLE,
+    E.GL_TEXTURE_CUBE_MAP_SEAMLESS, E.GL_AUTO_NORMAL, E.GL_CLIP_PLANE0, E.GL_CLIP_PLANE1,
+    E.GL_CLIP_PLANE2, E.GL_CLIP_PLANE3, E.GL_CLIP_PLANE4, E.GL_CLIP_PLANE5,
+    E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_COVERAGE, E.GL_MAP2_VERTEX_3,
+}) | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)}
+DEFAULT_ON = frozenset({E.GL_DITHER, E.GL_MULTISAMPLE})
+
+
+@dataclass
+class Light:
+    ambient: tuple = (0.0, 0.0, 0.0, 1.0)
+    diffuse: tuple = (0.0, 0.0, 0.0, 1.0)
+    specular: tuple = (0.0, 0.0, 0.0, 1.0)
+    position: tuple = (0.0, 0.0, 1.0, 0.0)  # eye space, transformed at glLight time
+    spot_direction: tuple = (0.0, 0.0, -1.0)  # eye space
+    spot_exponent: float = 0.0
+    spot_cutoff: float = 180.0
+    attenuation: tuple = (1.0, 0.0, 0.0)  # constant, linear, quadratic
+
+
+@dataclass
+class Material:
+    ambient: tuple = (0.2, 0.2, 0.2, 1.0)
+    diffuse: tuple = (0.8, 0.8, 0.8, 1.0)
+    specular: tuple = (0.0, 0.0, 0.0, 1.0)
+    emission: tuple = (0.0, 0.0, 0.0, 1.0)
+    shininess: float = 0.0
+
+
+@dataclass
+class TexGen:
+    mode: int = E.GL_EYE_LINEAR
+    object_plane: tuple = (0.0, 0.0, 0.0, 0.0)
+    eye_plane: tuple = (0.0, 0.0, 0.0, 0.0)
+
+
+def _default_texgen():
+    s, t, r, q = TexGen(), TexGen(), TexGen(), TexGen()
+    s.object_plane = s.eye_plane = (1.0, 0.0, 0.0, 0.0)
+    t.object_plane = t.eye_plane = (0.0, 1.0, 0.0, 0.0)
+    return [s, t, r, q]
+
+
+@dataclass
+class TextureUnit:
+    # target -> texture name; 0 is the target's default texture
+    bindings: dict = field(default_factory=lambda: {
+        E.GL_TEXTURE_1D: 0, E.GL_TEXTURE_2D: 0, E.GL_TEXTURE_3D: 0, E.GL_TEXTURE_CUBE_MAP: 0})
+    env_mode: int = E.GL_MODULATE
+    env_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    texgen: list = field(default_factory=_default_texgen)
+
+
+@dataclass
+class State:
+    enables: dict = field(default_factory=dict)
+    # current vertex attributes
+    color: tuple = (1.0, 1.0, 1.0, 1.0)
+    normal: tuple = (0.0, 0.0, 1.0)
+    texcoords: list = field(default_factory=lambda: [(0.0, 0.0, 0.0, 1.0)] * MAX_TEXTURE_UNITS)
+    # lighting
+    lights: list = field(default_factory=lambda: [Light() for _ in range(MAX_LIGHTS)])
+    front_material: Material = field(default_factory=Material)
+    back_material: Material = field(default_factory=Material)
+    light_model_ambient: tuple = (0.2, 0.2, 0.2, 1.0)
+    light_model_local_viewer: bool = False
+    light_model_two_side: bool = False
+    color_material_face: int = E.GL_FRONT_AND_BACK
+    color_material_mode: int = E.GL_AMBIENT_AND_DIFFUSE
+    shade_model: int = E.GL_SMOOTH
+    # transform
+    matrix_mode: int = E.GL_MODELVIEW
+    modelview: MatrixStack = field(default_factory=lambda: MatrixStack(MAX_MODELVIEW_DEPTH))
+    projection: MatrixStack = field(default_factory=lambda: MatrixStack(MAX_PROJECTION_DEPTH))
+    texture_matrices: list = field(
+        default_factory=lambda: [MatrixStack(MAX_TEXTURE_DEPTH) for _ in range(MAX_TEXTURE_UNITS)])
+    viewport: tuple = (0, 0, 0, 0)
+    depth_range: tuple = (0.0, 1.0)
+    # texturing
+    units: list = field(default_factory=lambda: [TextureUnit() for _ in range(MAX_TEXTURE_UNITS)])
+    active_texture: int = 0
+    client_active_texture: int = 0
+    # framebuffer operations
+    clear_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    clear_depth: float = 1.0
+    clear_stencil: int = 0
+    depth_func: int = E.GL_LESS
+    depth_mask: bool = True
+    blend_func: tuple = (E.GL_ONE, E.GL_ZERO)
+    color_mask: tuple = (True, True, True, True)
+    alpha_func: tuple = (E.GL_ALWAYS, 0.0)
+    scissor_box: tuple = (0, 0, 0, 0)
+    stencil_func: tuple = (E.GL_ALWAYS, 0, 0xFFFFFFFF)
+    stencil_op: tuple = (E.GL_KEEP, E.GL_KEEP, E.GL_KEEP)
+    stencil_writemask: int = 0xFFFFFFFF
+    # rasterization
+    cull_face_mode: int = E.GL_BACK
+    front_face: int = E.GL_CCW
+    polygon_mode: tuple = (E.GL_FILL, E.GL_FILL)  # front, back
+    polygon_offset: tuple = (0.0, 0.0)
+    line_width: float = 1.0
+    point_size: float = 1.0
+    fog_mode: int = E.GL_EXP
+    fog_density: float = 1.0
+    fog_start: float = 0.0
+    fog_end: float = 1.0
+    fog_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    hints: dict = field(default_factory=dict)
+    # glPushAttrib's stack of (mask, saved fields)
+    attrib_stack: list = field(default_factory=list)
+
+    def enabled(self, cap, unit=None):
+        return self.enables.get(cap if unit is None else (cap, unit), cap in DEFAULT_ON)
+
+
+_LIGHTING_CAPS = (E.GL_LIGHTING, E.GL_COLOR_MATERIAL) + tuple(E.GL_LIGHT0 + i for i in range(MAX_LIGHTS))
+
+# mask bit -> (State fields, global enable caps, whether per-unit enables belong to it)
+ATTRIB_GROUPS = {
+    E.GL_CURRENT_BIT: (("color", "normal", "texcoords"), (), False),
+    E.GL_ENABLE_BIT: ((), tuple(GLOBAL_CAPS), True),
+    E.GL_LIGHTING_BIT: (("lights", "front_material", "back_material", "light_model_ambient",
+                         "light_model_local_viewer", "light_model_two_side", "color_material_face",
+                         "color_material_mode", "shade_model"), _LIGHTING_CAPS, False),
+    E.GL_DEPTH_BUFFER_BIT: (("depth_func", "depth_mask", "clear_depth"), (E.GL_DEPTH_TEST,), False),
+    E.GL_COLOR_BUFFER_BIT: (("alpha_func", "blend_func", "color_mask", "clear_color"),
+                            (E.GL_ALPHA_TEST, E.GL_BLEND, E.GL_DITHER, E.GL_COLOR_LOGIC_OP), False),
+    E.GL_TRANSFORM_BIT: (("matrix_mode",), (E.GL_NORMALIZE, E.GL_RESCALE_NORMAL) +
+                         tuple(E.GL_CLIP_PLANE0 + i for i in range(6)), False),
+    E.GL_VIEWPORT_BIT: (("viewport", "depth_range"), (), False),
+    E.GL_POLYGON_BIT: (("cull_face_mode", "front_face", "polygon_mode", "polygon_offset"),
+                       (E.GL_CULL_FACE, E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE,
+                        E.GL_POLYGON_OFFSET_POINT, E.GL_POLYGON_SMOOTH, E.GL_POLYGON_STIPPLE), False),
+    E.GL_TEXTURE_BIT: (("units", "active_texture"), (), True),
+    E.GL_FOG_BIT: (("fog_mode", "fog_density", "fog_start", "fog_end", "fog_color"), (E.GL_FOG,), False),
+    E.GL_STENCIL_BUFFER_BIT: (("stencil_func", "stencil_op", "stencil_writemask", "clear_stencil"),
+                              (E.GL_STENCIL_TEST,), False),
+    E.GL_SCISSOR_BIT: (("scissor_box",), (E.GL_SCISSOR_TEST,), False),
+    E.GL_LINE_BIT: (("line_width",), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE), False),
+    E.GL_POINT_BIT: (("point_size",), (E.GL_POINT_SMOOTH,), False),
+    E.GL_HINT_BIT: (("hints",), (), False),
+}
+
+
+def push_attrib(state, mask):
+    saved_fields, saved_caps = {}, {}
+    for bit, (names, caps, unit_caps) in ATTRIB_GROUPS.items():
+        if not mask & bit:
+            continue
+        for name in names:
+            saved_fields[name] = copy.deepcopy(getattr(state, name))
+        for cap in caps:
+            saved_caps[cap] = state.enables.get(cap)
+        if unit_caps:
+            saved_caps.update({k: v for k, v in state.enables.items() if isinstance(k, tuple)})
+            saved_caps["units"] = True  # the unit keys absent now must be absent after pop
+    state.attrib_stack.append((saved_fields, saved_caps))
+
+
+def pop_attrib(state):
+    saved_fields, saved_caps = state.attrib_stack.pop()
+    for name, value in saved_fields.items():
+        setattr(state, name, value)
+    if saved_caps.pop("units", False):
+        for key in [k for k in state.enables if isinstance(k, tuple)]:
+            del state.enables[key]
+    for cap, value in saved_caps.items():
+        if value is None:
+            state.enables.pop(cap, None)
+        else:
+            state.enables[cap] = value

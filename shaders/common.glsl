@@ -1,0 +1,144 @@
+// Shared by ff.vert and ff.frag: texgen, lighting and the constants of the #define preamble.
+// The preamble (shadergen.py) defines only what the ShaderKey enables; every block below is
+// guarded, so a feature that is off compiles to nothing.
+
+#define TEXGEN_OFF 0
+#define TEXGEN_OBJECT_LINEAR 1
+#define TEXGEN_EYE_LINEAR 2
+#define TEXGEN_SPHERE_MAP 3
+#define TEXGEN_REFLECTION_MAP 4
+#define TEXGEN_NORMAL_MAP 5
+
+#if NUM_UNITS > 0
+uniform mat4 u_texture_matrix[NUM_UNITS];
+#endif
+#if ANY_OBJECT_LINEAR
+uniform vec4 u_object_plane[4 * NUM_UNITS];
+#endif
+#if ANY_EYE_LINEAR
+uniform vec4 u_eye_plane[4 * NUM_UNITS];
+#endif
+
+// Reflection of the eye direction about n: Mesa normalizes pe.xyz without dividing by w,
+// and a zero vector stays zero (as the TNL path does) instead of becoming NaN.
+vec3 reflect_eye(vec4 eye, vec3 n) {
+    float len2 = dot(eye.xyz, eye.xyz);
+    vec3 u = len2 > 0.0 ? eye.xyz * inversesqrt(len2) : vec3(0.0);
+    return u - 2.0 * dot(n, u) * n;
+}
+
+// GL_SPHERE_MAP with the 3-term m (exact for unnormalized r); r = (0,0,-1) gives (0.5, 0.5).
+vec2 sphere_map(vec3 r) {
+    float m2 = r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0);
+    if (m2 <= 0.0) return vec2(0.5);
+    float inv_m = 0.5 * inversesqrt(m2);
+    return r.xy * inv_m + 0.5;
+}
+
+// Generated coordinates for the modes in `modes` (compile-time constants, so each loop
+// iteration folds to a single assignment); other coordinates keep `tc`.
+vec4 texgen(vec4 tc, ivec4 modes, int unit, vec4 obj, vec4 eye, vec3 n) {
+    vec3 r = vec3(0.0);
+    vec2 sphere = vec2(0.0);
+    if (any(equal(modes, ivec4(TEXGEN_SPHERE_MAP))) || any(equal(modes, ivec4(TEXGEN_REFLECTION_MAP))))
+        r = reflect_eye(eye, n);
+    if (any(equal(modes, ivec4(TEXGEN_SPHERE_MAP))))
+        sphere = sphere_map(r);
+    for (int c = 0; c < 4; c++) {
+#if ANY_OBJECT_LINEAR
+        if (modes[c] == TEXGEN_OBJECT_LINEAR) tc[c] = dot(u_object_plane[unit * 4 + c], obj);
+#endif
+#if ANY_EYE_LINEAR
+        if (modes[c] == TEXGEN_EYE_LINEAR) tc[c] = dot(u_eye_plane[unit * 4 + c], eye);
+#endif
+        if (modes[c] == TEXGEN_SPHERE_MAP) tc[c] = sphere[c];
+        if (modes[c] == TEXGEN_REFLECTION_MAP) tc[c] = r[c];
+        if (modes[c] == TEXGEN_NORMAL_MAP) tc[c] = n[c];
+    }
+    return tc;
+}
+
+#if LIGHTING
+uniform vec4 u_scene_ambient;
+#if NUM_LIGHTS > 0
+uniform vec4 u_light_ambient[NUM_LIGHTS];
+uniform vec4 u_light_diffuse[NUM_LIGHTS];
+uniform vec4 u_light_specular[NUM_LIGHTS];
+uniform vec4 u_light_position[NUM_LIGHTS];  // eye space; directional ones pre-normalized
+uniform vec3 u_light_spot_direction[NUM_LIGHTS];  // normalized
+uniform vec3 u_light_attenuation[NUM_LIGHTS];
+uniform float u_light_spot_exponent[NUM_LIGHTS];
+uniform float u_light_spot_cos_cutoff[NUM_LIGHTS];
+
+const bool LIGHT_POSITIONAL[NUM_LIGHTS] = LIGHT_POSITIONAL_INIT;
+const bool LIGHT_SPOT[NUM_LIGHTS] = LIGHT_SPOT_INIT;
+const bool LIGHT_ATTENUATED[NUM_LIGHTS] = LIGHT_ATTENUATED_INIT;
+#endif
+uniform vec4 u_material_ambient[2];  // [front, back]
+uniform vec4 u_material_diffuse[2];
+uniform vec4 u_material_specular[2];
+uniform vec4 u_material_emission[2];
+uniform float u_material_shininess[2];
+
+// The GL 1.x lighting equation for one face (side 0 front, 1 back), colour clamped to [0,1].
+vec4 light(vec3 eye, vec3 n, vec4 vertex_color, int side) {
+    vec4 ambient = u_material_ambient[side];
+    vec4 diffuse = u_material_diffuse[side];
+    vec4 specular = u_material_specular[side];
+    vec4 emission = u_material_emission[side];
+#if COLOR_MATERIAL
+    if ((COLOR_MATERIAL_SIDES & (1 << side)) != 0) {
+#if COLOR_MATERIAL == 0x1200 || COLOR_MATERIAL == 0x1602
+        ambient = vertex_color;
+#endif
+#if COLOR_MATERIAL == 0x1201 || COLOR_MATERIAL == 0x1602
+        diffuse = vertex_color;
+#endif
+#if COLOR_MATERIAL == 0x1202
+        specular = vertex_color;
+#endif
+#if COLOR_MATERIAL == 0x1600
+        emission = vertex_color;
+#endif
+    }
+#endif
+    float shininess = u_material_shininess[side];
+    vec3 color = emission.rgb + u_scene_ambient.rgb * ambient.rgb;
+#if NUM_LIGHTS > 0
+    for (int i = 0; i < NUM_LIGHTS; i++) {
+        vec3 to_light = u_light_position[i].xyz;
+        float attenuation = 1.0;
+        if (LIGHT_POSITIONAL[i]) {
+            to_light -= eye;
+            float dist = length(to_light);
+            to_light = dist > 0.0 ? to_light / dist : vec3(0.0, 0.0, 1.0);
+            if (LIGHT_ATTENUATED[i])
+                attenuation = 1.0 / max(dot(u_light_attenuation[i], vec3(1.0, dist, dist * dist)), 1e-30);
+        }
+        if (LIGHT_SPOT[i]) {
+            float cos_angle = dot(-to_light, u_light_spot_direction[i]);
+            attenuation *= cos_angle >= u_light_spot_cos_cutoff[i]
+                ? pow(max(cos_angle, 0.0), u_light_spot_exponent[i]) : 0.0;
+        }
+        float n_dot_l = dot(n, to_light);
+#if LOCAL_VIEWER
+        float eye_len2 = dot(eye, eye);
+        vec3 half_vector = to_light + (eye_len2 > 0.0 ? -eye * inversesqrt(eye_len2) : vec3(0.0, 0.0, 1.0));
+#else
+        vec3 half_vector = to_light + vec3(0.0, 0.0, 1.0);
+#endif
+        float half_len2 = dot(half_vector, half_vector);
+        float n_dot_h = half_len2 > 0.0 ? max(dot(n, half_vector * inversesqrt(half_len2)), 0.0) : 0.0;
+        vec3 term = u_light_ambient[i].rgb * ambient.rgb
+                  + max(n_dot_l, 0.0) * u_light_diffuse[i].rgb * diffuse.rgb;
+        if (n_dot_l > 0.0) {
+            // pow(0, 0) is undefined in GLSL; GL's limit is 1
+            float highlight = shininess == 0.0 ? 1.0 : (n_dot_h > 0.0 ? pow(n_dot_h, shininess) : 0.0);
+            term += highlight * u_light_specular[i].rgb * specular.rgb;
+        }
+        color += attenuation * term;
+    }
+#endif
+    return clamp(vec4(color, diffuse.a), 0.0, 1.0);
+}
+#endif

@@ -1,0 +1,119 @@
+// Fixed-function fragment stage: texture units (texenv), fog, alpha test.
+#include "common.glsl"
+#include "texenv.glsl"
+
+in vec4 v_color;
+#if TWO_SIDE
+in vec4 v_back_color;
+#endif
+#if FRAGMENT_EVAL
+in vec4 v_eye;
+in vec3 v_normal;
+in vec4 v_object;
+in vec4 v_vertex_color;
+#endif
+#if FOG
+in float v_fog_coord;
+uniform vec4 u_fog_color;
+uniform vec3 u_fog_params;  // density, end, 1/(end - start) (1 when end == start, as Mesa)
+#endif
+#if ALPHA_FUNC
+uniform float u_alpha_ref;
+#endif
+#if NUM_UNITS > 0
+uniform vec4 u_env_color[NUM_UNITS];
+#endif
+#if UNIT0_TARGET
+in vec4 v_texcoord0;
+uniform UNIT0_SAMPLER u_sampler0;
+#endif
+#if UNIT1_TARGET
+in vec4 v_texcoord1;
+uniform UNIT1_SAMPLER u_sampler1;
+#endif
+#if UNIT2_TARGET
+in vec4 v_texcoord2;
+uniform UNIT2_SAMPLER u_sampler2;
+#endif
+#if UNIT3_TARGET
+in vec4 v_texcoord3;
+uniform UNIT3_SAMPLER u_sampler3;
+#endif
+
+out vec4 out_color;
+
+// Per-fragment texgen (GLENV_TEXGEN_HINT = NICEST) for the coordinates the vertex stage left,
+// then the texture matrix; a per-vertex unit arrives complete.
+#if FRAGMENT_EVAL
+#define FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here) \
+    (fragment_here ? u_texture_matrix[unit] * texgen(tc, fragment_modes, unit, v_object, v_eye, fragment_normal) : tc)
+#else
+#define FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here) tc
+#endif
+#define APPLY_UNIT(unit, sampler, tc, fragment_modes, fragment_here, mode, format) \
+    color = texenv(color, lookup(sampler, FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here)), \
+                   u_env_color[unit], mode, format)
+
+void main() {
+#if FRAGMENT_EVAL
+    vec3 fragment_normal = v_normal;
+#if NORMALIZE || RESCALE_NORMAL
+    float len2 = dot(fragment_normal, fragment_normal);
+    fragment_normal = len2 > 0.0 ? fragment_normal * inversesqrt(len2) : fragment_normal;
+#endif
+#endif
+#if FRAGMENT_LIGHTING
+#if TWO_SIDE
+    vec4 color = gl_FrontFacing ? light(v_eye.xyz, fragment_normal, v_vertex_color, 0)
+                                : light(v_eye.xyz, -fragment_normal, v_vertex_color, 1);
+#else
+    vec4 color = light(v_eye.xyz, fragment_normal, v_vertex_color, 0);
+#endif
+#elif TWO_SIDE
+    vec4 color = gl_FrontFacing ? v_color : v_back_color;
+#else
+    vec4 color = v_color;
+#endif
+#if UNIT0_TARGET
+    APPLY_UNIT(0, u_sampler0, v_texcoord0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_ENV, UNIT0_FORMAT);
+#endif
+#if UNIT1_TARGET
+    APPLY_UNIT(1, u_sampler1, v_texcoord1, UNIT1_FRAGMENT_TEXGEN, UNIT1_FRAGMENT, UNIT1_ENV, UNIT1_FORMAT);
+#endif
+#if UNIT2_TARGET
+    APPLY_UNIT(2, u_sampler2, v_texcoord2, UNIT2_FRAGMENT_TEXGEN, UNIT2_FRAGMENT, UNIT2_ENV, UNIT2_FORMAT);
+#endif
+#if UNIT3_TARGET
+    APPLY_UNIT(3, u_sampler3, v_texcoord3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_ENV, UNIT3_FORMAT);
+#endif
+#if FOG
+    float fog_factor;
+#if FOG == 0x2601
+    fog_factor = (u_fog_params.y - v_fog_coord) * u_fog_params.z;
+#elif FOG == 0x0800
+    fog_factor = exp(-u_fog_params.x * v_fog_coord);
+#else
+    fog_factor = exp(-(u_fog_params.x * v_fog_coord) * (u_fog_params.x * v_fog_coord));
+#endif
+    color.rgb = mix(u_fog_color.rgb, color.rgb, clamp(fog_factor, 0.0, 1.0));
+#endif
+#if ALPHA_FUNC
+    float a = color.a;
+#if ALPHA_FUNC == 0x0200
+    discard;
+#elif ALPHA_FUNC == 0x0201
+    if (!(a < u_alpha_ref)) discard;
+#elif ALPHA_FUNC == 0x0202
+    if (!(a == u_alpha_ref)) discard;
+#elif ALPHA_FUNC == 0x0203
+    if (!(a <= u_alpha_ref)) discard;
+#elif ALPHA_FUNC == 0x0204
+    if (!(a > u_alpha_ref)) discard;
+#elif ALPHA_FUNC == 0x0205
+    if (!(a != u_alpha_ref)) discard;
+#elif ALPHA_FUNC == 0x0206
+    if (!(a >= u_alpha_ref)) discard;
+#endif
+#endif
+    out_color = color;
+}

@@ -1,0 +1,123 @@
+// Fixed-function vertex stage: transform, normal, per-vertex lighting and texgen, fog coordinate.
+#include "common.glsl"
+
+in vec4 a_position;
+in vec3 a_normal;
+in vec4 a_color;
+#if FLAT_LIT
+in vec4 a_lit_position;  // GL_FLAT lights the provoking vertex: its position and normal ride along
+in vec3 a_lit_normal;
+#endif
+#if NUM_UNITS > 0
+in vec4 a_texcoord0;
+#endif
+#if NUM_UNITS > 1
+in vec4 a_texcoord1;
+#endif
+#if NUM_UNITS > 2
+in vec4 a_texcoord2;
+#endif
+#if NUM_UNITS > 3
+in vec4 a_texcoord3;
+#endif
+
+uniform mat4 u_modelview;
+uniform mat4 u_projection;
+#if NEEDS_NORMAL
+uniform mat3 u_normal_matrix;  // upper 3x3 of the inverse-transpose modelview
+uniform float u_normal_rescale;
+#endif
+
+out vec4 v_color;
+#if TWO_SIDE
+out vec4 v_back_color;
+#endif
+#if FRAGMENT_EVAL
+out vec4 v_eye;
+out vec3 v_normal;
+out vec4 v_object;
+out vec4 v_vertex_color;
+#endif
+#if FOG
+out float v_fog_coord;
+#endif
+#if NUM_UNITS > 0
+out vec4 v_texcoord0;
+#endif
+#if NUM_UNITS > 1
+out vec4 v_texcoord1;
+#endif
+#if NUM_UNITS > 2
+out vec4 v_texcoord2;
+#endif
+#if NUM_UNITS > 3
+out vec4 v_texcoord3;
+#endif
+
+#if NEEDS_NORMAL
+vec3 eye_normal(vec3 n_obj) {
+    vec3 n = u_normal_matrix * n_obj;
+#if NORMALIZE
+    float len2 = dot(n, n);
+    n = len2 > 0.0 ? n * inversesqrt(len2) : n;  // a zero normal stays zero, never NaN
+#elif RESCALE_NORMAL
+    n *= u_normal_rescale;
+#endif
+    return n;
+}
+#endif
+
+// Texgen for the per-vertex coordinates, then the texture matrix unless the fragment stage
+// still has coordinates to generate (it applies the matrix after them).
+#define UNIT_TEXCOORD(unit, attribute, vertex_modes, matrix_here) \
+    (matrix_here ? u_texture_matrix[unit] : mat4(1.0)) * texgen(attribute, vertex_modes, unit, a_position, eye, n)
+
+void main() {
+    vec4 eye = u_modelview * a_position;
+    gl_Position = u_projection * eye;
+#if NEEDS_NORMAL
+    vec3 n = eye_normal(a_normal);
+#else
+    vec3 n = vec3(0.0, 0.0, 1.0);
+#endif
+    vec4 vertex_color = clamp(a_color, 0.0, 1.0);
+#if LIGHTING && !FRAGMENT_LIGHTING
+#if FLAT_LIT
+    vec3 lit_eye = (u_modelview * a_lit_position).xyz;
+    vec3 lit_n = eye_normal(a_lit_normal);
+#else
+    vec3 lit_eye = eye.xyz;
+    vec3 lit_n = n;
+#endif
+    v_color = light(lit_eye, lit_n, vertex_color, 0);
+#if TWO_SIDE
+    v_back_color = light(lit_eye, -lit_n, vertex_color, 1);
+#endif
+#else
+    v_color = vertex_color;
+#if TWO_SIDE
+    v_back_color = vertex_color;
+#endif
+#endif
+#if FRAGMENT_EVAL
+    v_eye = eye;
+    v_normal = n;
+    v_object = a_position;
+    v_vertex_color = vertex_color;
+#endif
+#if FOG
+    v_fog_coord = abs(eye.z);  // Mesa's default: eye-plane distance
+#endif
+#if NUM_UNITS > 0
+    v_texcoord0 = UNIT_TEXCOORD(0, a_texcoord0, UNIT0_VERTEX_TEXGEN, !UNIT0_FRAGMENT);
+#endif
+#if NUM_UNITS > 1
+    v_texcoord1 = UNIT_TEXCOORD(1, a_texcoord1, UNIT1_VERTEX_TEXGEN, !UNIT1_FRAGMENT);
+#endif
+#if NUM_UNITS > 2
+    v_texcoord2 = UNIT_TEXCOORD(2, a_texcoord2, UNIT2_VERTEX_TEXGEN, !UNIT2_FRAGMENT);
+#endif
+#if NUM_UNITS > 3
+    v_texcoord3 = UNIT_TEXCOORD(3, a_texcoord3, UNIT3_VERTEX_TEXGEN, !UNIT3_FRAGMENT);
+#endif
+}
