@@ -89,7 +89,9 @@ class State:
     normal: tuple = (0.0, 0.0, 1.0)
     texcoords: list = field(default_factory=lambda: [(0.0, 0.0, 0.0, 1.0)] * MAX_TEXTURE_UNITS)
     # lighting
-    lights: list = field(default_factory=lambda: [Light() for _ in range(MAX_LIGHTS)])
+    lights: list = field(default_factory=lambda: [
+        Light(diffuse=(1.0, 1.0, 1.0, 1.0), specular=(1.0, 1.0, 1.0, 1.0))]  # GL_LIGHT0 is white
+        + [Light() for _ in range(MAX_LIGHTS - 1)])
     front_material: Material = field(default_factory=Material)
     back_material: Material = field(default_factory=Material)
     light_model_ambient: tuple = (0.2, 0.2, 0.2, 1.0)
