@@ -113,7 +113,22 @@ class OracleResult:
 # -- helpers shared by both sides ----------------------------------------------------------
 
 def _snapshot(value):
-    """A detached, picklable copy of a recorded value."""
+    """A detached, picklable copy of a recorded value.
+
+    int and float subclasses (PyOpenGL's IntConstant: record("mode", GL_SPHERE_MAP)) become
+    plain int / float, inside lists, tuples and dicts too: unpickling them would import
+    PyOpenGL into the parent, and glenv's side would hold plain numbers anyway.
+    """
+    if isinstance(value, bool):
+        return value
+    if isinstance(value, int) and not isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, float) and not isinstance(value, np.floating):
+        return float(value)
+    if type(value) in (list, tuple):
+        return type(value)(_snapshot(item) for item in value)
+    if type(value) is dict:
+        return {_snapshot(key): _snapshot(item) for key, item in value.items()}
     if isinstance(value, np.ndarray):
         return np.array(value, copy=True)
     if isinstance(value, ctypes.Array):
@@ -276,6 +291,10 @@ def _read_frame(GL, width, height):
         GL.glPixelTransferf(scale, 1.0)
         GL.glPixelTransferf(bias, 0.0)
     data = GL.glReadPixels(0, 0, width, height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+    # Without ERROR_CHECKING a failed readback would pass garbage on silently.
+    code = GL.glGetError()
+    if code:
+        raise RuntimeError(f"reading the frame back raised GL error {code:#x}")
     if isinstance(data, (bytes, bytearray)):
         pixels = np.frombuffer(data, dtype=np.uint8)
     else:
@@ -309,7 +328,10 @@ def _serve_request(egl, GL, request):
 
 def _send(stream, message):
     data = pickle.dumps(message, protocol=pickle.HIGHEST_PROTOCOL)
-    stream.write(_HEADER.pack(len(data)) + data)
+    view = memoryview(_HEADER.pack(len(data)) + data)
+    while view:  # an unbuffered pipe may take a write in parts
+        written = stream.write(view)
+        view = view[written if written is not None else len(view):]
     stream.flush()
 
 
@@ -634,6 +656,7 @@ def run_glenv(source, width, height, *, error_checking=True, texgen=None):
     import glenv
     import glenv.compat
     import glenv.gl as gl
+    from glenv import enums
 
     width, height = int(width), int(height)
     code = _compile(source)
@@ -646,7 +669,7 @@ def run_glenv(source, width, height, *, error_checking=True, texgen=None):
     try:
         gl.error_checking = bool(error_checking)
         gl.glViewport(0, 0, width, height)
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+        gl.glClear(enums.GL_COLOR_BUFFER_BIT | enums.GL_DEPTH_BUFFER_BIT | enums.GL_STENCIL_BUFFER_BIT)
         try:
             with glenv.compat.pyopengl_modules(), contextlib.redirect_stdout(output):
                 _exec_program(code, records, width, height)

@@ -79,6 +79,7 @@ def test_records_round_trip():
         record("size", (WIDTH, HEIGHT))
         record("misc", [1, 2.5, b"raw", {"k": None}])
         record("viewport", glGetIntegerv(GL_VIEWPORT))
+        record("constants", [GL_SPHERE_MAP, {"mode": GL_REFLECTION_MAP}])
     """), 20, 10)
     assert result.error is None
     mv = result.records["mv"]
@@ -89,6 +90,10 @@ def test_records_round_trip():
     assert result.records["size"] == (20, 10)
     assert result.records["misc"] == [1, 2.5, b"raw", {"k": None}]
     assert list(result.records["viewport"]) == [0, 0, 20, 10]
+    # PyOpenGL's IntConstant arrives as a plain int (unpickling it would import PyOpenGL here)
+    constants = result.records["constants"]
+    assert constants == [0x2402, {"mode": 0x8512}] and type(constants[0]) is int
+    assert type(constants[1]["mode"]) is int
 
 
 def test_unpicklable_record_is_a_program_error():
@@ -265,3 +270,45 @@ def test_run_glenv_reports_errors_like_the_oracle(glenv_side):
     assert queued.error is None and queued.records == {"err": 1280}
     import glenv.gl
     assert glenv.gl.error_checking is True  # restored after the run
+
+
+# -- compare_programs' plumbing, with the glenv side replaced by a known answer -----------
+
+def test_compare_programs_compares_glenv_frame_with_mesa(monkeypatch, tmp_path):
+    reference = O.run_oracle(RED_TRIANGLE, 32, 24).frame
+    shifted = np.roll(reference, 3, axis=1)  # a glenv that draws 3 pixels to the right
+    calls = []
+
+    def fake_run_glenv(source, width, height, *, error_checking, texgen):
+        calls.append((width, height, error_checking, texgen))
+        return O.OracleResult(frame=shifted, records={}, error=None)
+
+    monkeypatch.setattr(O, "run_glenv", fake_run_glenv)
+    comparison = O.compare_programs(RED_TRIANGLE, 32, 24, texgen="fragment", threshold=4)
+    assert calls == [(32, 24, True, "fragment")]
+    np.testing.assert_array_equal(comparison.oracle.frame, reference)
+    assert comparison.stats.bad_pixels == int((shifted != reference).any(axis=2).sum()) > 0
+    assert not comparison.ok
+    with pytest.raises(AssertionError, match="images not close"):
+        comparison.assert_close(name="shifted", output_dir=tmp_path)
+    assert (tmp_path / "shifted-diff.png").exists()
+
+
+def test_compare_programs_keeps_the_worker_in_step_when_glenv_fails(monkeypatch):
+    def broken_run_glenv(*args, **kwargs):
+        raise ImportError("no glenv.compat")
+
+    monkeypatch.setattr(O, "run_glenv", broken_run_glenv)
+    with pytest.raises(ImportError):
+        O.compare_programs(program('record("which", "first")'), 4, 4)
+    # The reply to the first program was collected: this one gets its own.
+    assert O.run_oracle(program('record("which", "second")'), 4, 4).records == {"which": "second"}
+
+
+def test_comparison_reports_a_program_error_on_either_side(monkeypatch):
+    monkeypatch.setattr(O, "run_glenv", lambda *a, **k: O.OracleResult(None, {}, "Traceback: boom"))
+    comparison = O.compare_programs(RED_TRIANGLE, 8, 8)
+    assert comparison.stats is None and not comparison.ok
+    assert str(comparison) == "no frame comparison (oracle ran, glenv raised)"
+    with pytest.raises(AssertionError, match="glenv raised:\nTraceback: boom"):
+        comparison.assert_close()
