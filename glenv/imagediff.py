@@ -318,7 +318,8 @@ def _default_name():
     if not current:
         return "image"
     nodeid = current.rsplit(" ", 1)[0]
-    return _safe_name(nodeid.split("/")[-1].replace(".py::", "-").replace("::", "-"))
+    file_part, _, test_part = nodeid.partition("::")  # a parameter id may hold "/" too
+    return _safe_name(f"{Path(file_part).stem}-{test_part.replace('::', '-')}")
 
 
 def _safe_name(name):

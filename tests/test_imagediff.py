@@ -183,11 +183,11 @@ def test_only_the_exceeded_limits_are_named(tmp_path):
 
 def test_default_output_dir_and_name_follow_env(tmp_path, monkeypatch):
     monkeypatch.setenv("GLENV_TEST_OUTPUT", str(tmp_path / "out"))
-    monkeypatch.setenv("PYTEST_CURRENT_TEST", "tests/test_x.py::test_thing[a-1] (call)")
+    monkeypatch.setenv("PYTEST_CURRENT_TEST", "tests/sub/test_x.py::Test::test_thing[a/b-1] (call)")
     a = np.zeros((3, 3, 3), np.uint8)
-    with pytest.raises(AssertionError, match="test_x-test_thing_a-1-diff.png"):
+    with pytest.raises(AssertionError, match="test_x-Test-test_thing_a_b-1-diff.png"):
         assert_images_close(a + 100, a)
-    assert (tmp_path / "out" / "test_x-test_thing_a-1-actual.png").exists()
+    assert (tmp_path / "out" / "test_x-Test-test_thing_a_b-1-actual.png").exists()
 
 
 def test_shape_mismatch_fails_clearly(tmp_path):
@@ -220,7 +220,9 @@ def test_plugin_imports_without_numpy_or_gl():
             "print(sorted(m for m in ('numpy', 'PIL', 'moderngl', 'OpenGL') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
                          env={**os.environ, "PYTHONPATH": str(ROOT)}, check=True)
-    assert out.stdout.strip() == "[]"
+    assert out.stdout.strip() == "[]", (
+        f"importing glenv.pytest_plugin pulled in {out.stdout.strip()}: pytest loads the plugin "
+        "in every run, so it (and glenv/__init__) must import these lazily")
 
 
 BASELINE_TEST = textwrap.dedent("""
