@@ -385,6 +385,7 @@ def _worker_main():
         request = _recv_blocking(proto_in)
         if request is None or request.get("op") == "quit":
             return 0
+        _send(proto_out, {"ack": True})
         try:
             reply = _serve_request(egl, GL, request)
         except Exception:
@@ -558,13 +559,29 @@ class Oracle:
             raise ValueError(f"frame size must be positive, got {width}x{height}")
         if not isinstance(source, str):
             raise TypeError(f"source must be Python text, got {type(source).__name__}")
-        self.start()
-        offset = self._stderr_size()
-        try:
-            _send(self._proc.stdin, {"op": "run", "source": source, "width": width, "height": height})
-        except (BrokenPipeError, OSError):
-            raise self._died("receiving a request") from None
-        return offset
+        request = {"op": "run", "source": source, "width": width, "height": height}
+        # The worker acknowledges a request before running it, so a worker killed between
+        # requests (dead, or still dying when we wrote) is told apart from one the program
+        # crashed: nothing ran, and the request goes to a new worker, once.
+        retried = False
+        while True:
+            self.start()
+            offset = self._stderr_size()
+            try:
+                _send(self._proc.stdin, request)
+            except BrokenPipeError:
+                error = self._died("receiving a request")
+            else:
+                try:
+                    self._receive(time.monotonic() + START_TIMEOUT, what="receiving a request")
+                    return offset
+                except OracleTimeout:
+                    raise
+                except OracleError as exc:
+                    error = exc
+            if retried:
+                raise error
+            retried = True
 
     def _collect(self, offset, timeout):
         deadline = time.monotonic() + (self.timeout if timeout is None else timeout)

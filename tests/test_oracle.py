@@ -204,17 +204,19 @@ def test_worker_restarts_after_being_killed():
         first = worker.run(RED_TRIANGLE, 8, 8)
         pid = worker.pid
         os.kill(pid, signal.SIGKILL)  # dies between requests
-        worker._proc.wait()
-        second = worker.run(RED_TRIANGLE, 8, 8)
+        second = worker.run(RED_TRIANGLE, 8, 8)  # dead or still dying: either way restarted
         np.testing.assert_array_equal(first.frame, second.frame)
         assert worker.pid != pid and worker.starts == 2
+        worker.kill()
+        assert not worker.alive
+        np.testing.assert_array_equal(worker.run(RED_TRIANGLE, 8, 8).frame, first.frame)
         # dies during a request: OracleError with the exit code, then the next run restarts
         with pytest.raises(O.OracleError, match=r"died while running a program \(exit code 3\)"):
             worker.run(program("import os; os._exit(3)"), 8, 8)
         assert not worker.alive
         third = worker.run(RED_TRIANGLE, 8, 8)
         np.testing.assert_array_equal(first.frame, third.frame)
-        assert worker.starts == 3
+        assert worker.starts == 4
     assert not worker.alive
 
 
