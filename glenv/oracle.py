@@ -11,7 +11,8 @@ its namespace also holds `record(name, value)` (keeps a picklable copy) and `WID
     cmp = compare_programs(SOURCE, 64, 48)     # both results + imagediff.DiffStats
     cmp.assert_close()
 
-The worker (`python -m glenv.oracle`) imports PyOpenGL with PYOPENGL_PLATFORM=egl and
+The worker (`python -c` running `_worker_main`; `python -m glenv.oracle` does the same by
+hand) imports PyOpenGL with PYOPENGL_PLATFORM=egl and
 EGL_PLATFORM=surfaceless and never imports moderngl: two GL libraries with their own
 current contexts must not share a process. This module imports neither at import time.
 

@@ -274,6 +274,23 @@ def test_run_glenv_reports_errors_like_the_oracle(glenv_side):
     assert glenv.gl.error_checking is True  # restored after the run
 
 
+def test_run_glenv_restores_modules_and_current_context(glenv_side):
+    import glenv
+
+    before = sys.modules.get("OpenGL")
+    previous = glenv.Context(8, 8)
+    try:
+        result = O.run_glenv(program("""
+            from OpenGL.GL import glBegin
+            record("gl", glBegin.__module__)
+        """, imports=""), 4, 4)
+        assert result.records["gl"] == "glenv.gl"  # the program saw glenv's modules
+        assert sys.modules.get("OpenGL") is before  # and this process gets its own back
+        assert glenv.current_context() is previous
+    finally:
+        previous.close()
+
+
 # -- compare_programs' plumbing, with the glenv side replaced by a known answer -----------
 
 def test_compare_programs_compares_glenv_frame_with_mesa(monkeypatch, tmp_path):
