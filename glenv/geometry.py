@@ -31,6 +31,14 @@ def _quad_triangles(n):
     return tris, np.repeat(q + 3, 2)
 
 
+def _indexed_quad_triangles(n):
+    # glDrawElements(GL_QUADS) on Mesa goes through gallium's u_indices, which splits each quad
+    # along the other diagonal: (v0,v1,v3),(v1,v2,v3); the flat colour is still v3's
+    q = np.arange(n // 4) * 4
+    tris = np.stack([np.stack([q, q + 1, q + 3], 1), np.stack([q + 1, q + 2, q + 3], 1)], 1).reshape(-1, 3)
+    return tris, np.repeat(q + 3, 2)
+
+
 def _quad_strip_triangles(n):
     # quad k is (2k, 2k+1, 2k+3, 2k+2) in ring order; its provoking vertex is 2k+3
     k = np.arange(max(n // 2 - 1, 0)) * 2
@@ -43,8 +51,11 @@ def _polygon_triangles(n):
     return tris, np.zeros(len(tris), dtype=np.int64)  # POLYGON's flat colour is its first vertex
 
 
-def decompose(mode, n):
-    """(kind, index array of shape (primitives, vertices per primitive), provoking vertex per primitive)."""
+def decompose(mode, n, indexed=False):
+    """(kind, index array of shape (primitives, vertices per primitive), provoking vertex per primitive).
+
+    `indexed`: the vertices come from glDrawElements (Mesa splits QUADS differently there).
+    """
     if mode == E.GL_POINTS:
         i = np.arange(n)
         return POINTS, i[:, None], i
@@ -67,7 +78,10 @@ def decompose(mode, n):
         E.GL_QUAD_STRIP: _quad_strip_triangles,
         E.GL_POLYGON: _polygon_triangles,
     }
-    tris, provoking = builders[mode](n)
+    if indexed and mode == E.GL_QUADS:
+        tris, provoking = _indexed_quad_triangles(n)
+    else:
+        tris, provoking = builders[mode](n)
     return TRIANGLES, tris.reshape(-1, 3), provoking
 
 
@@ -92,8 +106,8 @@ class Batch:
         self.gpu = {}
 
     @classmethod
-    def from_primitive(cls, mode, positions, normals, colors, texcoords):
-        kind, indices, provoking = decompose(mode, len(positions))
+    def from_primitive(cls, mode, positions, normals, colors, texcoords, indexed=False):
+        kind, indices, provoking = decompose(mode, len(positions), indexed)
         return cls(kind, positions, normals, colors, texcoords, indices, provoking)
 
     @property

@@ -1135,7 +1135,7 @@ def glDrawElements(mode, count, type, indices):
     if "vertex" not in ctx.client_enables or int(count) == 0:
         return
     order = np.frombuffer(_as_bytes(indices, dtype), dtype=dtype)[:int(count)].astype(np.int64)
-    _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order)))
+    _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order), indexed=True))
 
 
 glDrawElementsui = glDrawElementsus = glDrawElementsub = None  # set below with the typed shortcuts
