@@ -1,0 +1,180 @@
+"""The `glenv` command: render | run | convert | bench | info.
+
+    glenv render                      # the built-in default: a teapot in a built-in environment
+    glenv run program.py -o out.png   # an unmodified PyOpenGL GLUT program, headless
+    glenv convert in.hdr out.png --to cube
+    glenv bench
+    glenv info [--shaders SCENE]
+
+Every failure is one line on stderr ("glenv <command>: ...") and a non-zero exit status
+(2 for bad input, 1 for a failed run); no partial output file is ever left behind.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import sys
+
+PROG = "glenv"
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, with its usage errors as one line and exit status 2."""
+
+    def error(self, message):
+        raise _UsageError(f"{self.prog}: {message} (see {self.prog} --help)")
+
+
+class _UsageError(Exception):
+    pass
+
+
+def _add_convert(subparsers):
+    try:
+        module = importlib.import_module("glenv.envmap.cli")
+    except ImportError as exc:
+        p = subparsers.add_parser("convert", help="convert environment maps (unavailable)")
+        p.set_defaults(handler=lambda args: _fail(f"convert: unavailable ({exc})"))
+        return
+    module.add_parser(subparsers)
+
+
+def _add_bench(subparsers):
+    p = subparsers.add_parser("bench", help="benchmarks (glenv.bench)", add_help=False)
+    p.add_argument("rest", nargs=argparse.REMAINDER)
+    p.set_defaults(handler=_bench)
+
+
+def _bench(args):
+    try:
+        module = importlib.import_module("glenv.bench")
+    except ModuleNotFoundError as exc:
+        if exc.name not in ("glenv.bench",):
+            raise
+        return _fail("bench: the benchmark module (glenv.bench) is not part of this glenv version yet")
+    entry = getattr(module, "main", None)
+    if entry is None:
+        return _fail("bench: glenv.bench has no main()")
+    result = entry(list(args.rest))
+    return int(result or 0)
+
+
+def _add_info(subparsers):
+    p = subparsers.add_parser("info", help="the GL backend and renderer; --shaders lists a scene's shaders",
+                              description="Print glenv's version, the headless backend and GL renderer. "
+                                          "--shaders SCENE renders a scene (.toml) or runs a program (.py) "
+                                          "and lists each ShaderKey it compiled.")
+    p.add_argument("--shaders", metavar="SCENE", default=None,
+                   help="a TOML scene or a PyOpenGL GLUT program")
+    p.add_argument("--backend", choices=("egl", "osmesa"), default=None)
+    p.set_defaults(handler=_info)
+
+
+def _info(args):
+    import glenv
+    from glenv.context import Context
+
+    if args.shaders:
+        return _info_shaders(args)
+    ctx = Context(4, 4, backend=args.backend)
+    try:
+        info = ctx.mgl.info
+        print(f"glenv {glenv.__version__}")
+        print(f"backend: {ctx.backend}")
+        print(f"renderer: {info.get('GL_RENDERER', '?')}")
+        print(f"version: {info.get('GL_VERSION', '?')}")
+        print(f"vendor: {info.get('GL_VENDOR', '?')}")
+        print(f"max texture size: {info.get('GL_MAX_TEXTURE_SIZE', '?')}")
+    finally:
+        ctx.close()
+    return 0
+
+
+def _print_keys(keys, label):
+    print(f"{label}: {len(keys)} fixed-function program(s)")
+    for key in keys:
+        describe = getattr(key, "describe", None)
+        print(f"  {describe() if describe else key}")
+
+
+def _info_shaders(args):
+    path = args.shaders
+    if not os.path.isfile(path):
+        return _fail(f"info: {path}: no such file", 2)
+    if path.endswith(".py"):
+        from glenv import runner
+
+        seen = []
+        runner.run(path, frames=1, output=None, inspect=lambda ctx: seen.extend(ctx.renderer.programs.programs))
+        _print_keys(seen, os.path.basename(path))
+        return 0
+    from glenv import render
+
+    scene = render.load_scene(path)
+    report = render.render_scene(scene, inspect=True)
+    _print_keys(report.shader_keys, os.path.basename(path))
+    print(f"{os.path.basename(path)}: {len(report.render_programs)} render program(s) (shaders/render/)")
+    for description in report.render_programs:
+        print(f"  {description}")
+    return 0
+
+
+def _fail(message, code=1):
+    print(f"{PROG} {message}", file=sys.stderr)
+    return code
+
+
+def build_parser():
+    parser = _Parser(prog=PROG, description="OpenGL 1.x fixed-function texturing and environment "
+                                            "mapping, headless.")
+    from glenv import __version__
+
+    parser.add_argument("--version", action="version", version=f"glenv {__version__}")
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    from glenv import render, runner
+
+    render.add_parser(subparsers)
+    runner.add_parser(subparsers)
+    _add_convert(subparsers)
+    _add_bench(subparsers)
+    _add_info(subparsers)
+    return parser
+
+
+def main(argv=None):
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except _UsageError as exc:
+        print(str(exc), file=sys.stderr)
+        return 2
+    if args.command is None:
+        parser.print_help(sys.stderr)
+        return 2
+    handler = getattr(args, "handler", None)
+    func = getattr(args, "func", None)
+    from glenv.runner import RunError
+
+    try:
+        if handler is not None:
+            return int(handler(args) or 0)
+        return int(func(args) or 0)
+    except RunError as exc:
+        print(f"{PROG} {args.command}: {exc}", file=sys.stderr)
+        return exc.code
+    except KeyboardInterrupt:
+        print(f"{PROG} {args.command}: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:  # the one line a user sees; GLENV_DEBUG=1 shows the traceback
+        if os.environ.get("GLENV_DEBUG"):
+            raise
+        text = str(exc).strip().splitlines()
+        print(f"{PROG} {args.command}: {type(exc).__name__}: {text[0] if text else ''}".rstrip(": "),
+              file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
