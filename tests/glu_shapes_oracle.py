@@ -288,15 +288,35 @@ def glu_cases():
                     for tex in (False, True):
                         cases.append((f"{shape}-{sname}-{nname}-{oname}-{'tex' if tex else 'notex'}",
                                       func, args, style, nrm, orient, tex))
+    # libGLU's argument clamps: slices/stacks above 239, a sweep below -360 (becomes +360)
+    # (stacks > slices with smooth normals reads libGLU's unfilled cache: no normals there)
+    extra = [
+        ("clamped_sphere", "gluSphere", (1.0, 300, 5), GLU.GLU_SMOOTH),
+        ("clamped_stacks", "gluSphere", (1.0, 3, 260), GLU.GLU_NONE),
+        ("clamped_cylinder", "gluCylinder", (1.0, 0.5, 1.2, 260, 2), GLU.GLU_SMOOTH),
+        ("clamped_disk", "gluDisk", (0.2, 1.2, 255, 1), GLU.GLU_SMOOTH),
+        ("sweep_below_minus_360", "gluPartialDisk", (0.2, 1.2, 9, 2, 40.0, -400.0), GLU.GLU_SMOOTH),
+    ]
+    for shape, func, args, nrm in extra:
+        for tex in (False, True):
+            cases.append((f"{shape}-fill-n-out-{'tex' if tex else 'notex'}", func, args,
+                          GLU.GLU_FILL, nrm, GLU.GLU_OUTSIDE, tex))
     return cases
+
+
+READY = "ORACLE_CONTEXT_READY"
 
 
 def _context_or_exit(make):
     try:
-        return make()
+        made = make()
     except Exception as exc:  # any failure to get a context means "no oracle here"
         print(f"no GL context for the oracle: {type(exc).__name__}: {exc}", file=sys.stderr)
         sys.exit(NO_ORACLE)
+    # freeglut exit()s on its own when it cannot make a window; the test tells the two
+    # apart by this line: a failure after it is a real one.
+    print(READY, file=sys.stderr, flush=True)
+    return made
 
 
 def run_glu():

@@ -41,6 +41,7 @@ from glenv import enums
 HERE = os.path.dirname(os.path.abspath(__file__))
 ORACLE = os.path.join(HERE, "glu_shapes_oracle.py")
 NO_ORACLE = 77  # the oracle's "cannot run here" exit status
+READY = "ORACLE_CONTEXT_READY"  # the oracle's line once its context exists
 FRAME_FRACTION = 0.001  # of the pixels may be off by more than 1 level
 
 
@@ -53,8 +54,10 @@ def _oracle_env():
 def _run_oracle(mode, env):
     proc = subprocess.run([sys.executable, ORACLE, mode], capture_output=True, text=True,
                           env=env, timeout=120)
-    if proc.returncode == NO_ORACLE:
-        pytest.skip(f"{mode} oracle unavailable: {proc.stderr.strip()}")
+    # NO_ORACLE, or a death before the context existed (freeglut exit()s when it cannot
+    # open a window): nothing to compare against here
+    if proc.returncode == NO_ORACLE or (proc.returncode != 0 and READY not in proc.stderr):
+        pytest.skip(f"{mode} oracle unavailable: {proc.stderr.strip()[-500:]}")
     assert proc.returncode == 0, f"{mode} oracle failed:\n{proc.stderr[-4000:]}"
     return json.loads(proc.stdout)
 
@@ -114,12 +117,14 @@ def _failures(cases, zero_area=()):
 
 GLU_SHAPES = ["sphere", "sphere_many_stacks", "cylinder", "cone", "cone_apex", "disk",
               "annulus", "partial", "partial_neg", "circle"]
+GLU_CLAMPS = ["clamped_sphere", "clamped_stacks", "clamped_cylinder", "clamped_disk",
+              "sweep_below_minus_360"]
 
 
-@pytest.mark.parametrize("shape", GLU_SHAPES)
+@pytest.mark.parametrize("shape", GLU_SHAPES + GLU_CLAMPS)
 def test_quadric_matches_libglu(glu_oracle, shape):
     cases = [c for c in glu_oracle["cases"] if c["name"].split("-")[0] == shape]
-    assert len(cases) >= 24, f"only {len(cases)} cases for {shape}"
+    assert len(cases) >= (2 if shape in GLU_CLAMPS else 24), f"only {len(cases)} cases for {shape}"
     # a circle (inner == outer) filled has no area: it rasterizes nothing, in libGLU too
     assert _failures(cases, zero_area=("circle-fill",)) == []
 
