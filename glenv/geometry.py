@@ -85,6 +85,27 @@ def decompose(mode, n, indexed=False):
     return TRIANGLES, tris.reshape(-1, 3), provoking
 
 
+def edge_flags(mode, n, indexed=False):
+    """Which edges (v0-v1, v1-v2, v2-v0) of each decomposed triangle are edges of the GL primitive.
+
+    glPolygonMode(GL_LINE) draws only those: a quad's or polygon's diagonals are not edges.
+    None means every edge is (triangles, strips, fans).
+    """
+    if mode == E.GL_QUADS:
+        pattern = [[1, 0, 1], [1, 1, 0]] if indexed else [[1, 1, 0], [0, 1, 1]]
+        return np.tile(np.array(pattern, dtype=bool), (n // 4, 1))
+    if mode == E.GL_QUAD_STRIP:
+        return np.tile(np.array([[1, 1, 0], [0, 1, 1]], dtype=bool), (max(n // 2 - 1, 0), 1))
+    if mode == E.GL_POLYGON:
+        count = max(n - 2, 0)
+        flags = np.zeros((count, 3), dtype=bool)
+        flags[:, 1] = True
+        if count:
+            flags[0, 0] = flags[-1, 2] = True
+        return flags
+    return None
+
+
 class Batch:
     """Vertices (positions (n,4), normals (n,3), colors (n,4), texcoords (units, n, 4)) and primitives.
 
@@ -93,9 +114,9 @@ class Batch:
     """
 
     __slots__ = ("kind", "positions", "normals", "colors", "texcoords", "indices", "provoking", "gpu",
-                 "__weakref__")
+                 "edges", "__weakref__")
 
-    def __init__(self, kind, positions, normals, colors, texcoords, indices, provoking):
+    def __init__(self, kind, positions, normals, colors, texcoords, indices, provoking, edges=None):
         self.kind = kind
         self.positions = np.ascontiguousarray(positions, dtype=np.float32)
         self.normals = np.ascontiguousarray(normals, dtype=np.float32)
@@ -103,12 +124,14 @@ class Batch:
         self.texcoords = np.ascontiguousarray(texcoords, dtype=np.float32)
         self.indices = np.ascontiguousarray(indices, dtype=np.int32)
         self.provoking = np.ascontiguousarray(provoking, dtype=np.int32)
+        self.edges = edges  # (triangles, 3) bool from edge_flags, or None: every edge is real
         self.gpu = {}
 
     @classmethod
     def from_primitive(cls, mode, positions, normals, colors, texcoords, indexed=False):
         kind, indices, provoking = decompose(mode, len(positions), indexed)
-        return cls(kind, positions, normals, colors, texcoords, indices, provoking)
+        edges = edge_flags(mode, len(positions), indexed) if kind == TRIANGLES else None
+        return cls(kind, positions, normals, colors, texcoords, indices, provoking, edges)
 
     @property
     def empty(self):
@@ -126,7 +149,35 @@ class Batch:
                      np.concatenate([self.colors, other.colors]),
                      np.concatenate([self.texcoords, other.texcoords], axis=1),
                      np.concatenate([self.indices, other.indices + offset]),
-                     np.concatenate([self.provoking, other.provoking + offset]))
+                     np.concatenate([self.provoking, other.provoking + offset]),
+                     None if self.edges is None and other.edges is None else
+                     np.concatenate([self.edge_mask(), other.edge_mask()]))
+
+    def edge_mask(self):
+        return self.edges if self.edges is not None else np.ones(self.indices.shape, dtype=bool)
+
+    def unfilled(self, modes):
+        """glPolygonMode for a triangle batch: `modes` (GL_FILL / GL_LINE / GL_POINT, or 0 = culled)
+        per triangle → the batches to draw instead (filled triangles, edge lines, vertex points)."""
+        out = []
+        edges = self.edge_mask()
+        for mode in (E.GL_FILL, E.GL_LINE, E.GL_POINT):
+            chosen = modes == mode
+            if not chosen.any():
+                continue
+            tris, provoking = self.indices[chosen], self.provoking[chosen]
+            if mode == E.GL_FILL:
+                kind, indices, prov = TRIANGLES, tris, provoking
+            elif mode == E.GL_LINE:
+                pairs = np.stack([tris, np.roll(tris, -1, axis=1)], axis=2)  # (t, 3, 2)
+                keep = edges[chosen]
+                kind, indices = LINES, pairs[keep]
+                prov = np.broadcast_to(provoking[:, None], keep.shape)[keep]
+            else:
+                kind, indices = POINTS, tris.reshape(-1, 1)
+                prov = indices[:, 0]
+            out.append(Batch(kind, self.positions, self.normals, self.colors, self.texcoords, indices, prov))
+        return out
 
     def release(self):
         for gpu in self.gpu.values():

@@ -5,6 +5,7 @@ only when it changed since the last draw.
 """
 import ctypes
 import math
+from dataclasses import replace
 
 import moderngl
 import numpy as np
@@ -94,6 +95,7 @@ class Renderer:
         self.programs = ProgramCache(self.mgl)
         self.applied = {}
         self.draw_calls = 0
+        self._point_keys = {}  # ShaderKey -> the same key with point_snap
         # moderngl turns these on at start; GL starts with them off
         self.raw.glDisable(E.GL_PROGRAM_POINT_SIZE)
         self.raw.glDisable(E.GL_TEXTURE_CUBE_MAP_SEAMLESS)
@@ -134,8 +136,7 @@ class Renderer:
         self._apply("stencil", (_bool(enabled(E.GL_STENCIL_TEST)), state.stencil_func, state.stencil_op),
                     lambda v: (self._enable(E.GL_STENCIL_TEST, v[0]), raw.glStencilFunc(*v[1]),
                                raw.glStencilOp(*v[2])))
-        # core GL has one polygon mode for both faces: the front face's mode is used
-        self._apply("polygon_mode", state.polygon_mode[0], lambda v: raw.glPolygonMode(E.GL_FRONT_AND_BACK, v))
+        # glPolygonMode is done by draw() (per face, edge flags): GL itself always fills
         offset_caps = (E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT)
         self._apply("polygon_offset", (tuple(_bool(enabled(c)) for c in offset_caps), state.polygon_offset),
                     lambda v: ([self._enable(c, on) for c, on in zip(offset_caps, v[0])],
@@ -149,9 +150,34 @@ class Renderer:
     def draw(self, state, batch):
         if batch.empty:
             return
+        if batch.kind == TRIANGLES and state.polygon_mode != (E.GL_FILL, E.GL_FILL):
+            # core GL has one polygon mode for both faces and no edge flags: decompose here
+            for part in batch.unfilled(self._polygon_modes(state, batch)):
+                self._draw(state, part)
+                part.release()
+            return
+        self._draw(state, batch)
+
+    def _polygon_modes(self, state, batch):
+        """Per triangle: its face's polygon mode, or 0 where GL_CULL_FACE discards it."""
+        clip = batch.positions.astype(np.float64) @ (state.projection.top @ state.modelview.top).T
+        w = clip[:, 3:4]
+        window = clip[:, :2] / np.where(w == 0.0, 1e-30, w) * np.array(state.viewport[2:], dtype=np.float64)
+        a, b, c = (window[batch.indices[:, i]] for i in range(3))
+        area = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])
+        front = (area > 0) == (state.front_face == E.GL_CCW)
+        modes = np.where(front, state.polygon_mode[0], state.polygon_mode[1])
+        if state.enables.get(E.GL_CULL_FACE):
+            culled = {E.GL_FRONT: front, E.GL_BACK: ~front}.get(state.cull_face_mode, np.ones_like(front))
+            modes = np.where(culled, 0, modes)
+        return modes
+
+    def _draw(self, state, batch):
         self.context.check_usable()
         textures = self.context.textures
         key = key_of(state, textures, self.context.texgen)
+        if batch.kind == POINTS:
+            key = self._point_keys.get(key) or self._point_keys.setdefault(key, replace(key, point_snap=True))
         program = self.programs.get(key)
         self.apply_draw_state(state)
         self._set_uniforms(state, key, program)
@@ -194,6 +220,9 @@ class Renderer:
             u.set("u_fog_params", (state.fog_density, state.fog_end, scale))
         if key.alpha_func:
             u.set("u_alpha_ref", state.alpha_func[1])
+        if key.point_snap:
+            u.set("u_viewport", state.viewport)
+            u.set("u_point_snap", 0.5 if max(1, round(state.point_size)) % 2 else 0.0)
 
     def _set_lighting(self, state, u):
         lights = [light for i, light in enumerate(state.lights) if state.enables.get(E.GL_LIGHT0 + i)]

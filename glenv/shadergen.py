@@ -52,6 +52,7 @@ class ShaderKey:
     units: tuple = ()
     alpha_func: int = 0
     fog: int = 0
+    point_snap: bool = False  # drawing points: centre them as legacy (non-sprite) GL points
 
     @property
     def fragment_eval(self):
@@ -152,6 +153,7 @@ def preamble(key):
         "TWO_SIDE": int(key.two_side),
         "ALPHA_FUNC": key.alpha_func,
         "FOG": key.fog,
+        "POINT_SNAP": int(key.point_snap),
         "LIGHTING": int(key.lights is not None),
         "ANY_OBJECT_LINEAR": int(any(1 in u.texgen for u in key.units)),
         "ANY_EYE_LINEAR": int(any(2 in u.texgen for u in key.units)),

@@ -28,6 +28,11 @@ uniform mat3 u_normal_matrix;  // upper 3x3 of the inverse-transpose modelview
 uniform float u_normal_rescale;
 #endif
 
+#if POINT_SNAP
+uniform vec4 u_viewport;  // x, y, width, height
+uniform float u_point_snap;  // 0.5: odd point size, 0.0: even
+#endif
+
 out vec4 v_color;
 #if TWO_SIDE
 out vec4 v_back_color;
@@ -75,6 +80,16 @@ vec3 eye_normal(vec3 n_obj) {
 void main() {
     vec4 eye = u_modelview * a_position;
     gl_Position = u_projection * eye;
+#if POINT_SNAP
+    // Legacy GL points (compat profile, no sprites) are squares centred at floor(xw) + 1/2
+    // for odd sizes and at floor(xw + 1/2) for even ones; core points centre at xw itself.
+    if (gl_Position.w > 0.0) {
+        vec2 half_size = 0.5 * u_viewport.zw;  // Mesa's viewport transform: ndc * half + (origin + half)
+        vec2 window = gl_Position.xy * (1.0 / gl_Position.w) * half_size + (u_viewport.xy + half_size);
+        window = u_point_snap > 0.25 ? floor(window) + 0.5 : floor(window + 0.5);
+        gl_Position.xy = ((window - u_viewport.xy) / u_viewport.zw * 2.0 - 1.0) * gl_Position.w;
+    }
+#endif
 #if NEEDS_NORMAL
     vec3 n = eye_normal(a_normal);
 #else
