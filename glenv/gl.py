@@ -1533,3 +1533,4 @@ glReadPixelsub = glReadPixels
 
 def glReadPixelsf(x, y, width, height, format):
     return glReadPixels(x, y, width, height, format, E.GL_FLOAT)
+from .gltex import *  # noqa

@@ -56,6 +56,13 @@ _SIGNATURES = {
     "glCopyTexImage2D": (None, [_u, _i, _u, _i, _i, _i, _i, _i]),
     "glCopyTexSubImage2D": (None, [_u, _i, _i, _i, _i, _i, _i, _i]),
     "glGenerateMipmap": (None, [_u]),
+    "glGenTextures": (None, [_i, ctypes.POINTER(_u)]),
+    "glDeleteTextures": (None, [_i, ctypes.POINTER(_u)]),
+    "glTexImage1D": (None, [_u, _i, _i, _i, _i, _u, _u, _p]),
+    "glTexImage2D": (None, [_u, _i, _i, _i, _i, _i, _u, _u, _p]),
+    "glTexSubImage1D": (None, [_u, _i, _i, _i, _u, _u, _p]),
+    "glTexSubImage2D": (None, [_u, _i, _i, _i, _i, _i, _u, _u, _p]),
+    "glGetTexImage": (None, [_u, _i, _u, _u, _p]),
 }
 
 

@@ -30,6 +30,7 @@ class UnitKey:
     env_mode: int
     texgen: tuple  # TEXGEN_CODES per coordinate s, t, r, q; 0 = not generated
     fragment: bool  # some coordinate is generated per fragment
+    clamp: int = 0  # GL_CLAMP under linear filtering: bits s=1, t=2, r=4 clamped to [0,1] in the shader
 
 
 @dataclass(frozen=True)
@@ -86,11 +87,12 @@ def _unit_key(state, index, textures, fragment_texgen):
         if state.enables.get((target, index)):
             texture = textures.resolve(target, unit.bindings[target])
             if texture is None or not texture.complete:
-                return None  # GL 1.x: an incomplete texture disables the unit
+                continue  # as Mesa: the next enabled target that is complete; none disables the unit
             codes = tuple(TEXGEN_CODES[unit.texgen[c].mode] if state.enables.get((cap, index)) else 0
                           for c, cap in enumerate(_TEXGEN_CAPS))
             fragment = fragment_texgen and any(code in _FRAGMENT_MODES for code in codes)
-            return UnitKey(target, texture.base_format, unit.env_mode, codes, fragment)
+            return UnitKey(target, texture.base_format, unit.env_mode, codes, fragment,
+                           getattr(texture, "clamp_mask", 0))
     return None
 
 
@@ -178,6 +180,7 @@ def preamble(key):
             d[f"UNIT{i}_SAMPLER"] = _SAMPLERS[target]
             d[f"UNIT{i}_ENV"] = unit.env_mode
             d[f"UNIT{i}_FORMAT"] = unit.base_format
+            d[f"UNIT{i}_CLAMP"] = unit.clamp
             d[f"UNIT{i}_FRAGMENT"] = "true" if unit.fragment else "false"
             d[f"UNIT{i}_VERTEX_TEXGEN"] = "ivec4(%d, %d, %d, %d)" % vertex_modes
             d[f"UNIT{i}_FRAGMENT_TEXGEN"] = "ivec4(%d, %d, %d, %d)" % fragment_modes

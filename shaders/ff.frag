@@ -50,9 +50,9 @@ out vec4 out_color;
 #else
 #define FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here) tc
 #endif
-#define APPLY_UNIT(unit, sampler, tc, fragment_modes, fragment_here, mode, format) \
-    color = texenv(color, lookup(sampler, FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here)), \
-                   u_env_color[unit], mode, format)
+#define APPLY_UNIT(unit, sampler, tc, fragment_modes, fragment_here, mode, format, clamp_mask) \
+    color = texenv(color, lookup(sampler, FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here), \
+                                 clamp_mask), u_env_color[unit], mode, format)
 
 void main() {
 #if FRAGMENT_EVAL
@@ -75,16 +75,20 @@ void main() {
     vec4 color = v_color;
 #endif
 #if UNIT0_TARGET
-    APPLY_UNIT(0, u_sampler0, v_texcoord0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_ENV, UNIT0_FORMAT);
+    APPLY_UNIT(0, u_sampler0, v_texcoord0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_ENV, UNIT0_FORMAT,
+               UNIT0_CLAMP);
 #endif
 #if UNIT1_TARGET
-    APPLY_UNIT(1, u_sampler1, v_texcoord1, UNIT1_FRAGMENT_TEXGEN, UNIT1_FRAGMENT, UNIT1_ENV, UNIT1_FORMAT);
+    APPLY_UNIT(1, u_sampler1, v_texcoord1, UNIT1_FRAGMENT_TEXGEN, UNIT1_FRAGMENT, UNIT1_ENV, UNIT1_FORMAT,
+               UNIT1_CLAMP);
 #endif
 #if UNIT2_TARGET
-    APPLY_UNIT(2, u_sampler2, v_texcoord2, UNIT2_FRAGMENT_TEXGEN, UNIT2_FRAGMENT, UNIT2_ENV, UNIT2_FORMAT);
+    APPLY_UNIT(2, u_sampler2, v_texcoord2, UNIT2_FRAGMENT_TEXGEN, UNIT2_FRAGMENT, UNIT2_ENV, UNIT2_FORMAT,
+               UNIT2_CLAMP);
 #endif
 #if UNIT3_TARGET
-    APPLY_UNIT(3, u_sampler3, v_texcoord3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_ENV, UNIT3_FORMAT);
+    APPLY_UNIT(3, u_sampler3, v_texcoord3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_ENV, UNIT3_FORMAT,
+               UNIT3_CLAMP);
 #endif
 #if FOG
     float fog_factor;

@@ -42,8 +42,16 @@ vec4 texenv(vec4 cp, vec4 cs, vec4 cc, int mode, int format) {
 
 // Mesa divides every lookup by q, cube maps included (q < 0 flips the face). q = 0 is
 // undefined in GL; glenv then uses the coordinates undivided, so no Inf reaches a sampler.
+// `clamp_mask` (bits s=1, t=2, r=4) is GL_CLAMP under linear filtering: the coordinate is
+// clamped to [0,1] here and the sampler uses CLAMP_TO_BORDER, so the border blends in at the edge.
 vec4 projected(vec4 tc) { return tc.q != 0.0 ? tc / tc.q : tc; }
-vec4 lookup(sampler1D s, vec4 tc) { return texture(s, projected(tc).s); }
-vec4 lookup(sampler2D s, vec4 tc) { return texture(s, projected(tc).st); }
-vec4 lookup(sampler3D s, vec4 tc) { return texture(s, projected(tc).stp); }
-vec4 lookup(samplerCube s, vec4 tc) { return texture(s, projected(tc).stp); }
+vec4 clamped(vec4 tc, int clamp_mask) {
+    if ((clamp_mask & 1) != 0) tc.s = clamp(tc.s, 0.0, 1.0);
+    if ((clamp_mask & 2) != 0) tc.t = clamp(tc.t, 0.0, 1.0);
+    if ((clamp_mask & 4) != 0) tc.p = clamp(tc.p, 0.0, 1.0);
+    return tc;
+}
+vec4 lookup(sampler1D s, vec4 tc, int clamp_mask) { return texture(s, clamped(projected(tc), clamp_mask).s); }
+vec4 lookup(sampler2D s, vec4 tc, int clamp_mask) { return texture(s, clamped(projected(tc), clamp_mask).st); }
+vec4 lookup(sampler3D s, vec4 tc, int clamp_mask) { return texture(s, clamped(projected(tc), clamp_mask).stp); }
+vec4 lookup(samplerCube s, vec4 tc, int clamp_mask) { return texture(s, projected(tc).stp); }

@@ -1,0 +1,817 @@
+"""Texture, texture-environment and texgen entry points in PyOpenGL spelling.
+
+glenv.gl re-exports everything public here (`from .gltex import *` at its end). Each entry
+point validates first and raises GLError with the code Mesa's glGetError gives, with no side
+effect, then mutates the current context's state (units, texgen) or texture objects
+(glenv.texture). Image data is decoded here under the glPixelStore unpack state, converted to
+RGBA as GL's pixel transfer does, and handed to the texture object as its base-format texel.
+"""
+import ctypes
+import sys
+
+import numpy as np
+
+from . import enums as E
+from .context import current
+from .gl import _enum, _entry, _fail, _outside_begin, _recorded, _scalar_or_vector
+from .matrix import safe_inverse
+from .state import MAX_TEXTURE_UNITS
+from .texture import BASE_FORMATS, CUBE_FACES, MAG_FILTERS, MIN_FILTERS, WRAP_MODES, expand
+
+MAX_TEXTURE_LEVELS = 15  # 16384 = 2^14, as llvmpipe
+MAX_SIZE = 1 << (MAX_TEXTURE_LEVELS - 1)
+
+_BIND_TARGETS = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP)
+_PARAM_TARGETS = _BIND_TARGETS
+
+# pixel formats: components and how they become RGBA (index into the group, or a constant)
+_FORMATS = {
+    E.GL_RED: (1, (0, 0.0, 0.0, 1.0)), E.GL_GREEN: (1, (0.0, 0, 0.0, 1.0)), E.GL_BLUE: (1, (0.0, 0.0, 0, 1.0)),
+    E.GL_ALPHA: (1, (0.0, 0.0, 0.0, 0)), E.GL_RGB: (3, (0, 1, 2, 1.0)), E.GL_RGBA: (4, (0, 1, 2, 3)),
+    E.GL_BGR: (3, (2, 1, 0, 1.0)), E.GL_BGRA: (4, (2, 1, 0, 3)),
+    E.GL_LUMINANCE: (1, (0, 0, 0, 1.0)), E.GL_LUMINANCE_ALPHA: (2, (0, 0, 0, 1)),
+}
+# type -> (numpy dtype, the value that maps to 1.0, lowest normalized value)
+_TYPES = {
+    E.GL_UNSIGNED_BYTE: (np.uint8, 255.0, 0.0), E.GL_BYTE: (np.int8, 127.0, -1.0),
+    E.GL_UNSIGNED_SHORT: (np.uint16, 65535.0, 0.0), E.GL_SHORT: (np.int16, 32767.0, -1.0),
+    E.GL_UNSIGNED_INT: (np.uint32, 4294967295.0, 0.0), E.GL_INT: (np.int32, 2147483647.0, -1.0),
+    E.GL_FLOAT: (np.float32, 1.0, None),
+}
+_PACKED_TYPES = (E.GL_UNSIGNED_BYTE_3_3_2, E.GL_UNSIGNED_SHORT_5_6_5, E.GL_UNSIGNED_SHORT_4_4_4_4,
+                 E.GL_UNSIGNED_SHORT_5_5_5_1, E.GL_UNSIGNED_INT_8_8_8_8, E.GL_UNSIGNED_INT_10_10_10_2,
+                 E.GL_BITMAP)
+
+
+def _unit(ctx):
+    return ctx.state.units[ctx.state.active_texture]
+
+
+def _bound(ctx, target):
+    """The texture object bound to `target` (a cube face selects the cube map) on the active unit."""
+    bind_target = E.GL_TEXTURE_CUBE_MAP if target in CUBE_FACES else target
+    return ctx.textures.resolve(bind_target, _unit(ctx).bindings[bind_target])
+
+
+# -- names and binding --------------------------------------------------------------------
+@_entry
+def glGenTextures(n, textures=None):
+    """glGenTextures(1) → int; glGenTextures(n) → uint32 array; glGenTextures(n, array) fills it."""
+    ctx = current()
+    _outside_begin(ctx, "glGenTextures")
+    n = int(n)
+    if n < 0:
+        _fail(E.GL_INVALID_VALUE, "glGenTextures", "negative count")
+    names = ctx.textures.generate(n)
+    if textures is not None:
+        target = np.asarray(textures) if not isinstance(textures, ctypes.Array) else None
+        if target is None:
+            for i, name in enumerate(names):
+                textures[i] = name
+        else:
+            target.ravel()[:n] = names
+        return textures
+    if n == 1:
+        return names[0]
+    return np.asarray(names, dtype=np.uint32)
+
+
+def _names(args, function):
+    if len(args) == 2:
+        count, names = int(args[0]), args[1]
+        if count < 0:
+            _fail(E.GL_INVALID_VALUE, function, "negative count")
+        return [int(v) for v in np.asarray(names).ravel()[:count]]
+    if len(args) != 1:
+        raise TypeError(f"{function}(textures) or {function}(n, textures)")
+    names = args[0]
+    if isinstance(names, ctypes.Array):
+        names = list(names)
+    return [int(v) for v in np.atleast_1d(np.asarray(names)).ravel()]
+
+
+@_entry
+def glDeleteTextures(*args):
+    ctx = current()
+    _outside_begin(ctx, "glDeleteTextures")
+    for name in _names(args, "glDeleteTextures"):
+        if name == 0:
+            continue  # silently ignored, as GL
+        obj = ctx.textures.objects.get(name)
+        if obj is not None:
+            for unit in ctx.state.units:  # deleting a bound texture binds 0 in its place
+                if unit.bindings.get(obj.target) == name:
+                    unit.bindings[obj.target] = 0
+        ctx.textures.delete(name)
+
+
+@_entry
+def glIsTexture(texture):
+    ctx = current()
+    _outside_begin(ctx, "glIsTexture")
+    name = int(texture)
+    return E.GL_TRUE if name and name in ctx.textures.objects else E.GL_FALSE
+
+
+@_recorded
+def glBindTexture(ctx, target, texture):
+    target = _enum(target, _BIND_TARGETS, "glBindTexture", "texture target")
+    name = int(texture)
+    if ctx.textures.bind_name(target, name) is None:
+        _fail(E.GL_INVALID_OPERATION, "glBindTexture",
+              f"texture {name} was created for another target")
+    _unit(ctx).bindings[target] = name
+
+
+# -- pixel store --------------------------------------------------------------------------
+_PIXEL_STORE = {
+    E.GL_UNPACK_ALIGNMENT: ("unpack", "alignment"), E.GL_UNPACK_ROW_LENGTH: ("unpack", "row_length"),
+    E.GL_UNPACK_SKIP_ROWS: ("unpack", "skip_rows"), E.GL_UNPACK_SKIP_PIXELS: ("unpack", "skip_pixels"),
+    E.GL_UNPACK_SWAP_BYTES: ("unpack", "swap_bytes"), E.GL_UNPACK_LSB_FIRST: ("unpack", "lsb_first"),
+    E.GL_UNPACK_IMAGE_HEIGHT: ("unpack", "image_height"), E.GL_UNPACK_SKIP_IMAGES: ("unpack", "skip_images"),
+    E.GL_PACK_ALIGNMENT: ("pack", "alignment"), E.GL_PACK_ROW_LENGTH: ("pack", "row_length"),
+    E.GL_PACK_SKIP_ROWS: ("pack", "skip_rows"), E.GL_PACK_SKIP_PIXELS: ("pack", "skip_pixels"),
+    E.GL_PACK_SWAP_BYTES: ("pack", "swap_bytes"), E.GL_PACK_LSB_FIRST: ("pack", "lsb_first"),
+    E.GL_PACK_IMAGE_HEIGHT: ("pack", "image_height"), E.GL_PACK_SKIP_IMAGES: ("pack", "skip_images"),
+}
+
+
+@_entry
+def glPixelStorei(pname, param):
+    ctx = current()
+    _outside_begin(ctx, "glPixelStorei")
+    which = _PIXEL_STORE.get(int(pname))
+    if which is None:
+        _fail(E.GL_INVALID_ENUM, "glPixelStore", f"{int(pname):#x} is not a pixel-store parameter")
+    group, field = which
+    if field in ("swap_bytes", "lsb_first"):
+        value = bool(param)
+    else:
+        value = int(round(float(param))) if not isinstance(param, (int, np.integer)) else int(param)
+        if field == "alignment" and value not in (1, 2, 4, 8):
+            _fail(E.GL_INVALID_VALUE, "glPixelStore", f"alignment must be 1, 2, 4 or 8, got {value}")
+        if value < 0:
+            _fail(E.GL_INVALID_VALUE, "glPixelStore", f"{field} must not be negative")
+    getattr(ctx.textures, group)[field] = value
+
+
+glPixelStoref = glPixelStorei
+glPixelStore = glPixelStorei
+
+
+def _row_stride(width, group_bytes, element_bytes, store):
+    row_pixels = store["row_length"] or width
+    row_bytes = row_pixels * group_bytes
+    alignment = store["alignment"]
+    if element_bytes >= alignment:
+        return row_bytes
+    return -(-row_bytes // alignment) * alignment
+
+
+def _source_bytes(pixels, dtype):
+    if isinstance(pixels, (bytes, bytearray, memoryview)):
+        return bytes(pixels)
+    if isinstance(pixels, str):
+        return pixels.encode("latin-1")
+    if isinstance(pixels, ctypes.Array):
+        return bytes(pixels)
+    array = np.asarray(pixels)
+    if array.dtype != dtype:
+        array = array.astype(dtype)  # PyOpenGL converts an array to the given type first
+    return np.ascontiguousarray(array).tobytes()
+
+
+def _check_format_type(function, fmt, gl_type):
+    fmt = int(fmt)
+    gl_type = int(gl_type)
+    if fmt not in _FORMATS:
+        if fmt in (E.GL_COLOR_INDEX, E.GL_DEPTH_COMPONENT, E.GL_STENCIL_INDEX):
+            _fail(E.GL_INVALID_OPERATION, function, f"format {fmt:#x} does not fit a colour texture")
+        _fail(E.GL_INVALID_ENUM, function, f"{fmt:#x} is not a pixel format")
+    if gl_type not in _TYPES:
+        if gl_type in _PACKED_TYPES:
+            _fail(E.GL_INVALID_ENUM, function, f"packed pixel type {gl_type:#x} is not supported by glenv")
+        _fail(E.GL_INVALID_ENUM, function, f"{gl_type:#x} is not a pixel type")
+    return fmt, gl_type
+
+
+def decode_pixels(pixels, width, height, fmt, gl_type, store):
+    """Client pixels under the unpack state → (height, width, 4) float64 RGBA, clamped to [0,1]."""
+    count, mapping = _FORMATS[fmt]
+    dtype, one, low = _TYPES[gl_type]
+    size = np.dtype(dtype).itemsize
+    group = count * size
+    stride = _row_stride(width, group, size, store)
+    start = store["skip_rows"] * stride + store["skip_pixels"] * group
+    data = _source_bytes(pixels, dtype)
+    needed = start + (height - 1) * stride + width * group if height and width else 0
+    if len(data) < needed:
+        raise ValueError(f"pixel data holds {len(data)} bytes; {width}x{height} under the unpack state "
+                         f"needs {needed}")
+    buffer = np.frombuffer(data, np.uint8)
+    rows = [buffer[start + y * stride: start + y * stride + width * group] for y in range(height)]
+    raw = np.concatenate(rows) if rows else np.zeros(0, np.uint8)
+    values = raw.view(np.dtype(dtype).newbyteorder("S") if store["swap_bytes"] and size > 1 else dtype)
+    values = values.astype(np.float64).reshape(height, width, count)
+    if one != 1.0:
+        values = values / one
+    if low is not None and low < 0:
+        values = np.maximum(values, -1.0)
+    rgba = np.empty((height, width, 4), np.float64)
+    for channel, source in enumerate(mapping):
+        rgba[..., channel] = values[..., source] if isinstance(source, int) else source
+    return np.clip(rgba, 0.0, 1.0)
+
+
+def _internal_format(function, internal_format):
+    try:
+        value = int(internal_format)
+    except (TypeError, ValueError):
+        value = -1
+    base = BASE_FORMATS.get(value)
+    if base is None:
+        _fail(E.GL_INVALID_VALUE, function, f"{value:#x} is not a texture internal format")
+    return value, base
+
+
+def _check_level(function, level):
+    if not 0 <= int(level) < MAX_TEXTURE_LEVELS:
+        _fail(E.GL_INVALID_VALUE, function, f"level {int(level)} outside [0, {MAX_TEXTURE_LEVELS - 1}]")
+    return int(level)
+
+
+def _check_size(function, level, border, *sizes):
+    border = int(border)
+    if border not in (0, 1):
+        _fail(E.GL_INVALID_VALUE, function, f"border must be 0 or 1, got {border}")
+    for size in sizes:
+        size = int(size)
+        if size < 2 * border or size - 2 * border > (MAX_SIZE >> level):
+            _fail(E.GL_INVALID_VALUE, function, f"size {size} is out of range for level {level}")
+    return border
+
+
+def _define(ctx, function, target, level, internal_format, width, height, border, rgba):
+    """The shared tail of glTexImage*/glCopyTexImage*: the level image from RGBA pixels (or None)."""
+    internal_format, base = _internal_format(function, internal_format)
+    obj = _bound(ctx, target)
+    if border:  # Mesa strips the border texels and keeps the inner image
+        width, height = width - 2, (height - 2 if target != E.GL_TEXTURE_1D else 1)
+        if rgba is not None:
+            rgba = rgba[1:-1, 1:-1] if target != E.GL_TEXTURE_1D else rgba[:, 1:-1]
+    pixels = None if rgba is None else expand(rgba, base)
+    obj.upload(target, level, width, height, pixels, internal_format, base)
+
+
+@_recorded
+def _tex_image(ctx, function, target, level, internal_format, width, height, border, rgba):
+    _define(ctx, function, target, level, internal_format, width, height, border, rgba)
+
+
+@_recorded
+def _tex_sub_image(ctx, function, target, level, x, y, width, height, rgba):
+    obj = _bound(ctx, target)
+    image = obj.level(level, target)
+    if image is None:
+        _fail(E.GL_INVALID_OPERATION, function, f"level {level} has no image to update")
+    if x < 0 or y < 0 or x + width > image.width or y + height > image.height:
+        _fail(E.GL_INVALID_VALUE, function, "the region lies outside the level image")
+    if width and height:
+        obj.upload_sub(target, level, x, y, width, height, expand(rgba, image.base_format))
+
+
+_TARGETS_2D = (E.GL_TEXTURE_2D,) + CUBE_FACES
+
+
+def _validate_image(ctx, function, target, targets, level, internal_format, width, height, border):
+    _outside_begin(ctx, function)
+    target = _enum(target, targets, function, "texture target")
+    level = _check_level(function, level)
+    border = _check_size(function, level, border, width, height)
+    _internal_format(function, internal_format)
+    if target in CUBE_FACES and int(width) != int(height):
+        _fail(E.GL_INVALID_VALUE, function, "cube map faces must be square")
+    return target, level, border
+
+
+@_entry
+def glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels=None):
+    ctx = current()
+    target, level, border = _validate_image(ctx, "glTexImage2D", target, _TARGETS_2D, level, internalformat,
+                                            width, height, border)
+    fmt, gl_type = _check_format_type("glTexImage2D", format, type)
+    width, height = int(width), int(height)
+    rgba = None if pixels is None else decode_pixels(pixels, width, height, fmt, gl_type, ctx.textures.unpack)
+    _tex_image("glTexImage2D", target, level, internalformat, width, height, border, rgba)
+
+
+@_entry
+def glTexImage1D(target, level, internalformat, width, border, format, type, pixels=None):
+    ctx = current()
+    target, level, border = _validate_image(ctx, "glTexImage1D", target, (E.GL_TEXTURE_1D,), level,
+                                            internalformat, width, 1 + 2 * int(border), border)
+    fmt, gl_type = _check_format_type("glTexImage1D", format, type)
+    width = int(width)
+    rgba = None if pixels is None else decode_pixels(pixels, width, 1, fmt, gl_type, ctx.textures.unpack)
+    _tex_image("glTexImage1D", target, level, internalformat, width, 1, border, rgba)
+
+
+def _validate_sub(ctx, function, target, targets, level, width, height):
+    _outside_begin(ctx, function)
+    target = _enum(target, targets, function, "texture target")
+    level = _check_level(function, level)
+    if int(width) < 0 or int(height) < 0:
+        _fail(E.GL_INVALID_VALUE, function, "negative width or height")
+    return target, level
+
+
+@_entry
+def glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, pixels):
+    ctx = current()
+    target, level = _validate_sub(ctx, "glTexSubImage2D", target, _TARGETS_2D, level, width, height)
+    fmt, gl_type = _check_format_type("glTexSubImage2D", format, type)
+    obj = _bound(ctx, target)
+    if obj.level(level, target) is None:
+        _fail(E.GL_INVALID_OPERATION, "glTexSubImage2D", f"level {level} has no image to update")
+    width, height = int(width), int(height)
+    rgba = decode_pixels(pixels, width, height, fmt, gl_type, ctx.textures.unpack)
+    _tex_sub_image("glTexSubImage2D", target, level, int(xoffset), int(yoffset), width, height, rgba)
+
+
+@_entry
+def glTexSubImage1D(target, level, xoffset, width, format, type, pixels):
+    ctx = current()
+    target, level = _validate_sub(ctx, "glTexSubImage1D", target, (E.GL_TEXTURE_1D,), level, width, 1)
+    fmt, gl_type = _check_format_type("glTexSubImage1D", format, type)
+    if _bound(ctx, target).level(level) is None:
+        _fail(E.GL_INVALID_OPERATION, "glTexSubImage1D", f"level {level} has no image to update")
+    rgba = decode_pixels(pixels, int(width), 1, fmt, gl_type, ctx.textures.unpack)
+    _tex_sub_image("glTexSubImage1D", target, level, int(xoffset), 0, int(width), 1, rgba)
+
+
+def _read_framebuffer(ctx, x, y, width, height):
+    """Framebuffer pixels (bottom row first) as float RGBA; outside the buffer reads 0."""
+    out = np.zeros((height, width, 4), np.float64)
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)
+    if x1 > x0 and y1 > y0:
+        ctx.raw.glBindFramebuffer(E.GL_FRAMEBUFFER, ctx.framebuffer)
+        pixels = ctx.renderer.read_pixels(x0, y0, x1 - x0, y1 - y0)
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = pixels / 255.0
+    return out
+
+
+@_recorded
+def _copy_tex_image(ctx, target, level, internal_format, x, y, width, height, border):
+    rgba = _read_framebuffer(ctx, x, y, width, height)
+    _define(ctx, "glCopyTexImage2D", target, level, internal_format, width, height, border, rgba)
+
+
+@_recorded
+def _copy_tex_sub_image(ctx, target, level, xoffset, yoffset, x, y, width, height):
+    obj = _bound(ctx, target)
+    image = obj.level(level, target)
+    if image is None:
+        _fail(E.GL_INVALID_OPERATION, "glCopyTexSubImage2D", f"level {level} has no image to update")
+    if xoffset < 0 or yoffset < 0 or xoffset + width > image.width or yoffset + height > image.height:
+        _fail(E.GL_INVALID_VALUE, "glCopyTexSubImage2D", "the region lies outside the level image")
+    if width and height:
+        rgba = _read_framebuffer(ctx, x, y, width, height)
+        obj.upload_sub(target, level, xoffset, yoffset, width, height, expand(rgba, image.base_format))
+
+
+@_entry
+def glCopyTexImage2D(target, level, internalformat, x, y, width, height, border):
+    """Framebuffer → texture level (the context's colour buffer; also into cube faces)."""
+    ctx = current()
+    target, level, border = _validate_image(ctx, "glCopyTexImage2D", target, _TARGETS_2D, level,
+                                            internalformat, width, height, border)
+    _copy_tex_image(target, level, internalformat, int(x), int(y), int(width), int(height), border)
+
+
+@_entry
+def glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height):
+    ctx = current()
+    target, level = _validate_sub(ctx, "glCopyTexSubImage2D", target, _TARGETS_2D, level, width, height)
+    _copy_tex_sub_image(target, level, int(xoffset), int(yoffset), int(x), int(y), int(width), int(height))
+
+
+# -- reading textures back ----------------------------------------------------------------
+def _texel_to_rgba(texel, base):
+    """Stored (expanded) texel → the RGBA that glGetTexImage packs (GL 2.1 table 6.1)."""
+    out = texel.astype(np.float64) / 255.0
+    if base in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA, E.GL_INTENSITY):
+        out[..., 1:3] = 0.0
+        if base == E.GL_LUMINANCE:
+            out[..., 3] = 1.0
+        elif base == E.GL_INTENSITY:
+            out[..., 3] = 1.0
+    return out
+
+
+def _pack(rgba, fmt, gl_type, store):
+    count, mapping = _FORMATS[fmt]
+    dtype, one, _ = _TYPES[gl_type]
+    height, width = rgba.shape[:2]
+    groups = np.empty((height, width, count), np.float64)
+    for channel, source in enumerate(mapping):
+        if isinstance(source, int):
+            groups[..., source] = rgba[..., channel]
+    if fmt in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA):
+        groups[..., 0] = rgba[..., 0]
+        if fmt == E.GL_LUMINANCE_ALPHA:
+            groups[..., 1] = rgba[..., 3]
+    if gl_type == E.GL_FLOAT:
+        values = groups.astype(np.float32)
+    else:
+        values = np.rint(np.clip(groups, 0.0, 1.0) * one).astype(dtype)
+    size = np.dtype(dtype).itemsize
+    group = count * size
+    stride = _row_stride(width, group, size, store)
+    start = store["skip_rows"] * stride + store["skip_pixels"] * group
+    total = start + (height - 1) * stride + width * group if height and width else 0
+    out = bytearray(total)
+    flat = values.reshape(height, width * count)
+    for y in range(height):
+        offset = start + y * stride
+        out[offset:offset + width * group] = flat[y].tobytes()
+    return bytes(out), values
+
+
+@_entry
+def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
+    """As PyOpenGL: bytes for GL_UNSIGNED_BYTE, else an array shaped (height, width, components)."""
+    ctx = current()
+    _outside_begin(ctx, "glGetTexImage")
+    target = _enum(target, (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D) + CUBE_FACES, "glGetTexImage", "texture target")
+    level = _check_level("glGetTexImage", level)
+    fmt, gl_type = _check_format_type("glGetTexImage", format, type)
+    obj = _bound(ctx, target)
+    image = obj.level(level, target)
+    if image is None:
+        return b"" if gl_type == E.GL_UNSIGNED_BYTE else np.zeros((0, 0, _FORMATS[fmt][0]), _TYPES[gl_type][0])
+    rgba = _texel_to_rgba(obj.read(target, level), image.base_format)
+    data, values = _pack(rgba, fmt, gl_type, ctx.textures.pack)
+    if gl_type == E.GL_UNSIGNED_BYTE and outputType is bytes:
+        return data
+    return values if values.shape[-1] > 1 else values[..., 0]
+
+
+_LEVEL_SIZES = {E.GL_TEXTURE_RED_SIZE: "r", E.GL_TEXTURE_GREEN_SIZE: "g", E.GL_TEXTURE_BLUE_SIZE: "b",
+                E.GL_TEXTURE_ALPHA_SIZE: "a", E.GL_TEXTURE_LUMINANCE_SIZE: "l", E.GL_TEXTURE_INTENSITY_SIZE: "i",
+                E.GL_TEXTURE_DEPTH_SIZE: "d"}
+_CHANNELS = {E.GL_ALPHA: "a", E.GL_LUMINANCE: "l", E.GL_LUMINANCE_ALPHA: "la", E.GL_INTENSITY: "i",
+             E.GL_RGB: "rgb", E.GL_RGBA: "rgba"}
+
+
+def _level_parameter(function, target, level, pname):
+    ctx = current()
+    _outside_begin(ctx, function)
+    target = _enum(target, (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D) + CUBE_FACES, function,
+                   "texture target")
+    level = _check_level(function, level)
+    pname = int(pname)
+    known = (E.GL_TEXTURE_WIDTH, E.GL_TEXTURE_HEIGHT, E.GL_TEXTURE_DEPTH, E.GL_TEXTURE_INTERNAL_FORMAT,
+             E.GL_TEXTURE_BORDER, E.GL_TEXTURE_COMPRESSED) + tuple(_LEVEL_SIZES)
+    if pname not in known:
+        _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texture level parameter")
+    obj = _bound(ctx, target)
+    image = obj.level(level, target) if obj is not None else None
+    if image is None:
+        return 1 if pname == E.GL_TEXTURE_INTERNAL_FORMAT else 0
+    if pname == E.GL_TEXTURE_WIDTH:
+        return image.width
+    if pname == E.GL_TEXTURE_HEIGHT:
+        return image.height
+    if pname == E.GL_TEXTURE_DEPTH:
+        return 1
+    if pname == E.GL_TEXTURE_INTERNAL_FORMAT:
+        return image.internal_format
+    if pname in (E.GL_TEXTURE_BORDER, E.GL_TEXTURE_COMPRESSED):
+        return 0
+    return 8 if _LEVEL_SIZES[pname] in _CHANNELS[image.base_format] else 0
+
+
+@_entry
+def glGetTexLevelParameteriv(target, level, pname):
+    return int(_level_parameter("glGetTexLevelParameteriv", target, level, pname))
+
+
+@_entry
+def glGetTexLevelParameterfv(target, level, pname):
+    return float(_level_parameter("glGetTexLevelParameterfv", target, level, pname))
+
+
+glGetTexLevelParameteri = glGetTexLevelParameteriv
+glGetTexLevelParameterf = glGetTexLevelParameterfv
+
+
+# -- texture parameters -------------------------------------------------------------------
+_WRAP_PNAMES = {E.GL_TEXTURE_WRAP_S: 0, E.GL_TEXTURE_WRAP_T: 1, E.GL_TEXTURE_WRAP_R: 2}
+_SCALAR_PNAMES = (E.GL_TEXTURE_MIN_FILTER, E.GL_TEXTURE_MAG_FILTER, E.GL_TEXTURE_WRAP_S, E.GL_TEXTURE_WRAP_T,
+                  E.GL_TEXTURE_WRAP_R, E.GL_TEXTURE_MIN_LOD, E.GL_TEXTURE_MAX_LOD, E.GL_TEXTURE_BASE_LEVEL,
+                  E.GL_TEXTURE_MAX_LEVEL, E.GL_GENERATE_MIPMAP, E.GL_TEXTURE_PRIORITY, E.GL_TEXTURE_LOD_BIAS)
+
+
+@_recorded
+def _tex_parameter(ctx, function, target, pname, values, vector, integer):
+    target = _enum(target, _PARAM_TARGETS, function, "texture target")
+    pname = int(pname)
+    if pname == E.GL_TEXTURE_BORDER_COLOR:
+        if not vector:
+            _fail(E.GL_INVALID_ENUM, function, "GL_TEXTURE_BORDER_COLOR needs the vector form")
+        if len(values) < 4:
+            raise TypeError(f"{function}(GL_TEXTURE_BORDER_COLOR) needs 4 values")
+        color = [v / 2147483647.0 for v in values[:4]] if integer else list(values[:4])
+        setting = ("border_color", tuple(min(max(float(v), 0.0), 1.0) for v in color))
+    elif pname in _SCALAR_PNAMES:
+        value = values[0]
+        if pname == E.GL_TEXTURE_MIN_FILTER:
+            setting = ("min_filter", _enum(value, MIN_FILTERS, function, "minification filter"))
+        elif pname == E.GL_TEXTURE_MAG_FILTER:
+            setting = ("mag_filter", _enum(value, MAG_FILTERS, function, "magnification filter"))
+        elif pname in _WRAP_PNAMES:
+            setting = (pname, _enum(value, WRAP_MODES, function, "wrap mode"))
+        elif pname in (E.GL_TEXTURE_BASE_LEVEL, E.GL_TEXTURE_MAX_LEVEL):
+            if value < 0:
+                _fail(E.GL_INVALID_VALUE, function, "texture levels must not be negative")
+            setting = ("base_level" if pname == E.GL_TEXTURE_BASE_LEVEL else "max_level", int(value))
+        elif pname == E.GL_TEXTURE_MIN_LOD:
+            setting = ("min_lod", float(value))
+        elif pname == E.GL_TEXTURE_MAX_LOD:
+            setting = ("max_lod", float(value))
+        elif pname == E.GL_TEXTURE_LOD_BIAS:
+            setting = ("lod_bias", float(value))
+        elif pname == E.GL_GENERATE_MIPMAP:
+            setting = ("generate_mipmap", bool(value))
+        else:
+            setting = ("priority", min(max(float(value), 0.0), 1.0))
+    else:
+        _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texture parameter")
+    obj = ctx.textures.resolve(target, _unit(ctx).bindings[target])
+    field, value = setting
+    if isinstance(field, int):
+        obj.wrap[_WRAP_PNAMES[field]] = value
+    else:
+        setattr(obj, field, value)
+    obj.touch()
+
+
+def glTexParameteri(target, pname, param):
+    _tex_parameter("glTexParameteri", target, pname, (int(param),), False, True)
+
+
+def glTexParameterf(target, pname, param):
+    _tex_parameter("glTexParameterf", target, pname, (float(param),), False, False)
+
+
+def glTexParameteriv(target, pname, params):
+    _tex_parameter("glTexParameteriv", target, pname, _scalar_or_vector(params), True, True)
+
+
+def glTexParameterfv(target, pname, params):
+    _tex_parameter("glTexParameterfv", target, pname, _scalar_or_vector(params), True, False)
+
+
+def glTexParameter(target, pname, params):
+    """PyOpenGL's suffix-less form: a sequence is the vector form, a number the scalar one."""
+    if np.ndim(params) == 0:
+        (glTexParameteri if isinstance(params, (int, np.integer)) else glTexParameterf)(target, pname, params)
+    else:
+        glTexParameterfv(target, pname, params)
+
+
+def _get_tex_parameter(function, target, pname):
+    ctx = current()
+    _outside_begin(ctx, function)
+    target = _enum(target, _PARAM_TARGETS, function, "texture target")
+    obj = ctx.textures.resolve(target, _unit(ctx).bindings[target])
+    pname = int(pname)
+    table = {
+        E.GL_TEXTURE_MIN_FILTER: obj.min_filter, E.GL_TEXTURE_MAG_FILTER: obj.mag_filter,
+        E.GL_TEXTURE_WRAP_S: obj.wrap[0], E.GL_TEXTURE_WRAP_T: obj.wrap[1], E.GL_TEXTURE_WRAP_R: obj.wrap[2],
+        E.GL_TEXTURE_BORDER_COLOR: obj.border_color, E.GL_TEXTURE_MIN_LOD: obj.min_lod,
+        E.GL_TEXTURE_MAX_LOD: obj.max_lod, E.GL_TEXTURE_BASE_LEVEL: obj.base_level,
+        E.GL_TEXTURE_MAX_LEVEL: obj.max_level, E.GL_GENERATE_MIPMAP: int(obj.generate_mipmap),
+        E.GL_TEXTURE_PRIORITY: obj.priority, E.GL_TEXTURE_LOD_BIAS: obj.lod_bias,
+        E.GL_TEXTURE_RESIDENT: 1,
+    }
+    if pname not in table:
+        _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texture parameter")
+    return table[pname]
+
+
+@_entry
+def glGetTexParameterfv(target, pname):
+    value = _get_tex_parameter("glGetTexParameterfv", target, pname)
+    return np.asarray(value, np.float32) if isinstance(value, tuple) else np.float32(value)
+
+
+@_entry
+def glGetTexParameteriv(target, pname):
+    value = _get_tex_parameter("glGetTexParameteriv", target, pname)
+    if isinstance(value, tuple):
+        return np.asarray(np.round(np.asarray(value) * 2147483647.0), np.int64).astype(np.int32)
+    return np.int32(round(value))
+
+
+# -- texture environment ------------------------------------------------------------------
+_ENV_MODES = (E.GL_MODULATE, E.GL_REPLACE, E.GL_DECAL, E.GL_BLEND, E.GL_ADD)
+
+
+@_recorded
+def _tex_env(ctx, function, target, pname, values, vector, integer):
+    target, pname = int(target), int(pname)
+    unit = _unit(ctx)
+    if target == E.GL_TEXTURE_ENV:
+        if pname == E.GL_TEXTURE_ENV_MODE:
+            mode = int(values[0])
+            if mode == E.GL_COMBINE:
+                _fail(E.GL_INVALID_ENUM, function, "GL_COMBINE is not implemented by glenv")
+            unit.env_mode = _enum(mode, _ENV_MODES, function, "texture environment mode")
+        elif pname == E.GL_TEXTURE_ENV_COLOR:
+            if not vector:
+                _fail(E.GL_INVALID_ENUM, function, "GL_TEXTURE_ENV_COLOR needs the vector form")
+            if len(values) < 4:
+                raise TypeError(f"{function}(GL_TEXTURE_ENV_COLOR) needs 4 values")
+            color = [v / 2147483647.0 for v in values[:4]] if integer else values[:4]
+            unit.env_color = tuple(min(max(float(v), 0.0), 1.0) for v in color)
+        else:
+            _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texture environment parameter")
+    elif target == E.GL_TEXTURE_FILTER_CONTROL:
+        if pname != E.GL_TEXTURE_LOD_BIAS:
+            _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a filter-control parameter")
+        unit.lod_bias = float(values[0])  # kept for glGetTexEnv; the per-texture bias is what samples
+    elif target == E.GL_POINT_SPRITE:
+        if pname != E.GL_COORD_REPLACE:
+            _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a point-sprite parameter")
+        unit.coord_replace = bool(values[0])
+    else:
+        _fail(E.GL_INVALID_ENUM, function, f"{target:#x} is not a texture environment target")
+
+
+def glTexEnvi(target, pname, param):
+    _tex_env("glTexEnvi", target, pname, (float(param),), False, True)
+
+
+def glTexEnvf(target, pname, param):
+    _tex_env("glTexEnvf", target, pname, (float(param),), False, False)
+
+
+def glTexEnviv(target, pname, params):
+    _tex_env("glTexEnviv", target, pname, _scalar_or_vector(params), True, True)
+
+
+def glTexEnvfv(target, pname, params):
+    _tex_env("glTexEnvfv", target, pname, _scalar_or_vector(params), True, False)
+
+
+def glTexEnv(target, pname, params):
+    if np.ndim(params) == 0:
+        glTexEnvf(target, pname, params)
+    else:
+        glTexEnvfv(target, pname, params)
+
+
+def _get_tex_env(function, target, pname):
+    ctx = current()
+    _outside_begin(ctx, function)
+    target, pname = int(target), int(pname)
+    unit = _unit(ctx)
+    if target == E.GL_TEXTURE_ENV:
+        if pname == E.GL_TEXTURE_ENV_MODE:
+            return unit.env_mode
+        if pname == E.GL_TEXTURE_ENV_COLOR:
+            return unit.env_color
+        _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texture environment parameter")
+    if target == E.GL_TEXTURE_FILTER_CONTROL and pname == E.GL_TEXTURE_LOD_BIAS:
+        return getattr(unit, "lod_bias", 0.0)
+    if target == E.GL_POINT_SPRITE and pname == E.GL_COORD_REPLACE:
+        return int(getattr(unit, "coord_replace", False))
+    _fail(E.GL_INVALID_ENUM, function, f"{target:#x}/{pname:#x} is not a texture environment query")
+
+
+@_entry
+def glGetTexEnvfv(target, pname):
+    value = _get_tex_env("glGetTexEnvfv", target, pname)
+    return np.asarray(value, np.float32) if isinstance(value, tuple) else np.float32(value)
+
+
+@_entry
+def glGetTexEnviv(target, pname):
+    value = _get_tex_env("glGetTexEnviv", target, pname)
+    if isinstance(value, tuple):  # colours map [0,1] to the integer range
+        return np.asarray(np.round(np.asarray(value) * 2147483647.0), np.int64).clip(-2**31, 2**31 - 1).astype(np.int32)
+    return np.int32(value)
+
+
+glGetTexEnvf, glGetTexEnvi = glGetTexEnvfv, glGetTexEnviv
+
+
+# -- texture-coordinate generation --------------------------------------------------------
+_COORDS = {E.GL_S: 0, E.GL_T: 1, E.GL_R: 2, E.GL_Q: 3}
+_TEXGEN_MODES = (E.GL_OBJECT_LINEAR, E.GL_EYE_LINEAR, E.GL_SPHERE_MAP, E.GL_REFLECTION_MAP, E.GL_NORMAL_MAP)
+
+
+@_recorded
+def _tex_gen(ctx, function, coord, pname, values, vector):
+    index = _COORDS.get(int(coord))
+    if index is None:
+        _fail(E.GL_INVALID_ENUM, function, f"{int(coord):#x} is not a texture coordinate")
+    pname = int(pname)
+    texgen = _unit(ctx).texgen[index]
+    if pname == E.GL_TEXTURE_GEN_MODE:
+        mode = int(values[0])
+        legal = mode in (E.GL_OBJECT_LINEAR, E.GL_EYE_LINEAR)
+        legal = legal or (mode == E.GL_SPHERE_MAP and index < 2)
+        legal = legal or (mode in (E.GL_REFLECTION_MAP, E.GL_NORMAL_MAP) and index < 3)
+        if not legal:
+            _fail(E.GL_INVALID_ENUM, function, f"texgen mode {mode:#x} is not allowed for coordinate "
+                                               f"{'STRQ'[index]}")
+        texgen.mode = mode
+    elif pname in (E.GL_OBJECT_PLANE, E.GL_EYE_PLANE):
+        if not vector:
+            _fail(E.GL_INVALID_ENUM, function, "planes need the vector form")
+        if len(values) < 4:
+            raise TypeError(f"{function}: a plane needs 4 values")
+        plane = np.asarray(values[:4], np.float64)
+        if pname == E.GL_OBJECT_PLANE:
+            texgen.object_plane = tuple(float(v) for v in plane)
+        else:
+            # the plane is taken into eye space now, through the current inverse modelview
+            texgen.eye_plane = tuple(float(v) for v in plane @ safe_inverse(ctx.state.modelview.top))
+    else:
+        _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texgen parameter")
+
+
+def glTexGeni(coord, pname, param):
+    _tex_gen("glTexGeni", coord, pname, (float(param),), False)
+
+
+def glTexGenf(coord, pname, param):
+    _tex_gen("glTexGenf", coord, pname, (float(param),), False)
+
+
+glTexGend = glTexGenf
+
+
+def glTexGeniv(coord, pname, params):
+    _tex_gen("glTexGeniv", coord, pname, _scalar_or_vector(params), True)
+
+
+def glTexGenfv(coord, pname, params):
+    _tex_gen("glTexGenfv", coord, pname, _scalar_or_vector(params), True)
+
+
+glTexGendv = glTexGenfv
+
+
+def glTexGen(coord, pname, params):
+    if np.ndim(params) == 0:
+        glTexGenf(coord, pname, params)
+    else:
+        glTexGenfv(coord, pname, params)
+
+
+def _get_tex_gen(function, coord, pname):
+    ctx = current()
+    _outside_begin(ctx, function)
+    index = _COORDS.get(int(coord))
+    if index is None:
+        _fail(E.GL_INVALID_ENUM, function, f"{int(coord):#x} is not a texture coordinate")
+    texgen = _unit(ctx).texgen[index]
+    pname = int(pname)
+    if pname == E.GL_TEXTURE_GEN_MODE:
+        return texgen.mode
+    if pname == E.GL_OBJECT_PLANE:
+        return texgen.object_plane
+    if pname == E.GL_EYE_PLANE:
+        return texgen.eye_plane
+    _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texgen parameter")
+
+
+@_entry
+def glGetTexGenfv(coord, pname):
+    value = _get_tex_gen("glGetTexGenfv", coord, pname)
+    return np.asarray(value, np.float32) if isinstance(value, tuple) else np.float32(value)
+
+
+@_entry
+def glGetTexGendv(coord, pname):
+    value = _get_tex_gen("glGetTexGendv", coord, pname)
+    return np.asarray(value, np.float64) if isinstance(value, tuple) else np.float64(value)
+
+
+@_entry
+def glGetTexGeniv(coord, pname):
+    value = _get_tex_gen("glGetTexGeniv", coord, pname)
+    return np.asarray(np.round(value), np.int32) if isinstance(value, tuple) else np.int32(value)
+
+
+# glenv.gl ends with `from .gltex import *`; if this module was imported first, that star
+# import saw it half-built, so hand the public names to glenv.gl explicitly as well.
+_gl = sys.modules.get("glenv.gl")
+if _gl is not None:
+    for _name, _value in list(globals().items()):
+        if _name.startswith("gl") and _name != "glenv" and callable(_value) and not hasattr(_gl, _name):
+            setattr(_gl, _name, _value)
