@@ -34,7 +34,7 @@ class Converter:
     def __init__(self, ctx):
         self.ctx = ctx
         self.programs = {}
-        self.vao = None
+        self.target = None  # (size, texture, framebuffer), kept: allocating 128 MB costs ~70 ms
 
     @classmethod
     def for_context(cls, ctx):
@@ -44,11 +44,12 @@ class Converter:
             conv = cls._per_context[id(mgl)] = cls(mgl)
         return conv
 
-    def program(self, src, dst, filter):
-        key = (src.name, dst.name, filter)
+    def program(self, src, dst, filter, samples, jitter):
+        key = (src.name, dst.name, filter, samples, jitter)
         if key not in self.programs:
             defines = {"SRC_PARAM": PARAM_IDS[src.name], "DST_PARAM": PARAM_IDS[dst.name],
-                       "SRC_WRAP": WRAP_IDS[src.wrap], "FILTER": FILTER_IDS[filter]}
+                       "SRC_WRAP": WRAP_IDS[src.wrap], "FILTER": FILTER_IDS[filter],
+                       "SAMPLES": samples, "JITTER": int(jitter)}
             self.programs[key] = self.ctx.program(
                 vertex_shader=load_source("convert.vert"),
                 fragment_shader=load_source("convert.frag", defines))
@@ -58,12 +59,14 @@ class Converter:
         import moderngl
 
         f, h, w, c = data.shape
-        raw = np.ascontiguousarray(data, np.float32)
         if src.faces == 6:
-            tex = self.ctx.texture_cube((w, h), c, raw.tobytes(), dtype="f4")
+            tex = self.ctx.texture_cube((w, h), c, np.ascontiguousarray(data, np.float32), dtype="f4")
         else:
-            tex = self.ctx.texture_array((w, h, f), c, raw.tobytes(), dtype="f4")
-            tex.repeat_x = src.wrap in ("latlong", "cylindrical")
+            # Mip levels cannot carry a wrap ring; level 0 for the other filters does (see convert.frag).
+            raw = data if filter == "area" else S.pad_faces(data, src)
+            tex = self.ctx.texture_array((raw.shape[2], raw.shape[1], f), c,
+                                         np.ascontiguousarray(raw, np.float32), dtype="f4")
+            tex.repeat_x = filter == "area" and src.wrap in ("latlong", "cylindrical")
             tex.repeat_y = False
         if filter == "area":
             tex.build_mipmaps()
@@ -79,10 +82,10 @@ class Converter:
         c = data.shape[3]
         dh, dw = dst.face_shape(size)
         k = samples if filter == "supersampled" else 1
-        prog = self.program(src, dst, filter)
+        jitter = bool(jitter and k > 1)
+        prog = self.program(src, dst, filter, k, jitter)
         tex = self.upload_source(data, src, filter)
-        target = ctx.texture((dw, dh), 4, dtype="f4")
-        fbo = ctx.framebuffer(color_attachments=[target])
+        fbo = self.framebuffer(dw, dh)
         vao = ctx.vertex_array(prog, [])
         out = np.empty((dst.faces, dh, dw, c), np.float32)
         try:
@@ -94,7 +97,7 @@ class Converter:
                 "src_rot": _rot(src), "dst_rot": _rot(dst),
                 "src_height": getattr(src, "height", 2.0), "dst_height": getattr(dst, "height", 2.0),
                 "src_size": (data.shape[2], data.shape[1]), "dst_size": (dw, dh),
-                "samples": k, "jitter": bool(jitter and k > 1), "seed": int(seed) & 0xFFFFFFFF,
+                "seed": int(seed) & 0xFFFFFFFF,
                 "max_lod": float(len(S.build_mips_shapes(data.shape)) - 1),
             }
             for key, value in uniforms.items():
@@ -105,17 +108,24 @@ class Converter:
             for face in range(dst.faces):
                 if "dst_face" in prog:
                     prog["dst_face"].value = face
-                fbo.clear()
                 vao.render(mode=ctx.TRIANGLES, vertices=3)
                 # Framebuffer row 0 is gl_FragCoord.y = 0.5, which the shader made texel row 0.
-                out[face] = np.frombuffer(fbo.read(components=4, dtype="f4"),
-                                          np.float32).reshape(dh, dw, 4)[..., :c]
+                fbo.read_into(out[face], components=c, dtype="f4")
                 if progress:
                     progress(face + 1, dst.faces)
         finally:
-            for obj in (vao, fbo, target, tex):
-                obj.release()
+            vao.release()
+            tex.release()
         return out
+
+    def framebuffer(self, w, h):
+        if self.target is None or self.target[0] != (w, h):
+            if self.target is not None:
+                self.target[2].release()
+                self.target[1].release()
+            tex = self.ctx.texture((w, h), 4, dtype="f4")
+            self.target = ((w, h), tex, self.ctx.framebuffer(color_attachments=[tex]))
+        return self.target[2]
 
 
 def _rot(param):

@@ -94,6 +94,21 @@ def wrap_texels(param, face, i, j, h, w):
     return face, np.clip(i, 0, h - 1), np.clip(j, 0, w - 1)
 
 
+def pad_faces(data, param):
+    """(F, H+2, W+2, C): each face with a one-texel ring holding the texels `wrap_texels` says
+    lie there, so that clamped bilinear on the padded face equals wrapped bilinear on the face.
+    (The GPU path uploads this; for a cube the ring would be the neighbouring faces.)"""
+    f, h, w, c = data.shape
+    out = np.empty((f, h + 2, w + 2, c), data.dtype)
+    out[:, 1:-1, 1:-1] = data
+    ring_i = np.concatenate([np.full(w + 2, -1), np.full(w + 2, h), np.arange(h), np.arange(h)])
+    ring_j = np.concatenate([np.arange(-1, w + 1), np.arange(-1, w + 1), np.full(h, -1), np.full(h, w)])
+    for face in range(f):
+        fi, i, j = wrap_texels(param, np.full(ring_i.shape, face), ring_i, ring_j, h, w)
+        out[face, ring_i + 1, ring_j + 1] = data[fi, i, j]
+    return out
+
+
 def fetch_nearest(data, param, face, uv):
     _, h, w, _ = data.shape
     i = np.floor(uv[..., 1] * h).astype(np.int64)

@@ -1,7 +1,14 @@
 #version 330
 // Resample one output face: the GLSL twin of glenv/envmap/sampling.py (convert_cpu).
 // Preamble defines (from gpu.py): SRC_PARAM, DST_PARAM (PARAM_* ids), SRC_WRAP (0 clamp,
-// 1 latlong, 2 octahedral, 3 repeat-u), FILTER (0 nearest, 1 bilinear, 2 supersampled, 3 area).
+// 1 latlong, 2 octahedral, 3 repeat-u), FILTER (0 nearest, 1 bilinear, 2 supersampled, 3 area),
+// SAMPLES (k: k*k samples per output texel), JITTER (0 stratified, 1 hashed jitter).
+//
+// Seams without lines: a 2D source is uploaded with a one-texel ring around each face holding
+// the texels the wrap rule says lie there (sampling.pad_faces: the other side of the lat-long
+// pole, the folded octahedral edge...), so plain hardware bilinear on level 0 equals the CPU's
+// wrapped taps. Mip levels (FILTER 3) have no ring: there the taps near a border are explicit
+// texelFetch calls with the same wrap rule. Cube sources use seamless cube filtering.
 #include "params.glsl"
 
 #if SRC_PARAM == 0
@@ -16,8 +23,6 @@ uniform float dst_height;
 uniform ivec2 src_size;     // (width, height) of one source face, level 0
 uniform ivec2 dst_size;     // (width, height) of the output face
 uniform int dst_face;
-uniform int samples;        // k: k*k samples per output texel
-uniform bool jitter;
 uniform uint seed;
 uniform float max_lod;
 
@@ -39,7 +44,7 @@ float texel_angle(int P, mat3 rot, float height, int face, vec2 uv, vec2 size) {
     return max(angle_between(d0, du), angle_between(d0, dv));
 }
 
-#if SRC_PARAM != 0
+#if SRC_PARAM != 0 && FILTER == 3
 // Texel indices one step outside the face -> the texel they stand for (sampling.wrap_texels).
 ivec2 wrap_texel(ivec2 ij, ivec2 size) {  // ij = (row, col), size = (height, width)
     int i = ij.x, j = ij.y, h = size.x, w = size.y;
@@ -113,8 +118,9 @@ vec4 sample_source(vec3 d, vec2 out_uv) {
     return texture(src_cube, d);     // sampler set to NEAREST
 #else
     param_locate(SRC_PARAM, src_rot, src_height, d, face, uv);
-    ivec2 ij = ivec2(floor(uv.y * float(src_size.y)), floor(uv.x * float(src_size.x)));
-    return fetch(face, ij, ivec2(src_size.y, src_size.x), 0);
+    // floor(uv * size) lies in [0, size]: the ring (offset 1) holds index `size` wrapped.
+    ivec2 xy = ivec2(floor(uv * vec2(src_size))) + 1;
+    return texelFetch(src_tex, ivec3(xy, face), 0);
 #endif
 #elif FILTER == 3
     float a_out = texel_angle(DST_PARAM, dst_rot, dst_height, dst_face, out_uv, vec2(dst_size));
@@ -134,7 +140,8 @@ vec4 sample_source(vec3 d, vec2 out_uv) {
     return texture(src_cube, d);     // seamless bilinear (moderngl enables it)
 #else
     param_locate(SRC_PARAM, src_rot, src_height, d, face, uv);
-    return bilinear(face, uv, 0);
+    vec2 padded = vec2(src_size + 2);
+    return texture(src_tex, vec3((uv * vec2(src_size) + 1.0) / padded, float(face)));
 #endif
 #endif
 }
@@ -142,18 +149,18 @@ vec4 sample_source(vec3 d, vec2 out_uv) {
 void main() {
     int i = int(gl_FragCoord.y), j = int(gl_FragCoord.x);
     vec4 acc = vec4(0.0);
-    for (int b = 0; b < samples; b++) {
-        for (int a = 0; a < samples; a++) {
+    for (int b = 0; b < SAMPLES; b++) {
+        for (int a = 0; a < SAMPLES; a++) {
+#if JITTER
+            uint h = hash32(seed ^ hash32(uint(j) + hash32(uint(i) + hash32(uint(dst_face) * uint(SAMPLES * SAMPLES) + uint(b * SAMPLES + a)))));
+            vec2 o = vec2(float(h & 0xFFFFu), float(h >> 16)) / 65536.0;
+#else
             vec2 o = vec2(0.5);
-            if (jitter) {
-                uint k2 = uint(samples * samples);
-                uint h = hash32(seed ^ hash32(uint(j) + hash32(uint(i) + hash32(uint(dst_face) * k2 + uint(b * samples + a)))));
-                o = vec2(float(h & 0xFFFFu), float(h >> 16)) / 65536.0;
-            }
-            vec2 uv = (vec2(j, i) + (vec2(a, b) + o) / float(samples)) / vec2(dst_size);
+#endif
+            vec2 uv = (vec2(j, i) + (vec2(a, b) + o) / float(SAMPLES)) / vec2(dst_size);
             vec3 d = param_direction(DST_PARAM, dst_rot, dst_height, dst_face, uv);
             acc += sample_source(d, uv);
         }
     }
-    color = acc / float(samples * samples);
+    color = acc / float(SAMPLES * SAMPLES);
 }
