@@ -18,7 +18,7 @@ from .errors import GLError
 from .geometry import Batch, Immediate
 from .lists import INHERIT_COLOR, INHERIT_NORMAL, INHERIT_TEXCOORD, DrawOp, ListCompiler
 from .shadergen import GLENV_TEXGEN_HINT
-from .state import (GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_LIGHTS, MAX_LIST_NESTING, MAX_TEXTURE_UNITS, UNIT_CAPS,
+from .state import (GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_CLIENT_ATTRIB_DEPTH, MAX_LIGHTS, MAX_LIST_NESTING, MAX_TEXTURE_UNITS, UNIT_CAPS,
                     pop_attrib, push_attrib)
 
 # ctypes GL types, as PyOpenGL exports them
@@ -49,15 +49,20 @@ class _Silenced(Exception):
     """Unwinds an erroring call in glGetError mode; never escapes an entry point."""
 
 
-def _entry(fn):
-    """Entry points that validate: in glGetError mode a failed call returns None quietly."""
+def _entry(fn, default=None):
+    """Entry points that validate: in glGetError mode a failed call returns `default` quietly."""
     @functools.wraps(fn)
     def entry(*args):
         try:
             return fn(*args)
         except _Silenced:
-            return None
+            return default
     return entry
+
+
+def _entry_zero(fn):
+    """As _entry, for queries: a failed call returns 0 (GL_FALSE), as Mesa's do."""
+    return _entry(fn, 0)
 
 
 def _outside_begin(ctx, function):
@@ -141,7 +146,7 @@ def glDisable(ctx, cap):
         ctx.state.enables[key] = False
 
 
-@_entry
+@_entry_zero
 def glIsEnabled(cap):
     ctx = current()
     _outside_begin(ctx, "glIsEnabled")
@@ -245,18 +250,19 @@ def glRotated(angle, x, y, z):
 glTranslate, glScale, glRotate = glTranslated, glScaled, glRotated
 
 
-@_entry
-def glFrustum(left, right, bottom, top, near, far):
+@_recorded
+def glFrustum(ctx, left, right, bottom, top, near, far):
+    # compiled into a list as is and validated when executed, as Mesa's save_Frustum does
     if near <= 0 or far <= 0 or left == right or bottom == top or near == far:
         _fail(E.GL_INVALID_VALUE, "glFrustum", "needs near, far > 0 and a non-empty box")
-    _mult_matrix(M.frustum(*map(float, (left, right, bottom, top, near, far))))
+    _mult_matrix.apply(ctx, M.frustum(*map(float, (left, right, bottom, top, near, far))))
 
 
-@_entry
-def glOrtho(left, right, bottom, top, near, far):
+@_recorded
+def glOrtho(ctx, left, right, bottom, top, near, far):
     if left == right or bottom == top or near == far:
         _fail(E.GL_INVALID_VALUE, "glOrtho", "needs a non-empty box")
-    _mult_matrix(M.ortho(*map(float, (left, right, bottom, top, near, far))))
+    _mult_matrix.apply(ctx, M.ortho(*map(float, (left, right, bottom, top, near, far))))
 
 
 @_recorded
@@ -264,7 +270,9 @@ def glViewport(ctx, x, y, width, height):
     if width < 0 or height < 0:
         _fail(E.GL_INVALID_VALUE, "glViewport", "negative width or height")
     limit = 16384
-    ctx.state.viewport = (int(x), int(y), min(int(width), limit), min(int(height), limit))
+    # Mesa clamps the origin to its viewport bounds range [-32768, 32767] (llvmpipe)
+    x, y = (min(max(int(v), -32768), 32767) for v in (x, y))
+    ctx.state.viewport = (x, y, min(int(width), limit), min(int(height), limit))
 
 
 @_recorded
@@ -356,7 +364,8 @@ def glScissor(ctx, x, y, width, height):
 
 @_recorded
 def glStencilFunc(ctx, func, ref, mask):
-    ctx.state.stencil_func = (_enum(func, _COMPARE, "glStencilFunc"), int(ref), int(mask) & 0xFFFFFFFF)
+    ref = min(max(int(ref), 0), 255)  # GL clamps ref to [0, 2^stencil_bits - 1]
+    ctx.state.stencil_func = (_enum(func, _COMPARE, "glStencilFunc"), ref, int(mask) & 0xFFFFFFFF)
 
 
 @_recorded
@@ -428,7 +437,7 @@ def _fog(ctx, pname, params):
 
 
 def glFogf(pname, param):
-    _fog(int(pname), (float(param),))
+    _fog(int(pname), (float(param), 0.0, 0.0, 0.0))  # padded as Mesa's _mesa_Fogf
 
 
 def glFogfv(pname, params):
@@ -479,8 +488,12 @@ def glFlush():
 
 def glGetError():
     ctx = current()
-    if ctx.immediate is not None:
-        return E.GL_INVALID_OPERATION
+    if ctx.immediate is not None and (ctx.compiler is None or ctx.compiler.executes):
+        # Mesa's ASSERT_OUTSIDE_BEGIN_END_WITH_RETVAL: the call itself is the error, kept for later
+        # (a glBegin compiled under GL_COMPILE only is not an executing one)
+        if ctx.gl_error == E.GL_NO_ERROR:
+            ctx.gl_error = E.GL_INVALID_OPERATION
+        return E.GL_NO_ERROR
     code, ctx.gl_error = ctx.gl_error, E.GL_NO_ERROR
     return code
 
@@ -754,7 +767,11 @@ def _unit_of(target, function):
 
 @_entry
 def glMultiTexCoord4f(target, s, t, r, q):
-    _texcoord(_unit_of(target, "glMultiTexCoord"), s, t, r, q)
+    # Mesa does not validate the target (no error, as in vbo_exec_MultiTexCoord*): the unit is
+    # its low 3 bits; units glenv does not have are ignored
+    unit = int(target) & 0x7
+    if unit < MAX_TEXTURE_UNITS:
+        _texcoord(unit, s, t, r, q)
 
 
 def glMultiTexCoord1f(target, s):
@@ -845,7 +862,8 @@ def _light(ctx, light, pname, params):
 
 
 def glLightf(light, pname, param):
-    _light(light, pname, (float(param),))
+    # Mesa's _mesa_Lightf: the value padded to four with zeros, so vector pnames are accepted too
+    _light(light, pname, (float(param), 0.0, 0.0, 0.0))
 
 
 def glLightfv(light, pname, params):
@@ -897,7 +915,8 @@ def _material(ctx, face, pname, params):
 
 
 def glMaterialf(face, pname, param):
-    _material(face, pname, (float(param),))
+    # vector pnames read (param, 0, 0, 0): glenv's pick (Mesa reads past the one value)
+    _material(face, pname, (float(param), 0.0, 0.0, 0.0))
 
 
 def glMaterialfv(face, pname, params):
@@ -932,7 +951,7 @@ def _light_model(ctx, pname, params):
 
 
 def glLightModelf(pname, param):
-    _light_model(int(pname), (float(param),))
+    _light_model(int(pname), (float(param), 0.0, 0.0, 0.0))  # padded as Mesa's _mesa_LightModelf
 
 
 def glLightModelfv(pname, params):
@@ -1214,7 +1233,7 @@ def glInterleavedArrays(format, stride, pointer):
 
 
 # -- display lists ------------------------------------------------------------------------
-@_entry
+@_entry_zero
 def glGenLists(count):
     ctx = current()
     _outside_begin(ctx, "glGenLists")
@@ -1281,15 +1300,21 @@ def _call_list_apply(ctx, name):
     _execute_list(ctx, name, 1)
 
 
-@_entry
-def glCallList(name):
-    ctx = current()
-    _outside_begin(ctx, "glCallList")
+def _call_list(ctx, name, function):
+    _outside_begin(ctx, function)
     if ctx.compiler is not None:
-        ctx.compiler.list.add((_call_list_apply, (int(name),)))
+        ctx.compiler.list.add((_call_list_apply, (name,)))
         if not ctx.compiler.executes:
             return
-    _execute_list(ctx, int(name), 1)
+    if name == 0 and function == "glCallList":
+        # Mesa's _mesa_CallList; glCallLists and nested calls skip list 0 silently
+        _fail(E.GL_INVALID_VALUE, "glCallList", "list name 0")
+    _execute_list(ctx, name, 1)
+
+
+@_entry
+def glCallList(name):
+    _call_list(current(), int(name), "glCallList")
 
 
 @_entry
@@ -1310,7 +1335,7 @@ def glCallLists(*args):
             lists = list(lists.encode() if isinstance(lists, str) else lists)
         names = np.asarray(lists).ravel()
     for name in names:
-        glCallList(ctx.list_base + int(name))
+        _call_list(ctx, ctx.list_base + int(name), "glCallLists")
 
 
 @_recorded
@@ -1330,11 +1355,12 @@ def glDeleteLists(first, count):
             display_list.release()
 
 
-@_entry
+@_entry_zero
 def glIsList(name):
     ctx = current()
     _outside_begin(ctx, "glIsList")
-    return E.GL_TRUE if int(name) in ctx.lists and ctx.lists[int(name)] is not None else E.GL_FALSE
+    # names from glGenLists are lists already (empty ones), as in Mesa
+    return E.GL_TRUE if int(name) in ctx.lists else E.GL_FALSE
 
 
 # -- queries ------------------------------------------------------------------------------
@@ -1409,6 +1435,20 @@ def _query(ctx, pname):
         E.GL_MAX_ATTRIB_STACK_DEPTH: lambda: (MAX_ATTRIB_DEPTH,),
         E.GL_MAX_LIST_NESTING: lambda: (MAX_LIST_NESTING,),
         E.GL_MAX_VIEWPORT_DIMS: lambda: (16384, 16384),
+        # the rest as Mesa's llvmpipe reports them (glGet round-trips compare against it)
+        E.GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: lambda: (MAX_CLIENT_ATTRIB_DEPTH,),
+        E.GL_MAX_3D_TEXTURE_SIZE: lambda: (2048,),
+        E.GL_MAX_CLIP_PLANES: lambda: (8,),
+        E.GL_MAX_ELEMENTS_VERTICES: lambda: (3000,),
+        E.GL_MAX_ELEMENTS_INDICES: lambda: (3000,),
+        E.GL_MAX_EVAL_ORDER: lambda: (30,),
+        E.GL_MAX_PIXEL_MAP_TABLE: lambda: (256,),
+        E.GL_MAX_NAME_STACK_DEPTH: lambda: (64,),
+        E.GL_SUBPIXEL_BITS: lambda: (8,),
+        E.GL_POINT_SIZE_RANGE: lambda: (1.0, 255.0),
+        E.GL_LINE_WIDTH_RANGE: lambda: (1.0, 255.0),
+        E.GL_ALIASED_POINT_SIZE_RANGE: lambda: (1.0, 255.0),
+        E.GL_ALIASED_LINE_WIDTH_RANGE: lambda: (1.0, 255.0),
         E.GL_RED_BITS: lambda: (8,), E.GL_GREEN_BITS: lambda: (8,), E.GL_BLUE_BITS: lambda: (8,),
         E.GL_ALPHA_BITS: lambda: (8,), E.GL_DEPTH_BITS: lambda: (24,), E.GL_STENCIL_BITS: lambda: (8,),
     }
@@ -1437,8 +1477,14 @@ def _get(pname, function, dtype, convert):
     return array[0] if array.size == 1 else array
 
 
+# glGet values of normalized type (Mesa's TYPE_FLOATN / DOUBLEN)
+_NORMALIZED = frozenset({E.GL_CURRENT_COLOR, E.GL_COLOR_CLEAR_VALUE, E.GL_FOG_COLOR, E.GL_LIGHT_MODEL_AMBIENT,
+                         E.GL_DEPTH_RANGE, E.GL_DEPTH_CLEAR_VALUE, E.GL_ALPHA_TEST_REF, E.GL_CURRENT_NORMAL})
+
+
 def _to_int(values):
-    return np.round(values)
+    rounded = np.round(values)
+    return np.where(rounded > 2**31 - 1, rounded - 2**32, rounded)  # masks such as 0xFFFFFFFF read back as -1
 
 
 @_entry
@@ -1454,9 +1500,8 @@ def glGetDoublev(pname):
 @_entry
 def glGetIntegerv(pname):
     pname_value = int(pname)
-    colors = (E.GL_CURRENT_COLOR, E.GL_COLOR_CLEAR_VALUE, E.GL_FOG_COLOR, E.GL_LIGHT_MODEL_AMBIENT)
-    if pname_value in colors:  # colours map [-1, 1] to the integer range
-        return _get(pname, "glGetIntegerv", np.int32, lambda v: np.round(v * 2147483647.0).clip(-2**31, 2**31 - 1))
+    if pname_value in _NORMALIZED:  # [-1, 1] maps to the integer range, truncated (Mesa's FLOAT_TO_INT)
+        return _get(pname, "glGetIntegerv", np.int32, lambda v: np.trunc(v * 2147483647.0).clip(-2**31, 2**31 - 1))
     return _get(pname, "glGetIntegerv", np.int32, _to_int)
 
 

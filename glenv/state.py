@@ -30,7 +30,8 @@ GLOBAL_CAPS = frozenset({
     E.GL_POLYGON_OFFSET_POINT, E.GL_LINE_SMOOTH, E.GL_POINT_SMOOTH, E.GL_POLYGON_SMOOTH,
     E.GL_LINE_STIPPLE, E.GL_POLYGON_STIPPLE, E.GL_COLOR_LOGIC_OP, E.GL_MULTISAMPLE,
     E.GL_TEXTURE_CUBE_MAP_SEAMLESS, E.GL_AUTO_NORMAL, E.GL_CLIP_PLANE0, E.GL_CLIP_PLANE1,
-    E.GL_CLIP_PLANE2, E.GL_CLIP_PLANE3, E.GL_CLIP_PLANE4, E.GL_CLIP_PLANE5,
+    E.GL_CLIP_PLANE2, E.GL_CLIP_PLANE3, E.GL_CLIP_PLANE4, E.GL_CLIP_PLANE5, E.GL_CLIP_PLANE0 + 6,
+    E.GL_CLIP_PLANE0 + 7,
     E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_COVERAGE, E.GL_MAP2_VERTEX_3,
 }) | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)}
 DEFAULT_ON = frozenset({E.GL_DITHER, E.GL_MULTISAMPLE})
@@ -158,7 +159,7 @@ ATTRIB_GROUPS = {
     E.GL_COLOR_BUFFER_BIT: (("alpha_func", "blend_func", "color_mask", "clear_color"),
                             (E.GL_ALPHA_TEST, E.GL_BLEND, E.GL_DITHER, E.GL_COLOR_LOGIC_OP), False),
     E.GL_TRANSFORM_BIT: (("matrix_mode",), (E.GL_NORMALIZE, E.GL_RESCALE_NORMAL) +
-                         tuple(E.GL_CLIP_PLANE0 + i for i in range(6)), False),
+                         tuple(E.GL_CLIP_PLANE0 + i for i in range(8)), False),
     E.GL_VIEWPORT_BIT: (("viewport", "depth_range"), (), False),
     E.GL_POLYGON_BIT: (("cull_face_mode", "front_face", "polygon_mode", "polygon_offset"),
                        (E.GL_CULL_FACE, E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE,
