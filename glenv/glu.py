@@ -22,8 +22,10 @@ import math as _math
 import numpy as _np
 
 from . import enums as _enums
+from .enums import (GLU_ERROR, GLU_FILL, GLU_FLAT, GLU_INSIDE, GLU_INVALID_ENUM, GLU_INVALID_VALUE,
+                    GLU_LINE, GLU_NONE, GLU_OUTSIDE, GLU_POINT, GLU_SILHOUETTE, GLU_SMOOTH)
 
-# The GLU_ constants, as OpenGL.GLU exports them (and no GL_ ones, as there).
+# All the GLU_ constants, as OpenGL.GLU exports them (and no GL_ ones, as there).
 globals().update({_name: getattr(_enums, _name) for _name in dir(_enums) if _name.startswith("GLU_")})
 
 # The GL module the port draws through; None means glenv.gl, imported on first use.

@@ -42,7 +42,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ORACLE = os.path.join(HERE, "glu_shapes_oracle.py")
 NO_ORACLE = 77  # the oracle's "cannot run here" exit status
 READY = "ORACLE_CONTEXT_READY"  # the oracle's line once its context exists
-FRAME_FRACTION = 0.001  # of the pixels may be off by more than 1 level
+FRAME_LEVELS, FRAME_FRACTION = 1, 0.001  # <= 0.1% of the pixels off by more than 1 level
 
 
 def _oracle_env():
@@ -103,7 +103,7 @@ def _failures(cases, zero_area=()):
         if not c["fb_equal"]:
             why.append(f"feedback differs (lengths {c['fb_len_ref']}/{c['fb_len_port']}, "
                        f"max {c['fb_max_diff']})")
-        # frame_diff_pixels counts pixels off by more than 1 level
+        # frame_diff_pixels counts pixels off by more than FRAME_LEVELS (the oracle's "> 1")
         if c["frame_diff_pixels"] > FRAME_FRACTION * c["frame_pixels"]:
             why.append(f"frame differs: {c['frame_diff_pixels']} pixels, up to {c['frame_max_diff']} levels")
         if c["frame_drawn_pixels"] == 0 and not any(c["name"].startswith(z) for z in zero_area):
@@ -332,6 +332,16 @@ def test_star_import_gives_the_glu_api():
         assert namespace[name] == getattr(enums, name), name
 
 
+def test_gl_module_defaults_to_glenv_gl(monkeypatch):
+    # glenv.gl is imported on first use, not at import time of glu / shapes
+    import glenv.gl
+
+    for module in (glu, shapes):
+        monkeypatch.setattr(module, "_gl", None)
+        assert module._GL() is glenv.gl
+        assert module._gl is glenv.gl
+
+
 def test_error_string_is_bytes_or_none():
     assert glu.gluErrorString(enums.GL_INVALID_ENUM) == b"invalid enumerant"
     assert glu.gluErrorString(enums.GLU_INVALID_VALUE) == b"invalid value"
@@ -449,3 +459,70 @@ def test_glut_cone_side_normals_are_unit_and_tilted(recorder):
     for pos, n, _ in side:
         assert abs(np.linalg.norm(n) - 1) < 1e-6
         assert abs(n[2] - expect_z) < 1e-6
+
+
+# ---------------------------------------------------------------------------------------
+# End to end: the same PyOpenGL program on Mesa with the real libGLU, and on glenv
+# (glenv.gl + glenv.glu) through glenv.oracle
+
+_E2E_PROGRAM = '''
+import numpy as np
+from OpenGL.GL import *
+from OpenGL.GLU import *
+
+def draw():
+    glMatrixMode(GL_PROJECTION); glLoadIdentity(); gluPerspective(40.0, WIDTH / HEIGHT, 0.5, 20.0)
+    glMatrixMode(GL_MODELVIEW); glLoadIdentity(); gluLookAt(0.5, 1.5, 5.0, 0, 0, 0, 0, 1, 0)
+    glEnable(GL_DEPTH_TEST); glEnable(GL_LIGHTING); glEnable(GL_LIGHT0)
+    glLightfv(GL_LIGHT0, GL_POSITION, (0.4, 0.7, 1.0, 0.0))
+    if @TEXTURE@:
+        s = np.linspace(0, 255, 16).astype(np.uint8)
+        img = np.stack(np.broadcast_arrays(s[None, :], s[:, None], 255 - s[None, :]), -1).copy()
+        glBindTexture(GL_TEXTURE_2D, glGenTextures(1))
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 16, 16, 0, GL_RGB, GL_UNSIGNED_BYTE, img)
+        # LINEAR: a texcoord a rounding away changes the colour a little, not by a texel
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR)
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR)
+        glEnable(GL_TEXTURE_2D)
+    q = gluNewQuadric()
+    gluQuadricNormals(q, @NORMALS@)
+    gluQuadricDrawStyle(q, @STYLE@)
+    gluQuadricTexture(q, @TEXTURE@)
+    glPushMatrix(); glTranslatef(-1.0, 0.0, 0.0); gluSphere(q, 0.8, 24, 12); glPopMatrix()
+    glPushMatrix(); glTranslatef(1.0, -0.5, 0.0); glRotatef(-90, 1, 0, 0)
+    gluCylinder(q, 0.6, 0.2, 1.2, 16, 3); glPopMatrix()
+    glPushMatrix(); glTranslatef(0.0, -1.2, 0.0); glRotatef(-70, 1, 0, 0)
+    gluPartialDisk(q, 0.2, 0.9, 20, 2, 30.0, 270.0); glPopMatrix()
+    gluDeleteQuadric(q)
+'''
+
+
+@pytest.fixture(scope="module")
+def glenv_oracle():
+    oracle = pytest.importorskip("glenv.oracle", reason="glenv.oracle is needed for the end-to-end run")
+    ok, why = oracle.oracle_available()
+    if not ok:
+        pytest.skip(why)
+    ok, why = oracle.glenv_available()
+    if not ok:
+        pytest.skip(why)
+    return oracle
+
+
+@pytest.mark.parametrize("normals,style", [("GLU_SMOOTH", "GLU_FILL"), ("GLU_FLAT", "GLU_FILL"),
+                                           ("GLU_SMOOTH", "GLU_LINE"), ("GLU_FLAT", "GLU_LINE"),
+                                           ("GLU_SMOOTH", "GLU_POINT"), ("GLU_NONE", "GLU_POINT")])
+@pytest.mark.parametrize("texture", [False, True])
+def test_glenv_renders_quadrics_like_mesa_with_libglu(glenv_oracle, normals, style, texture):
+    # (FLAT with POINT is left out: libGLU reads uninitialised normals there)
+    source = (_E2E_PROGRAM.replace("@NORMALS@", normals).replace("@STYLE@", style)
+              .replace("@TEXTURE@", repr(texture)))
+    # the criterion is the pixel count; rms is left loose (one odd pixel can cost 255 levels)
+    cmp = glenv_oracle.compare_programs(source, 128, 96, threshold=FRAME_LEVELS,
+                                        max_bad_fraction=FRAME_FRACTION, rms=8.0)
+    stats = cmp.assert_close(name=f"glu_e2e_{normals}_{style}_{texture}")
+    assert stats.bad_fraction <= FRAME_FRACTION
+    # the scene draws something: not everything is the cleared (zero) background
+    drawn = np.count_nonzero(cmp.oracle.frame.any(axis=-1))
+    assert drawn > 200
