@@ -215,12 +215,14 @@ def load(path, layout=None, flip_x=False, flip_y=False):
     layout: a parameterization (latlong, sphere, mirrorball, angular, octahedral, cylindrical,
     dualparaboloid), a cube layout (cross-h, cross-v, strip-h, strip-v, faces), 'cube' (any of
     those, by shape), or None: six files or a folder -> faces; 4:3, 3:4, 6:1, 1:6 -> cube;
-    2:1 -> latlong; anything else must be named. flip_x/flip_y mirror every cube face (for tools
+    2:1 -> latlong; a file named like a cube face (sky_posx.png) with its five siblings ->
+    faces; anything else must be named. flip_x/flip_y mirror every cube face (for tools
     that store them mirrored).
     """
     path = os.fspath(path)
     layout = L.layout_name(layout) if layout else None
-    if layout == "faces" or (layout in (None, "cube") and (os.path.isdir(path) or "{face}" in path)):
+    if layout == "faces" or (layout in (None, "cube") and (os.path.isdir(path) or "{face}" in path
+                                                          or L.is_face_file(path))):
         files = L.find_face_files(path)
         arrays, infos = zip(*(read_image(f) for f in files))
         env = EnvMap.from_faces(arrays, flip_x, flip_y, name=path)
@@ -232,6 +234,8 @@ def load(path, layout=None, flip_x=False, flip_y=False):
     h, w = image.shape[:2]
     if layout is None:
         layout = detect_layout(h, w)
+        if layout is None and L.looks_like_face_file(path):
+            L.find_face_files(path)  # raises, naming the missing siblings
         if layout is None:
             raise EnvMapError(f"{path}: cannot tell the layout of a {w}x{h} image; pass one of "
                               + ", ".join(SINGLE_IMAGE + L.CUBE_LAYOUTS[:4]))

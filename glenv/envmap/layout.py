@@ -147,6 +147,21 @@ def find_face_files(path):
                       f"px/nx/..., or right/left/top/bottom/front/back{hint}")
 
 
+def looks_like_face_file(path):
+    return bool(_face_token_pattern().match(os.path.splitext(os.path.basename(path))[0]))
+
+
+def is_face_file(path):
+    """True if `path` is one of six existing cube-face files (sky_posx.png and its siblings)."""
+    if not os.path.isfile(path) or not looks_like_face_file(path):
+        return False
+    try:
+        find_face_files(path)
+        return True
+    except EnvMapError:
+        return False
+
+
 def face_file_names(path, names="posx"):
     """Six output paths for `path` (a pattern with '{face}' or a folder) with a naming scheme."""
     path = os.fspath(path)

@@ -224,7 +224,8 @@ class MirrorBall(SphereMap):
 class AngularMap(_Rotated):
     """Debevec's light-probe (angular) map: radius = angle from -z / pi, x right, y up.
 
-    The centre looks along -z (forward), the rim is +z; equal angle per radius.
+    The centre looks along -z (forward), the rim is +z (+z itself maps to (1, 0.5)); equal
+    angle per radius.
     """
 
     name = "angular"
@@ -239,6 +240,9 @@ class AngularMap(_Rotated):
         half = d.dtype.type(0.5)
         u = half + half * x * scale
         v = half - half * y * scale
+        # +z itself is the whole rim: take its rightmost point (-z and 0 stay at the centre).
+        back = (rxy == 0) & (z > 0)
+        u = np.where(back, 1, u).astype(d.dtype)
         return np.zeros(u.shape, np.int64), np.stack([u, v], axis=-1)
 
     def to_direction(self, uv, face=None):

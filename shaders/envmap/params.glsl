@@ -70,6 +70,7 @@ vec2 angular_uv(vec3 d) {
     float rxy = sqrt(d.x * d.x + d.y * d.y);
     float theta = atan(rxy, -d.z);
     float s = rxy > 0.0 ? theta / (PI * rxy) : 0.0;
+    if (rxy == 0.0 && d.z > 0.0) return vec2(1.0, 0.5);  // +z is the whole rim
     return vec2(0.5 + 0.5 * d.x * s, 0.5 - 0.5 * d.y * s);
 }
 
