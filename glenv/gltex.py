@@ -440,7 +440,7 @@ def _pack(rgba, fmt, gl_type, store):
 
 @_entry
 def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
-    """As PyOpenGL: bytes for GL_UNSIGNED_BYTE, else an array shaped (height, width, components)."""
+    """As PyOpenGL: bytes for GL_UNSIGNED_BYTE, else an array shaped (width, height[, components])."""
     ctx = current()
     _outside_begin(ctx, "glGetTexImage")
     target = _enum(target, (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D) + CUBE_FACES, "glGetTexImage", "texture target")
@@ -450,11 +450,23 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     image = obj.level(level, target)
     if image is None:
         return b"" if gl_type == E.GL_UNSIGNED_BYTE else np.zeros((0, 0, _FORMATS[fmt][0]), _TYPES[gl_type][0])
+    pack = ctx.textures.pack
+    if array is None:
+        # PyOpenGL's SetupPixelRead resets these (for the image's rank) before reading, and
+        # they stay set: glenv does the same so later reads agree with PyOpenGL on Mesa
+        pack.update(swap_bytes=False, lsb_first=False, alignment=1)
+        if target == E.GL_TEXTURE_1D:
+            pack.update(row_length=0, skip_rows=0)
+        else:
+            pack.update(skip_images=0, image_height=0)
     rgba = _texel_to_rgba(obj.read(target, level), image.base_format)
-    data, values = _pack(rgba, fmt, gl_type, ctx.textures.pack)
+    data, values = _pack(rgba, fmt, gl_type, pack)
     if gl_type == E.GL_UNSIGNED_BYTE and outputType is bytes:
         return data
-    return values if values.shape[-1] > 1 else values[..., 0]
+    # PyOpenGL allocates (width, height[, components]) and lets GL fill it row by row
+    shape = (image.width,) + ((image.height,) if target != E.GL_TEXTURE_1D else ())
+    shape += (values.shape[-1],) if values.shape[-1] > 1 else ()
+    return values.reshape(shape)
 
 
 _LEVEL_SIZES = {E.GL_TEXTURE_RED_SIZE: "r", E.GL_TEXTURE_GREEN_SIZE: "g", E.GL_TEXTURE_BLUE_SIZE: "b",
@@ -478,7 +490,7 @@ def _level_parameter(function, target, level, pname):
     obj = _bound(ctx, target)
     image = obj.level(level, target) if obj is not None else None
     if image is None:
-        return 1 if pname == E.GL_TEXTURE_INTERNAL_FORMAT else 0
+        return E.GL_RGBA if pname == E.GL_TEXTURE_INTERNAL_FORMAT else 0  # as Mesa for no image
     if pname == E.GL_TEXTURE_WIDTH:
         return image.width
     if pname == E.GL_TEXTURE_HEIGHT:
