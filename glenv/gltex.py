@@ -206,8 +206,9 @@ def decode_pixels(pixels, width, height, fmt, gl_type, store):
     data = _source_bytes(pixels, dtype)
     needed = start + (height - 1) * stride + width * group if height and width else 0
     if len(data) < needed:
-        raise ValueError(f"pixel data holds {len(data)} bytes; {width}x{height} under the unpack state "
-                         f"needs {needed}")
+        # GL would read past the client's buffer (a common slip: rows not padded to
+        # GL_UNPACK_ALIGNMENT); glenv reads zeros there instead of foreign memory
+        data = data + bytes(needed - len(data))
     buffer = np.frombuffer(data, np.uint8)
     rows = [buffer[start + y * stride: start + y * stride + width * group] for y in range(height)]
     raw = np.concatenate(rows) if rows else np.zeros(0, np.uint8)

@@ -428,6 +428,7 @@ ONE_D = program("""
     if TWO_D:
         t2 = glGenTextures(1)
         glBindTexture(GL_TEXTURE_2D, t2)
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
         glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 2, 2, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE,
                      np.array([[40, 220], [220, 40]], np.uint8))
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
@@ -444,7 +445,8 @@ def test_1d_texture_and_target_priority(two_d):
     comparison = O.compare_programs(ONE_D.replace("TWO_D", str(two_d)), W, H)
     comparison.assert_close(name=f"textures-1d-{two_d}")
     frame = comparison.glenv.frame
-    assert (frame[..., 2].max() == 255) != two_d  # blue texels only from the 1D ramp
+    grey = (frame[..., 0] == frame[..., 1]).all() and (frame[..., 1] == frame[..., 2]).all()
+    assert grey == two_d  # the luminance 2D texture wins over the coloured 1D ramp
 
 
 def test_shader_cache_counts_distinct_keys():
