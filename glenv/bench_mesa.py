@@ -6,24 +6,22 @@ Mesa's own fixed-function pipeline (GL = OpenGL.GL, in the worker process starte
 `run_mesa`). `frame(GL, list)` is what a timed frame does on both: clear, call the list,
 glFinish.
 
-The worker (`python -m glenv.bench_mesa`, a JSON request on stdin, a pickled reply in a file)
-creates its EGL context with glenv.oracle's `_EglPbuffer` (REFERENCE.md §7) and never imports
+The worker (`python -m glenv.bench_mesa`, driven by MesaWorker over pickled messages on its
+stdin / stdout) creates its EGL context with glenv.oracle's `_EglPbuffer` (REFERENCE.md §7) and never imports
 moderngl. This module imports numpy only, so glenv.bench can import it freely.
 """
 from __future__ import annotations
 
-import json
 import os
 import pickle
 import statistics
 import subprocess
 import sys
-import tempfile
 import time
 
 import numpy as np
 
-__all__ = ["mesh", "setup_scene", "frame", "time_frames", "run_mesa", "MAPPING_TARGETS"]
+__all__ = ["mesh", "setup_scene", "frame", "time_frames", "run_mesa", "MesaWorker", "MAPPING_TARGETS"]
 
 MAPPING_TARGETS = {"sphere": "GL_TEXTURE_2D", "cube": "GL_TEXTURE_CUBE_MAP"}
 CUBE_FACES = ("GL_TEXTURE_CUBE_MAP_POSITIVE_X", "GL_TEXTURE_CUBE_MAP_NEGATIVE_X",
@@ -153,7 +151,9 @@ def time_frames(fn, warmup, runs):
     return {"median": statistics.median(times), "min": min(times), "times": times}
 
 
-def _worker(request):
+def _serve(requests, replies):
+    """The worker loop: ("setup", spec) -> ok; ("time", runs) -> [seconds]; ("image",) -> frame;
+    ("drop",); ("quit",). One cell is set up at a time, each in a fresh compat context."""
     os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
     os.environ.setdefault("EGL_PLATFORM", "surfaceless")
     from OpenGL import GL, GLU
@@ -162,47 +162,136 @@ def _worker(request):
     from glenv.reference import texture_levels
 
     egl = _EglPbuffer()
-    out = {"renderer": None, "cells": []}
-    for spec in request["cells"]:
-        context = egl.fresh_context(spec["width"], spec["height"])
+    current = None  # (context, spec, display list)
+
+    def drop():
+        nonlocal current
+        if current is not None:
+            egl.drop_context(current[0])
+            current = None
+
+    while True:
         try:
-            out["renderer"] = GL.glGetString(GL.GL_RENDERER).decode()
-            arrays = mesh(spec["object"], spec["segments"])
-            levels = texture_levels(spec["mapping"], spec["env_size"], spec["filter"] == "trilinear")
-            lst = setup_scene(GL, GLU, spec, arrays, levels)
-            timing = time_frames(lambda: frame(GL, lst), request["warmup"], request["runs"])
-            image = _read_frame(GL, spec["width"], spec["height"])
-            out["cells"].append({"id": spec["id"], "timing": timing, "image": image})
-        finally:
-            egl.drop_context(context)
-    return out
+            message = pickle.load(requests)
+        except EOFError:
+            break
+        kind = message[0]
+        try:
+            if kind == "setup":
+                drop()
+                spec = message[1]
+                context = egl.fresh_context(spec["width"], spec["height"])
+                current = (context, spec, None)
+                arrays = mesh(spec["object"], spec["segments"])
+                levels = texture_levels(spec["mapping"], spec["env_size"], spec["filter"] == "trilinear")
+                lst = setup_scene(GL, GLU, spec, arrays, levels)
+                current = (context, spec, lst)
+                reply = {"renderer": GL.glGetString(GL.GL_RENDERER).decode(),
+                         "version": GL.glGetString(GL.GL_VERSION).decode()}
+            elif kind == "time":
+                lst = current[2]
+                reply = []
+                for _ in range(message[1]):
+                    t0 = time.perf_counter()
+                    frame(GL, lst)
+                    reply.append(time.perf_counter() - t0)
+            elif kind == "image":
+                spec = current[1]
+                reply = _read_frame(GL, spec["width"], spec["height"])
+            elif kind == "drop":
+                drop()
+                reply = None
+            elif kind == "quit":
+                drop()
+                pickle.dump(("ok", None), replies)
+                replies.flush()
+                break
+            else:
+                raise ValueError(f"unknown request {kind!r}")
+            out = ("ok", reply)
+        except Exception as exc:  # reported to the parent, which raises it
+            out = ("error", f"{type(exc).__name__}: {exc}")
+        pickle.dump(out, replies)
+        replies.flush()
 
 
-def run_mesa(cells, warmup=3, runs=7, timeout=600):
-    """Time the per-vertex GL cells (list of spec dicts with an 'id') on Mesa in a subprocess.
+class MesaWorker:
+    """Mesa's compat pipeline in a child process, driven step by step so that its frames can be
+    timed in rounds interleaved with glenv's (machine load then hits both alike).
 
-    Returns {"renderer": str, "cells": {id: {"timing": ..., "image": (H,W,4) uint8}}}; raises
-    RuntimeError with the worker's stderr when it fails (no EGL, no PyOpenGL).
+        with MesaWorker() as mesa:
+            mesa.setup(spec); times = mesa.time(5); image = mesa.image()
     """
-    with tempfile.TemporaryDirectory() as tmp:
-        reply = os.path.join(tmp, "reply.pickle")
-        request = json.dumps({"cells": cells, "warmup": warmup, "runs": runs, "reply": reply})
+
+    def __init__(self, timeout=120):
         env = dict(os.environ, PYOPENGL_PLATFORM="egl", EGL_PLATFORM="surfaceless")
-        proc = subprocess.run([sys.executable, "-m", "glenv.bench_mesa"], input=request, text=True,
-                              capture_output=True, env=env, timeout=timeout)
-        if proc.returncode != 0 or not os.path.exists(reply):
-            raise RuntimeError(f"Mesa bench worker failed (rc {proc.returncode}): {proc.stderr.strip()[-2000:]}")
-        with open(reply, "rb") as f:
-            out = pickle.load(f)
-    out["cells"] = {c["id"]: c for c in out["cells"]}
+        self.proc = subprocess.Popen([sys.executable, "-m", "glenv.bench_mesa"], stdin=subprocess.PIPE,
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+        self.renderer = None
+
+    def _call(self, *message):
+        try:
+            pickle.dump(message, self.proc.stdin)
+            self.proc.stdin.flush()
+            status, reply = pickle.load(self.proc.stdout)
+        except (EOFError, BrokenPipeError, pickle.UnpicklingError) as exc:
+            err = self.proc.stderr.read().decode(errors="replace") if self.proc.poll() is not None else ""
+            raise RuntimeError(f"Mesa bench worker died ({exc}): {err.strip()[-2000:]}") from None
+        if status != "ok":
+            raise RuntimeError(f"Mesa bench worker: {reply}")
+        return reply
+
+    def setup(self, spec):
+        info = self._call("setup", spec)
+        self.renderer = f"{info['renderer']} / {info['version']}"
+        return info
+
+    def time(self, runs):
+        return self._call("time", int(runs))
+
+    def image(self):
+        return self._call("image")
+
+    def close(self):
+        if self.proc.poll() is None:
+            try:
+                self._call("quit")
+            except RuntimeError:
+                pass
+            try:
+                self.proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+        for stream in (self.proc.stdin, self.proc.stdout, self.proc.stderr):
+            stream.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def run_mesa(cells, warmup=3, runs=7):
+    """Time cells (spec dicts with an 'id') on Mesa, not interleaved: {"renderer", "cells": {id: ...}}."""
+    out = {"renderer": None, "cells": {}}
+    with MesaWorker() as mesa:
+        for spec in cells:
+            mesa.setup(spec)
+            mesa.time(warmup)
+            times = mesa.time(runs)
+            out["cells"][spec["id"]] = {"timing": {"median": statistics.median(times), "min": min(times),
+                                                   "times": times}, "image": mesa.image()}
+            out["renderer"] = mesa.renderer
     return out
 
 
 def main():
-    request = json.loads(sys.stdin.read())
-    out = _worker(request)
-    with open(request["reply"], "wb") as f:
-        pickle.dump(out, f)
+    # replies go over the original stdout; anything the GL stack prints goes to stderr
+    replies = os.fdopen(os.dup(1), "wb")
+    os.dup2(2, 1)
+    _serve(sys.stdin.buffer, replies)
     return 0
 
 
