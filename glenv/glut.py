@@ -422,3 +422,7 @@ GLUT_STROKE_ROMAN, GLUT_STROKE_MONO_ROMAN = 0, 1
 GLUT_BITMAP_9_BY_15, GLUT_BITMAP_8_BY_13 = 2, 3
 GLUT_BITMAP_TIMES_ROMAN_10, GLUT_BITMAP_TIMES_ROMAN_24 = 4, 5
 GLUT_BITMAP_HELVETICA_10, GLUT_BITMAP_HELVETICA_12, GLUT_BITMAP_HELVETICA_18 = 6, 7, 8
+
+
+# `from OpenGL.GLUT import *` gives a program the GLUT names only (not the loop's helpers).
+__all__ = [name for name in dir() if name.startswith(("glut", "GLUT"))]
