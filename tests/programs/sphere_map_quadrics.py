@@ -88,7 +88,7 @@ def display():
 
 def idle():
     global angle
-    angle = 0.03 * glutGet(GLUT_ELAPSED_TIME)
+    angle = 0.3 * glutGet(GLUT_ELAPSED_TIME)
     glutPostRedisplay()
 
 

@@ -1,0 +1,269 @@
+"""`glenv run`: real GLUT-style PyOpenGL programs (tests/programs/) headless on glenv, each
+frame compared with the same program on Mesa's compatibility pipeline (glenv.oracle).
+
+On Mesa the program runs unmodified too: only OpenGL.GLUT is mapped, to glenv.glut's
+headless loop driving real PyOpenGL GL/GLU calls (freeglut needs a window; its solids come
+from glenv.shapes drawing through OpenGL.GL). Same callbacks, same keys, same simulated
+clock: the frames must agree within 0.5% of pixels off by more than 8 levels.
+"""
+import os
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from glenv import cli, imagediff
+from glenv.imagediff import load_png
+
+PROGRAMS = Path(__file__).parent / "programs"
+W, H = 96, 72
+
+# name -> (frames, keys, special): each program exercised through its callbacks
+CASES = {
+    "sphere_map_quadrics.py": (3, "", ""),
+    "skybox_reflection.py": (1, "", ""),
+    "texture_matrix_camera.py": (2, "", "LEFT,UP"),
+    "multitexture.py": (1, "", ""),
+    "display_lists_attrib.py": (4, "lf", ""),
+    "solids_keys_timer.py": (5, "+", "UP"),
+}
+
+ORACLE_SHIM = textwrap.dedent("""
+    import OpenGL.GL as _GL
+    import glenv.shapes as _shapes
+    from glenv import glut as _glut, runner as _runner
+    from glenv.runner import parse_keys, parse_special
+
+    def draw():
+        _shapes._gl = _GL   # freeglut's solids through Mesa's GL
+        session = _glut.HeadlessSession(frames={frames}, size=(WIDTH, HEIGHT),
+                                        keys=parse_keys({keys!r}), special=parse_special({special!r}),
+                                        gl=_GL, create_context=lambda w, h: None,
+                                        read_frame=lambda: None)
+        try:
+            _runner.execute_program({path!r}, session, {{"OpenGL.GLUT": _glut}})
+        finally:
+            _shapes._gl = None
+        record("captured", session.captured)
+""")
+
+
+def run_cli(*args):
+    return cli.main([str(a) for a in args])
+
+
+def run_on_glenv(tmp_path, name, frames, keys, special):
+    out = tmp_path / (Path(name).stem + ".png")
+    args = ["run", PROGRAMS / name, "--frames", frames, "--size", f"{W}x{H}", "-o", out]
+    if keys:
+        args += ["--keys", keys]
+    if special:
+        args += ["--special", special]
+    assert run_cli(*args) == 0
+    return load_png(out)
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_program_matches_mesa(name, tmp_path, oracle):
+    frames, keys, special = CASES[name]
+    source = ORACLE_SHIM.format(frames=frames, keys=keys, special=special, path=str(PROGRAMS / name))
+    mesa = oracle.run_oracle(source, W, H).check()
+    assert mesa.records["captured"] == frames
+    ours = run_on_glenv(tmp_path, name, frames, keys, special)
+    assert ours.shape == (H, W, 4)
+    # a frame with something in it: not one flat colour
+    assert len(np.unique(ours[..., :3].reshape(-1, 3), axis=0)) > 20
+    stats = imagediff.compare(ours, mesa.frame, threshold=8)
+    imagediff.assert_images_close(ours, mesa.frame, max_bad_fraction=0.005, threshold=8, rms=6.0,
+                                  name=f"run-{Path(name).stem}")
+    assert stats.bad_fraction <= 0.005
+
+
+def test_callbacks_change_the_frame(tmp_path):
+    """Keys and frames reach the program: 'l' (second light) and more frames change pixels."""
+    frames = {}
+    for label, count, keys in (("a", 1, ""), ("b", 1, "l"), ("c", 4, "")):
+        (tmp_path / label).mkdir()
+        frames[label] = run_on_glenv(tmp_path / label, "display_lists_attrib.py", count, keys, "")
+    a, b, c = frames["a"], frames["b"], frames["c"]
+    assert imagediff.compare(a, b).bad_fraction > 0.01   # the light changed the shading
+    assert imagediff.compare(a, c).bad_fraction > 0.01   # the timer rotated the molecules
+
+
+def test_every_frame_pattern(tmp_path):
+    pattern = tmp_path / "frames" / "f%03d.png"
+    assert run_cli("run", PROGRAMS / "sphere_map_quadrics.py", "--frames", 3, "--size", "48x36",
+                   "-o", pattern) == 0
+    files = sorted((tmp_path / "frames").iterdir())
+    assert [f.name for f in files] == ["f000.png", "f001.png", "f002.png"]
+    first, last = load_png(files[0]), load_png(files[2])
+    assert first.shape == (36, 48, 4)
+    assert imagediff.compare(first, last).bad_fraction > 0.01  # the idle callback animates
+    assert not [f for f in (tmp_path / "frames").iterdir() if f.name.startswith(".")]  # no temp files
+
+
+PROGRAM_HEADER = "from OpenGL.GL import *\nfrom OpenGL.GLUT import *\nimport sys\n"
+WINDOW = ("glutInit(sys.argv)\nglutInitWindowSize(40, 30)\nglutCreateWindow(b'x')\n"
+          "glutDisplayFunc(display)\n")
+
+
+def write_program(tmp_path, body, window=True, main_loop=True, name="prog.py"):
+    path = tmp_path / name
+    path.write_text(PROGRAM_HEADER + textwrap.dedent(body) + (WINDOW if window else "")
+                    + ("glutMainLoop()\n" if main_loop else ""))
+    return path
+
+
+def test_clock_timers_window_size_and_leave(tmp_path, capsys):
+    path = write_program(tmp_path, """
+        log = []
+        def display():
+            log.append(("display", glutGet(GLUT_ELAPSED_TIME), glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT)))
+            glClearColor(0.0, 1.0, 0.0, 1.0)
+            glClear(GL_COLOR_BUFFER_BIT)
+            glFlush()   # single-buffered: the frame is captured after display
+        def timer(v):
+            log.append(("timer", v, glutGet(GLUT_ELAPSED_TIME)))
+            if v < 2:
+                glutTimerFunc(20, timer, v + 1)
+        def reshape(w, h):
+            log.append(("reshape", w, h))
+            glViewport(0, 0, w, h)
+        def key(k, x, y):
+            log.append(("key", k))
+        def special(k, x, y):
+            log.append(("special", k))
+            if k == GLUT_KEY_F1: pass
+        def idle():
+            if glutGet(GLUT_ELAPSED_TIME) >= 50:
+                glutLeaveMainLoop()
+        glutInit(sys.argv)
+        glutInitWindowSize(40, 30)
+        glutCreateWindow(b'x')
+        glutDisplayFunc(display); glutReshapeFunc(reshape); glutKeyboardFunc(key)
+        glutSpecialFunc(special); glutIdleFunc(idle); glutTimerFunc(20, timer, 1)
+        glutMainLoop()
+        print(log)
+    """, window=False, main_loop=False)
+    out = tmp_path / "o.png"
+    assert run_cli("run", path, "--frames", 10, "--fps", 50, "--size", "20x10", "--keys", "a\\x1b",
+                   "--special", "F1", "-o", out) == 0
+    log = eval(capsys.readouterr().out.strip().splitlines()[-1])
+    assert log[0] == ("reshape", 20, 10)                      # --size wins over the program's 40x30
+    assert log[1:4] == [("key", b"a"), ("key", b"\x1b"), ("special", 1)]
+    displays = [e for e in log if e[0] == "display"]
+    assert [d[1] for d in displays] == [0, 20, 40, 60]          # 50 fps clock; idle left at 60 ms
+    assert all(d[2:] == (20, 10) for d in displays)
+    assert [e for e in log if e[0] == "timer"] == [("timer", 1, 20), ("timer", 2, 40)]
+    frame = load_png(out)
+    assert frame.shape == (10, 20, 4) and (frame[..., :3] == (0, 255, 0)).all()
+
+
+# -- bad input: one line, non-zero exit, nothing written, existing output untouched ----------
+
+def assert_one_line_error(capsys, code, expected_code=None, contains=()):
+    err = capsys.readouterr().err.strip()
+    assert code != 0 if expected_code is None else code == expected_code
+    assert len(err.splitlines()) == 1, err
+    for text in contains:
+        assert text in err, err
+    return err
+
+
+def test_program_that_raises(tmp_path, capsys):
+    path = write_program(tmp_path, """
+        def display():
+            glClear(GL_COLOR_BUFFER_BIT)
+            1 / 0
+    """)
+    out = tmp_path / "o.png"
+    out.write_bytes(b"old")
+    code = run_cli("run", path, "-o", out)
+    assert_one_line_error(capsys, code, 1, ("ZeroDivisionError", "prog.py line 7", "display"))
+    assert out.read_bytes() == b"old"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["o.png", "prog.py"]
+
+
+def test_program_that_exits(tmp_path, capsys):
+    path = write_program(tmp_path, """
+        def display():
+            glClear(GL_COLOR_BUFFER_BIT)
+            glutSwapBuffers()
+            sys.exit(3)
+    """)
+    out = tmp_path / "o.png"
+    code = run_cli("run", path, "-o", out)
+    assert_one_line_error(capsys, code, 3, ("exited with status 3",))
+    assert not out.exists()
+    # sys.exit(0) after a frame: a normal end, the frame is saved
+    path.write_text(path.read_text().replace("sys.exit(3)", "sys.exit(0)"))
+    assert run_cli("run", path, "-o", out) == 0
+    assert load_png(out).shape == (30, 40, 4)
+
+
+def test_gl_error_in_program(tmp_path, capsys):
+    path = write_program(tmp_path, """
+        def display():
+            glEnable(0x1234)
+    """)
+    code = run_cli("run", path, "-o", tmp_path / "o.png")
+    assert_one_line_error(capsys, code, 1, ("GLError",))
+    assert not (tmp_path / "o.png").exists()
+
+
+@pytest.mark.parametrize("args, message", [
+    (["run", "missing.py"], "no such file"),
+    (["run", "PROG", "--size", "0x5"], "--size"),
+    (["run", "PROG", "--size", "big"], "WIDTHxHEIGHT"),
+    (["run", "PROG", "--special", "NOPE"], "unknown key"),
+    (["run", "PROG", "-o", "out.jpg"], "PNG"),
+    (["run", "PROG", "--frames", "0"], "--frames"),
+    (["run", "PROG", "--bogus"], "unrecognized arguments"),
+    (["run", "PROG", "-o", "nofolder/out.png"], "does not exist"),
+])
+def test_bad_arguments(args, message, tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    prog = write_program(tmp_path, """
+        def display():
+            glClear(GL_COLOR_BUFFER_BIT)
+    """)
+    code = run_cli(*[str(prog) if a == "PROG" else a for a in args])
+    assert_one_line_error(capsys, code, None, (message,))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["prog.py"]
+
+
+def test_no_main_loop(tmp_path, capsys):
+    path = write_program(tmp_path, "def display():\n    pass\n", main_loop=False)
+    code = run_cli("run", path, "-o", tmp_path / "o.png")
+    assert_one_line_error(capsys, code, 1, ("never entered glutMainLoop",))
+
+
+def test_console_script(tmp_path):
+    """The installed `glenv` command end to end (one subprocess: the rest runs in-process)."""
+    out = tmp_path / "s.png"
+    exe = [sys.executable, "-m", "glenv.cli"]
+    done = subprocess.run(exe + ["run", str(PROGRAMS / "solids_keys_timer.py"), "--size", "32x24", "-o", str(out)],
+                          capture_output=True, text=True, timeout=60, cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "wrote" in done.stderr and load_png(out).shape == (24, 32, 4)
+    bad = subprocess.run(exe + ["run", "nothere.py"], capture_output=True, text=True, timeout=60, cwd=tmp_path)
+    assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1
+
+
+def test_program_state_is_restored(tmp_path):
+    """cwd, sys.argv, sys.path and the OpenGL module names are back after a run."""
+    cwd, argv, path = os.getcwd(), list(sys.argv), list(sys.path)
+    before = {name: sys.modules.get(name) for name in ("OpenGL", "OpenGL.GL", "OpenGL.GLUT")}
+    prog = write_program(tmp_path, """
+        import os
+        assert os.getcwd() == os.path.dirname(os.path.abspath(__file__))
+        assert sys.argv[1:] == ["one", "two"]
+        def display():
+            glClear(GL_COLOR_BUFFER_BIT)
+    """)
+    assert run_cli("run", prog, "one", "two", "-o", tmp_path / "o.png") == 0
+    assert (os.getcwd(), sys.argv, sys.path) == (cwd, argv, path)
+    assert {name: sys.modules.get(name) for name in before} == before
