@@ -150,6 +150,9 @@ class Context:
         self.owner_thread = threading.get_ident()
         self.closed = False
         self.state = State()
+        # the stencil masks start as all ones of this framebuffer's 8 stencil bits (Mesa reads back 0xFF)
+        self.state.stencil_func = (E.GL_ALWAYS, 0, 0xFF)
+        self.state.stencil_writemask = 0xFF
         self.state.viewport = (0, 0, width, height)
         self.state.scissor_box = (0, 0, width, height)
         # per-context GL bookkeeping that is not fixed-function state (gl.py owns it)

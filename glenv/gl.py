@@ -12,7 +12,7 @@ import numpy as np
 
 from . import enums as E
 from . import matrix as M
-from .context import current
+from .context import _local, current
 from .enums import *  # noqa: F401,F403  (PyOpenGL exports every GL_ constant)
 from .errors import GLError
 from .geometry import Batch, Immediate
@@ -70,7 +70,7 @@ def _outside_begin(ctx, function):
         _fail(E.GL_INVALID_OPERATION, function, "not allowed between glBegin and glEnd")
 
 
-def _recorded(fn):
+def _recorded(fn, inside_begin=False):
     """A state command: compiled into a display list while one is being built (Mesa's save_*)."""
     name = fn.__name__
 
@@ -79,7 +79,8 @@ def _recorded(fn):
         ctx = current()
         compiler = ctx.compiler
         try:
-            _outside_begin(ctx, name)
+            if not inside_begin:
+                _outside_begin(ctx, name)
             if compiler is None:
                 return fn(ctx, *args)
             compiler.list.add((fn, args))
@@ -137,13 +138,34 @@ def glEnable(ctx, cap):
     key = _cap_key(ctx, cap, "glEnable")
     if key is not None:
         ctx.state.enables[key] = True
+        if key == E.GL_COLOR_MATERIAL:
+            _track_color_material(ctx)
 
 
 @_recorded
 def glDisable(ctx, cap):
     key = _cap_key(ctx, cap, "glDisable")
     if key is not None:
+        if key == E.GL_COLOR_MATERIAL and ctx.state.enabled(E.GL_COLOR_MATERIAL):
+            _track_color_material(ctx)  # the tracked properties keep the last colour
         ctx.state.enables[key] = False
+
+
+def _track_color_material(ctx):
+    """Copy the current colour into the material properties GL_COLOR_MATERIAL tracks.
+
+    GL's materials follow the current colour while tracking is on and keep the last one after
+    (Mesa's _mesa_update_color_material): done when tracking starts, stops or changes target,
+    and before glGetMaterial reads it; the shaders track per vertex in between.
+    """
+    state = ctx.state
+    mode = state.color_material_mode
+    names = ("ambient", "diffuse") if mode == E.GL_AMBIENT_AND_DIFFUSE else (_MATERIAL_VECTOR[mode],)
+    faces = {E.GL_FRONT: (state.front_material,), E.GL_BACK: (state.back_material,),
+             E.GL_FRONT_AND_BACK: (state.front_material, state.back_material)}[state.color_material_face]
+    for material in faces:
+        for name in names:
+            setattr(material, name, tuple(state.color))
 
 
 @_entry_zero
@@ -523,8 +545,24 @@ _PRIMITIVES = (E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TR
 def glBegin(mode):
     ctx = current()
     if ctx.immediate is not None:
-        _fail(E.GL_INVALID_OPERATION, "glBegin", "glBegin inside glBegin/glEnd")
-    ctx.immediate = Immediate(_enum(mode, _PRIMITIVES, "glBegin", "primitive mode"))
+        _compile_fail(ctx, E.GL_INVALID_OPERATION, "glBegin", "glBegin inside glBegin/glEnd")
+    if int(mode) not in _PRIMITIVES:
+        _compile_fail(ctx, E.GL_INVALID_ENUM, "glBegin", f"{int(mode):#x} is not a valid primitive mode")
+    ctx.immediate = Immediate(int(mode))
+
+
+def _compile_fail(ctx, code, function, message):
+    """An error found while compiling a list (Mesa's _mesa_compile_error): under GL_COMPILE it is
+    stored in the list and raised each time the list runs; otherwise it is raised now."""
+    compiler = ctx.compiler
+    if compiler is not None and not compiler.executes:
+        compiler.list.add((_deferred_error, (code, function, message)))
+        raise _Silenced()
+    _fail(code, function, message)
+
+
+def _deferred_error(ctx, code, function, message):
+    _fail(code, function, message)
 
 
 @_entry
@@ -532,6 +570,10 @@ def glEnd():
     ctx = current()
     immediate = ctx.immediate
     if immediate is None:
+        if ctx.compiler is not None:  # Mesa compiles the glEnd; it fails where the list runs
+            ctx.compiler.list.add((_deferred_error, (E.GL_INVALID_OPERATION, "glEnd", "glEnd without glBegin")))
+            if not ctx.compiler.executes:
+                return
         _fail(E.GL_INVALID_OPERATION, "glEnd", "glEnd without glBegin")
     ctx.immediate = None
     if immediate.vertices:
@@ -589,20 +631,36 @@ def _attribute_recorder(ctx, name, value):
         compiler.swap_current(ctx.state)
 
 
+# The per-vertex entry points are the immediate-mode hot path: the current context comes
+# straight from the thread-local (current() only when there is none, to raise ContextError),
+# and Immediate.add is inlined. Numbers are checked when glEnd converts them.
 def glVertex4f(x, y, z, w):
-    ctx = current()
-    immediate = ctx.immediate
+    try:
+        ctx = _local.context
+        immediate = ctx.immediate
+    except AttributeError:
+        immediate = current().immediate
     if immediate is not None:
-        s = ctx.state
-        immediate.vertices.append((float(x), float(y), float(z), float(w), s.normal, s.color, s.texcoords))
+        immediate.add(ctx.state, x, y, z, w)
 
 
 def glVertex3f(x, y, z):
-    ctx = current()
-    immediate = ctx.immediate
+    try:
+        ctx = _local.context
+        immediate = ctx.immediate
+    except AttributeError:
+        immediate = current().immediate
     if immediate is not None:
         s = ctx.state
-        immediate.vertices.append((float(x), float(y), float(z), 1.0, s.normal, s.color, s.texcoords))
+        immediate.vertices.extend((x, y, z, 1.0))
+        normals = immediate.normals
+        normals.extend(s.normal)
+        if s.color is not immediate.color:
+            immediate.color = s.color
+            immediate.color_runs.append((len(normals) // 3 - 1, s.color))
+        if s.texcoords is not immediate.texcoords:
+            immediate.texcoords = s.texcoords
+            immediate.texcoord_runs.append((len(normals) // 3 - 1, tuple(s.texcoords)))
 
 
 def glVertex2f(x, y):
@@ -636,8 +694,11 @@ glVertex4dv = glVertex4iv = glVertex4sv = glVertex4fv
 
 
 def glNormal3f(x, y, z):
-    ctx = current()
-    ctx.state.normal = (float(x), float(y), float(z))
+    try:
+        ctx = _local.context
+        ctx.state.normal = (x + 0.0, y + 0.0, z + 0.0)  # floats (TypeError for non-numbers), cheaper than float()
+    except AttributeError:
+        current().state  # raises ContextError
     if ctx.compiler is not None:
         _attribute_recorder(ctx, "normal", ctx.state.normal)
 
@@ -891,8 +952,15 @@ _MATERIAL_VECTOR = {E.GL_AMBIENT: "ambient", E.GL_DIFFUSE: "diffuse", E.GL_SPECU
                     E.GL_EMISSION: "emission"}
 
 
-@_recorded
+def _recorded_anywhere(fn):
+    """_recorded for the commands GL allows between glBegin and glEnd too (glMaterial)."""
+    return _recorded(fn, inside_begin=True)
+
+
+@_recorded_anywhere
 def _material(ctx, face, pname, params):
+    # Between glBegin and glEnd GL changes the material per vertex; glenv applies the change
+    # to the whole primitive (the batch is drawn at glEnd with the material then current).
     face = _enum(face, _FACES, "glMaterial", "face")
     pname = int(pname)
     if pname not in _MATERIAL_VECTOR and pname not in (E.GL_SHININESS, E.GL_AMBIENT_AND_DIFFUSE,
@@ -973,7 +1041,12 @@ def glColorMaterial(ctx, face, mode):
     face = _enum(face, _FACES, "glColorMaterial", "face")
     mode = _enum(mode, (E.GL_EMISSION, E.GL_AMBIENT, E.GL_DIFFUSE, E.GL_SPECULAR, E.GL_AMBIENT_AND_DIFFUSE),
                  "glColorMaterial", "mode")
+    tracking = ctx.state.enabled(E.GL_COLOR_MATERIAL)
+    if tracking:
+        _track_color_material(ctx)  # the properties tracked so far keep the last colour
     ctx.state.color_material_face, ctx.state.color_material_mode = face, mode
+    if tracking:
+        _track_color_material(ctx)
 
 
 # -- client arrays ------------------------------------------------------------------------
@@ -1537,6 +1610,8 @@ def glGetMaterialfv(face, pname):
     ctx = current()
     _outside_begin(ctx, "glGetMaterialfv")
     face = _enum(face, (E.GL_FRONT, E.GL_BACK), "glGetMaterialfv", "face")
+    if ctx.state.enabled(E.GL_COLOR_MATERIAL):
+        _track_color_material(ctx)
     material = ctx.state.front_material if face == E.GL_FRONT else ctx.state.back_material
     values = {E.GL_AMBIENT: material.ambient, E.GL_DIFFUSE: material.diffuse, E.GL_SPECULAR: material.specular,
               E.GL_EMISSION: material.emission, E.GL_SHININESS: material.shininess}
