@@ -49,17 +49,18 @@ def add_parser(subparsers):
 class Progress:
     """A one-line text bar on stderr, redrawn in place."""
 
-    def __init__(self, label, enabled, stream=sys.stderr):
+    def __init__(self, label, enabled, stream=None):
         self.label, self.enabled, self.stream, self.t0 = label, enabled, stream, time.time()
 
     def __call__(self, done, total):
         if not self.enabled:
             return
+        stream = self.stream or sys.stderr  # looked up late: tests and callers redirect it
         n = int(24 * done / total)
-        self.stream.write(f"\r{self.label} [{'#' * n}{'.' * (24 - n)}] {done}/{total} {time.time() - self.t0:.1f}s")
+        stream.write(f"\r{self.label} [{'#' * n}{'.' * (24 - n)}] {done}/{total} {time.time() - self.t0:.1f}s")
         if done == total:
-            self.stream.write("\n")
-        self.stream.flush()
+            stream.write("\n")
+        stream.flush()
 
 
 def info_lines(path):

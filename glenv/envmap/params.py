@@ -182,12 +182,13 @@ class _Rotated(Parameterization):
 
 
 def _disc_xy(uv):
-    """Image uv -> disc coordinates (x right, y up) in [-1, 1], clamped into the unit disc."""
+    """Image uv -> disc coordinates (x right, y up), clamped into the unit disc, and a mask of
+    the points on or outside the rim (decided before clamping, which rounds)."""
     x = 2 * uv[..., 0] - 1
     y = 1 - 2 * uv[..., 1]
     rho2 = x * x + y * y
     scale = np.where(rho2 > 1, 1 / np.sqrt(np.where(rho2 > 1, rho2, 1)), 1).astype(uv.dtype)
-    return x * scale, y * scale
+    return x * scale, y * scale, rho2 >= 1
 
 
 class SphereMap(_Rotated):
@@ -205,8 +206,10 @@ class SphereMap(_Rotated):
 
     def to_direction(self, uv, face=None):
         uv = _float(uv)
-        x, y = _disc_xy(uv)
-        z = np.sqrt(np.maximum(1 - x * x - y * y, 0))
+        x, y, outside = _disc_xy(uv)
+        # On and outside the rim z is exactly 0 (the clamped point's rounding would leave a
+        # sqrt(ulp)-sized z, and the direction there is that sensitive to z).
+        z = np.where(outside, 0, np.sqrt(np.maximum(1 - x * x - y * y, 0))).astype(uv.dtype)
         r = np.stack([2 * z * x, 2 * z * y, 2 * z * z - 1], axis=-1)
         return self._to_world(_normalize(r))
 
@@ -247,8 +250,8 @@ class AngularMap(_Rotated):
 
     def to_direction(self, uv, face=None):
         uv = _float(uv)
-        x, y = _disc_xy(uv)
-        rho = np.sqrt(x * x + y * y)
+        x, y, outside = _disc_xy(uv)
+        rho = np.where(outside, 1, np.sqrt(x * x + y * y)).astype(uv.dtype)
         theta = np.pi * rho
         k = np.where(rho > 0, np.sin(theta) / np.where(rho > 0, rho, 1), np.pi).astype(uv.dtype)
         d = np.stack([x * k, y * k, -np.cos(theta)], axis=-1)
@@ -311,10 +314,10 @@ class DualParaboloid(_Rotated):
 
     def to_direction(self, uv, face=None):
         uv = _float(uv)
-        px, py = _disc_xy(uv)
+        px, py, outside = _disc_xy(uv)
         back = np.asarray(face) == 1
         # On the paraboloid z = (1 - px^2 - py^2)/2 the point (px, py, z) is along the direction.
-        zz = (1 - px * px - py * py) * uv.dtype.type(0.5)
+        zz = np.where(outside, 0, (1 - px * px - py * py) * uv.dtype.type(0.5)).astype(uv.dtype)
         d = np.stack([np.where(back, px, -px), py, np.where(back, -zz, zz)], axis=-1)
         return self._to_world(_normalize(d))
 

@@ -130,9 +130,25 @@ def fetch_bilinear(data, param, face, uv):
     acc = 0
     for di, dj, wt in ((0, 0, (1 - fx) * (1 - fy)), (0, 1, fx * (1 - fy)),
                        (1, 0, (1 - fx) * fy), (1, 1, fx * fy)):
-        f, i, j = wrap_texels(param, face, i0 + di, j0 + dj, h, w)
-        acc = acc + wt * data[f, i, j]
+        acc = acc + wt * _tap(data, param, face, i0 + di, j0 + dj, h, w)
     return acc
+
+
+def _tap(data, param, face, i, j, h, w):
+    f, wi, wj = wrap_texels(param, face, i, j, h, w)
+    value = data[f, wi, wj]
+    if param.wrap == "cube":
+        # GL seamless cube filtering: a tap past a corner (outside in both directions) is the
+        # mean of the three texels that meet there.
+        corner = ((i < 0) | (i >= h)) & ((j < 0) | (j >= w))
+        if np.any(corner):
+            fc, ic, jc = face[corner], i[corner], j[corner]
+            own = data[fc, np.clip(ic, 0, h - 1), np.clip(jc, 0, w - 1)]
+            fa, ia, ja = wrap_texels(param, fc, np.clip(ic, 0, h - 1), jc, h, w)
+            fb, ib, jb = wrap_texels(param, fc, ic, np.clip(jc, 0, w - 1), h, w)
+            value = value.copy()
+            value[corner] = (own + data[fa, ia, ja] + data[fb, ib, jb]) / 3
+    return value
 
 
 def build_mips_shapes(shape):

@@ -17,10 +17,12 @@ bool neg(float x) { return floatBitsToInt(x) < 0; }
 float sign_not_zero(float x) { return neg(x) ? -1.0 : 1.0; }
 vec3 safe_normalize(vec3 d) { float n = length(d); return n > 0.0 ? d / n : d; }
 
-// Image uv -> disc (x right, y up), clamped into the unit disc.
-vec2 disc_xy(vec2 uv) {
+// Image uv -> disc (x right, y up), clamped into the unit disc; `outside`: on or past the rim,
+// decided before clamping (which rounds).
+vec2 disc_xy(vec2 uv, out bool outside) {
     vec2 p = vec2(2.0 * uv.x - 1.0, 1.0 - 2.0 * uv.y);
-    float rho2 = dot(p, p);
+    float rho2 = p.x * p.x + p.y * p.y;
+    outside = rho2 >= 1.0;
     return rho2 > 1.0 ? p * inversesqrt(rho2) : p;
 }
 
@@ -61,8 +63,9 @@ vec2 sphere_uv(vec3 r) {
 }
 
 vec3 sphere_direction(vec2 uv) {
-    vec2 p = disc_xy(uv);
-    float z = sqrt(max(1.0 - p.x * p.x - p.y * p.y, 0.0));
+    bool outside;
+    vec2 p = disc_xy(uv, outside);
+    float z = outside ? 0.0 : sqrt(max(1.0 - p.x * p.x - p.y * p.y, 0.0));  // exact rim, as on the CPU
     return safe_normalize(vec3(2.0 * z * p.x, 2.0 * z * p.y, 2.0 * z * z - 1.0));
 }
 
@@ -75,8 +78,9 @@ vec2 angular_uv(vec3 d) {
 }
 
 vec3 angular_direction(vec2 uv) {
-    vec2 p = disc_xy(uv);
-    float rho = length(p);
+    bool outside;
+    vec2 p = disc_xy(uv, outside);
+    float rho = outside ? 1.0 : length(p);
     float theta = PI * rho;
     float k = rho > 0.0 ? sin(theta) / rho : PI;
     return safe_normalize(vec3(p * k, -cos(theta)));
@@ -110,8 +114,9 @@ void dual_locate(vec3 d, out int face, out vec2 uv) {
 }
 
 vec3 dual_direction(int face, vec2 uv) {
-    vec2 p = disc_xy(uv);
-    float zz = (1.0 - p.x * p.x - p.y * p.y) * 0.5;
+    bool outside;
+    vec2 p = disc_xy(uv, outside);
+    float zz = outside ? 0.0 : (1.0 - p.x * p.x - p.y * p.y) * 0.5;
     bool back = face == 1;
     return safe_normalize(vec3(back ? p.x : -p.x, p.y, back ? -zz : zz));
 }
