@@ -28,6 +28,7 @@ mip blending), so trilinear cells differ by a little more than the others.
 """
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -434,3 +435,52 @@ def render(scene, filter="linear", ss=1, levels=None):
     coverage = hit.reshape(H, ss, W, ss).mean(axis=(1, 3))
     return ReferenceImage(image=image, mask=coverage == 1.0, coverage=coverage,
                           seconds=time.perf_counter() - start)
+
+
+# -- float32 study of the singular points ------------------------------------------------------
+
+def float32_study(samples=20000):
+    """float32 against float64 for the sphere-map and lat-long formulas near their singular points.
+
+    Directions at angle θ (1e-8 … 1e-1 rad, log-spaced, all azimuths) from r = (0,0,−1) for the
+    sphere map and from the +y pole for lat-long; the float64 value of the exact direction is the
+    truth, the float32 value starts from the direction rounded to float32 (what a shader has).
+    Rows: formula, worst abs error (in s/t for the sphere map, radians of latitude for lat-long),
+    where it happens, and the error at θ ≈ 1e-3 rad.
+    """
+    theta = np.logspace(-8, -1, samples)
+    phi = np.arange(samples) * 2.399963229728653  # golden angle: every azimuth
+    st, ct = np.sin(theta), np.cos(theta)
+    rows = []
+
+    def row(name, err, unit):
+        err = np.where(np.isnan(err), np.inf, err)
+        k = int(np.argmax(err))
+        near = np.abs(np.log10(theta) + 3) < 0.05
+        where = f"θ = {theta[k]:.3g} rad (azimuth {math.degrees(phi[k] % (2 * math.pi)):.0f}°)"
+        if np.isinf(err[k]):
+            where = f"infinite or NaN for θ up to {theta[np.isinf(err)].max():.3g} rad"
+        return {"formula": name, "worst": float(err[k]), "unit": unit, "where": where,
+                "theta": float(theta[k]), "at_1e-3": float(err[near].max())}
+
+    r64 = np.stack([st * np.cos(phi), st * np.sin(phi), -ct], axis=-1)
+    r32 = r64.astype(np.float32)
+    s64, t64 = sphere_map_st(r64)
+    s32, t32 = sphere_map_st(r32)
+    rows.append(row("sphere map, 3-term m", np.maximum(np.abs(s32 - s64), np.abs(t32 - t64)), "s,t"))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x, y, z = r32[:, 0], r32[:, 1], r32[:, 2]
+        m = np.float32(2) * np.sqrt(np.float32(2) * (z + np.float32(1)))
+        s2, t2 = x / m + np.float32(0.5), y / m + np.float32(0.5)
+        rows.append(row("sphere map, 2-term m", np.maximum(np.abs(s2 - s64), np.abs(t2 - t64)), "s,t"))
+
+    d64 = np.stack([st * np.cos(phi), ct, st * np.sin(phi)], axis=-1)  # θ from the +y pole
+    d32 = d64.astype(np.float32)
+    lat_true = np.pi / 2 - theta
+    _, uv32 = LatLong().locate(d32)
+    lat32 = (0.5 - uv32[:, 1].astype(np.float64)) * np.pi
+    rows.append(row("lat-long, atan2 form", np.abs(lat32 - lat_true), "rad"))
+    n32 = d32 / np.sqrt(np.sum(d32 * d32, axis=-1, keepdims=True))
+    v_asin = np.float32(0.5) - np.arcsin(np.clip(n32[:, 1], -1, 1)) / np.float32(np.pi)
+    rows.append(row("lat-long, asin(y) form", np.abs((0.5 - v_asin.astype(np.float64)) * np.pi - lat_true), "rad"))
+    return rows
