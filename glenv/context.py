@@ -222,8 +222,12 @@ class Context:
     def close(self):
         if self.closed:
             return
-        if current_context() is not self and threading.get_ident() == self.owner_thread:
-            self.mgl.__enter__()
+        if threading.get_ident() != self.owner_thread:
+            # its GL objects can only be released where its GL context is current
+            raise ContextError("this glenv context belongs to another thread: close it in the thread that created it")
+        previous = current_context()
+        if previous is not self:
+            self.mgl.__enter__()  # release our objects in our GL context...
         for display_list in self.lists.values():
             if display_list is not None:
                 display_list.release()
@@ -233,8 +237,10 @@ class Context:
         if self._osmesa is not None:
             self._osmesa.release()
         self.closed = True
-        if current_context() is self:
+        if previous is self:
             _local.context = None
+        elif previous is not None and not previous.closed:
+            previous.make_current()  # ...then give the GL binding back to the context current before
 
     def __enter__(self):
         return self.make_current()
