@@ -124,6 +124,11 @@ def _create_backend(backend):
             raise ValueError(f"unknown glenv backend {name!r}: choose one of {', '.join(BACKENDS)}")
         try:
             return name, _FACTORIES[name]()
+        except ImportError as error:  # moderngl itself is missing: no backend can work, say so
+            if "moderngl" in str(error) or getattr(error, "name", None) == "moderngl":
+                raise ContextError(f"glenv needs the moderngl package, which cannot be imported ({error}); "
+                                   "install it: pip install moderngl") from None
+            failures.append(f"{name}: {error}".strip().splitlines()[0])
         except Exception as error:  # each backend fails in its own way; report them all together
             failures.append(f"{name}: {error}".strip().splitlines()[0])
     hints = " or ".join(_INSTALL_HINT[name] for name in order)
