@@ -120,8 +120,9 @@ class Batch:
         self.kind = kind
         self.positions = np.ascontiguousarray(positions, dtype=np.float32)
         self.normals = np.ascontiguousarray(normals, dtype=np.float32)
-        self.colors = np.ascontiguousarray(colors, dtype=np.float32)
-        self.texcoords = np.ascontiguousarray(texcoords, dtype=np.float32)
+        # colours and texcoords may be broadcast views (one value for all vertices): read-only
+        self.colors = np.asarray(colors, dtype=np.float32)
+        self.texcoords = np.asarray(texcoords, dtype=np.float32)
         self.indices = np.ascontiguousarray(indices, dtype=np.int32)
         self.provoking = np.ascontiguousarray(provoking, dtype=np.int32)
         self.edges = edges  # (triangles, 3) bool from edge_flags, or None: every edge is real
@@ -152,6 +153,24 @@ class Batch:
                      np.concatenate([self.provoking, other.provoking + offset]),
                      None if self.edges is None and other.edges is None else
                      np.concatenate([self.edge_mask(), other.edge_mask()]))
+
+    @classmethod
+    def concatenate(cls, batches):
+        """One batch drawing `batches` in order (all of one kind and texture-unit count)."""
+        if len(batches) == 1:
+            return batches[0]
+        offsets = np.cumsum([0] + [len(b.positions) for b in batches[:-1]])
+        edges = None
+        if any(b.edges is not None for b in batches):
+            edges = np.concatenate([b.edge_mask() for b in batches])
+        return cls(batches[0].kind,
+                   np.concatenate([b.positions for b in batches]),
+                   np.concatenate([b.normals for b in batches]),
+                   np.concatenate([b.colors for b in batches]),
+                   np.concatenate([b.texcoords for b in batches], axis=1),
+                   np.concatenate([b.indices + o for b, o in zip(batches, offsets)]),
+                   np.concatenate([b.provoking + o for b, o in zip(batches, offsets)]),
+                   edges)
 
     def edge_mask(self):
         return self.edges if self.edges is not None else np.ones(self.indices.shape, dtype=bool)
@@ -186,22 +205,48 @@ class Batch:
 
 
 class Immediate:
-    """glBegin … glEnd accumulation: each vertex stores its coordinates and the current attributes.
-
-    Attributes are tuples shared between vertices, so a glVertex call costs one append.
+    """glBegin … glEnd accumulation, kept cheap per call: positions and normals go into flat
+    float lists; colours and texture coordinates, which rarely change per vertex, as runs of
+    (first vertex, value) started whenever the current value object changes.
     """
 
-    __slots__ = ("mode", "vertices")
+    __slots__ = ("mode", "vertices", "normals", "color_runs", "texcoord_runs", "color", "texcoords")
 
     def __init__(self, mode):
         self.mode = mode
-        self.vertices = []  # (x, y, z, w, normal, color, texcoords-list)
+        self.vertices = []  # x, y, z, w per vertex (empty: nothing to draw)
+        self.normals = []  # nx, ny, nz per vertex
+        self.color_runs = []
+        self.texcoord_runs = []
+        self.color = self.texcoords = None  # the value objects of the current runs
+
+    def add(self, state, x, y, z, w):
+        """One vertex with the current attributes (glVertex's slow path; gl.py inlines this)."""
+        self.vertices.extend((x, y, z, w))
+        self.normals.extend(state.normal)
+        if state.color is not self.color:
+            self.color = state.color
+            self.color_runs.append((len(self.normals) // 3 - 1, state.color))
+        if state.texcoords is not self.texcoords:
+            self.texcoords = state.texcoords
+            self.texcoord_runs.append((len(self.normals) // 3 - 1, tuple(state.texcoords)))
 
     def to_batch(self, units):
-        vertices = self.vertices
-        n = len(vertices)
-        positions = np.array([v[:4] for v in vertices], dtype=np.float32).reshape(n, 4)
-        normals = np.array([v[4] for v in vertices], dtype=np.float32).reshape(n, 3)
-        colors = np.array([v[5] for v in vertices], dtype=np.float32).reshape(n, 4)
-        texcoords = np.array([v[6][:units] for v in vertices], dtype=np.float32).reshape(n, units, 4)
+        n = len(self.vertices) // 4
+        try:
+            positions = np.array(self.vertices, dtype=np.float32).reshape(n, 4)
+            normals = np.array(self.normals, dtype=np.float32).reshape(n, 3)
+        except (TypeError, ValueError) as exc:
+            raise TypeError(f"glVertex/glNormal: coordinates must be numbers ({exc})") from None
+        colors = _expand_runs(self.color_runs, n, lambda value: value)
+        texcoords = _expand_runs(self.texcoord_runs, n, lambda value: value[:units])
         return Batch.from_primitive(self.mode, positions, normals, colors, texcoords.transpose(1, 0, 2))
+
+
+def _expand_runs(runs, n, pick):
+    """Per-vertex values from [(first vertex, value), ...]."""
+    starts = [start for start, _ in runs] + [n]
+    values = np.array([pick(value) for _, value in runs], dtype=np.float32)
+    if len(runs) == 1:  # one value for every vertex: a broadcast view, no copy
+        return np.broadcast_to(values[0], (n,) + values.shape[1:])
+    return np.repeat(values, np.diff(starts), axis=0)

@@ -598,6 +598,9 @@ def _set_current(ctx, color, normal, texcoords):
     state.texcoords = [old if math.isnan(new[0]) else new for old, new in zip(state.texcoords, texcoords)]
 
 
+_set_current.apply.sets_current = True  # lists.DisplayList merges these ops
+
+
 def _submit(ctx, batch):
     """Draw a batch now, or compile it into the list being built (and draw it if executing)."""
     if batch.empty:

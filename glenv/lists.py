@@ -4,6 +4,8 @@ While a list compiles, the context's current vertex attributes are a shadow that
 "inherited" (NaN): attributes a list never sets come from the current state each time the
 list runs, as in GL. Geometry is uploaded once per list (per shading variant).
 """
+import math
+
 import numpy as np
 
 from . import enums as E
@@ -15,18 +17,32 @@ INHERIT_TEXCOORD = (float("nan"),) * 4
 
 
 class DrawOp:
-    """A recorded batch; attributes still NaN are filled from the state when it runs."""
+    """A recorded batch; attributes still NaN are filled from the state when it runs.
 
-    __slots__ = ("batch", "inherit", "filled")
+    Consecutive draws merge into one op; their batches are concatenated once, when the op is
+    first drawn (merging one glBegin/glEnd at a time would copy the growing arrays each time).
+    """
 
-    def __init__(self, batch):
-        self.batch = batch
-        self.inherit = {
+    __slots__ = ("parts", "_batch", "inherit", "filled")
+
+    def __init__(self, batch, parts=None, inherit=None):
+        self.parts = parts or [batch]
+        self._batch = batch
+        self.inherit = inherit or {
             "normals": bool(np.isnan(batch.normals).any()),
             "colors": bool(np.isnan(batch.colors).any()),
             "texcoords": bool(np.isnan(batch.texcoords).any()),
         }
         self.filled = {}
+
+    @property
+    def batch(self):
+        if self._batch is None:
+            self._batch = Batch.concatenate(self.parts)
+            for part in self.parts:
+                part.release()
+            self.parts = [self._batch]
+        return self._batch
 
     def batch_for(self, state):
         if not any(self.inherit.values()):
@@ -48,10 +64,18 @@ class DrawOp:
         return batch
 
     def can_merge(self, other):
-        return self.batch.can_merge(other.batch)
+        return self.parts[0].can_merge(other.parts[0])
 
     def merged(self, other):
-        return DrawOp(self.batch.merged(other.batch))
+        inherit = {name: self.inherit[name] or other.inherit[name] for name in self.inherit}
+        return DrawOp(None, self.parts + other.parts, inherit)
+
+    def reads(self, current_args):
+        """Whether this draw takes an attribute from the state that `_set_current(*current_args)` sets."""
+        color, normal, texcoords = current_args
+        return ((self.inherit["colors"] and not math.isnan(color[0]))
+                or (self.inherit["normals"] and not math.isnan(normal[0]))
+                or (self.inherit["texcoords"] and any(not math.isnan(t[0]) for t in texcoords)))
 
     def release_filled(self):
         for batch in self.filled.values():
@@ -59,8 +83,19 @@ class DrawOp:
         self.filled.clear()
 
     def release(self):
-        self.batch.release()
+        for part in self.parts:
+            part.release()
         self.release_filled()
+
+
+def _sets_current(op):
+    return isinstance(op, tuple) and getattr(op[0], "sets_current", False)
+
+
+def _combined_current(old, new):
+    """Two consecutive current-attribute ops as one (the later value wins where it sets one)."""
+    pick = lambda a, b: a if math.isnan(b[0]) else b  # noqa: E731
+    return (pick(old[0], new[0]), pick(old[1], new[1]), tuple(pick(a, b) for a, b in zip(old[2], new[2])))
 
 
 class DisplayList:
@@ -70,12 +105,23 @@ class DisplayList:
         self.ops = []  # DrawOp, or (function, args) replayed as function(context, *args)
 
     def add(self, op):
-        last = self.ops[-1] if self.ops else None
-        if isinstance(op, DrawOp) and isinstance(last, DrawOp) and last.can_merge(op):
-            self.ops[-1] = last.merged(op)  # one draw call for consecutive primitives
-            last.release()
-        else:
-            self.ops.append(op)
+        """Append an op, merging where replay cannot tell the difference: consecutive draws
+        become one draw call, also across the current-attribute op each glEnd leaves, when the
+        later draw does not read the attributes that op sets (the op then runs after both)."""
+        ops = self.ops
+        last = ops[-1] if ops else None
+        if _sets_current(op) and _sets_current(last):
+            ops[-1] = (op[0], _combined_current(last[1], op[1]))
+            return
+        if isinstance(op, DrawOp):
+            if isinstance(last, DrawOp) and last.can_merge(op):
+                ops[-1] = last.merged(op)
+                return
+            if (_sets_current(last) and len(ops) >= 2 and isinstance(ops[-2], DrawOp)
+                    and ops[-2].can_merge(op) and not op.reads(last[1])):
+                ops[-2] = ops[-2].merged(op)
+                return
+        ops.append(op)
 
     def release(self):
         for op in self.ops:

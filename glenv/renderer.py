@@ -4,6 +4,7 @@ All raster state goes through rawgl (never through moderngl's cached setters), a
 only when it changed since the last draw.
 """
 import ctypes
+import functools
 import math
 from dataclasses import replace
 
@@ -23,34 +24,48 @@ class GpuBatch:
     """A batch's buffers for one shading variant, and a vertex array per program."""
 
     def __init__(self, mgl, batch, flat):
+        # Attribute arrays are made and uploaded on first use by a program, so a draw pays
+        # only for what its shader reads (no texcoord buffers for untextured programs).
         k = batch.indices.shape[1]
+        n = len(batch.positions)
         if flat:
             order = batch.indices.ravel()
             provoking = np.repeat(batch.provoking, k)
-            arrays = {
-                "a_position": batch.positions[order], "a_normal": batch.normals[order],
-                "a_color": batch.colors[provoking], "a_lit_position": batch.positions[provoking],
-                "a_lit_normal": batch.normals[provoking],
+            self.sources = {
+                "a_position": lambda: batch.positions[order], "a_normal": lambda: batch.normals[order],
+                "a_color": lambda: batch.colors[provoking], "a_lit_position": lambda: batch.positions[provoking],
+                "a_lit_normal": lambda: batch.normals[provoking],
             }
-            texcoords = batch.texcoords[:, order]
+            texcoord = lambda unit: batch.texcoords[unit, order]  # noqa: E731
             self.index = None
         else:
-            arrays = {"a_position": batch.positions, "a_normal": batch.normals, "a_color": batch.colors}
-            texcoords = batch.texcoords
-            self.index = mgl.buffer(batch.indices.astype(np.int32).tobytes())
-        for unit in range(texcoords.shape[0]):
-            arrays[f"a_texcoord{unit}"] = texcoords[unit]
-        self.buffers = {name: (mgl.buffer(np.ascontiguousarray(a, _F32).tobytes()), a.shape[1])
-                        for name, a in arrays.items()}
+            self.sources = {"a_position": lambda: batch.positions, "a_normal": lambda: batch.normals,
+                            "a_color": lambda: batch.colors}
+            texcoord = lambda unit: batch.texcoords[unit]  # noqa: E731
+            indices = batch.indices.ravel()
+            identity = len(indices) == n and bool((indices == np.arange(n, dtype=indices.dtype)).all())
+            # TRIANGLES / LINES / POINTS in order need no index buffer
+            self.index = None if identity else mgl.buffer(indices.astype(np.int32).tobytes())
+        for unit in range(batch.texcoords.shape[0]):
+            self.sources[f"a_texcoord{unit}"] = functools.partial(texcoord, unit)
+        self.buffers = {}
         self.count = batch.indices.size
         self.vaos = {}
         self.mgl = mgl
+
+    def _buffer(self, name):
+        entry = self.buffers.get(name)
+        if entry is None:
+            array = np.ascontiguousarray(self.sources[name](), _F32)
+            entry = self.buffers[name] = (self.mgl.buffer(array.tobytes()), array.shape[1])
+        return entry
 
     def vao(self, program):
         vao = self.vaos.get(program.glo)
         if vao is None:
             used = program.extra["uniforms"]
-            content = [(buffer, f"{size}f", name) for name, (buffer, size) in self.buffers.items() if name in used]
+            content = [(*self._buffer(name), name) for name in self.sources if name in used]
+            content = [(buffer, f"{size}f", name) for buffer, size, name in content]
             vao = self.mgl.vertex_array(program, content, index_buffer=self.index, index_element_size=4)
             self.vaos[program.glo] = vao
         return vao
