@@ -144,13 +144,26 @@ def write_builtin_environment(path=BUILTIN_ENV, width=2048, samples=3):
     return path
 
 
+_builtin_cache = []
+
+
 def builtin_environment():
-    """The built-in studio environment (glenv/data/studio_latlong.png, lat-long 2048x1024)."""
+    """The built-in studio environment (glenv/data/studio_latlong.png, lat-long 2048x1024),
+    read once per process (treat it as read-only)."""
     from .envmap import EnvMap, load
 
-    if BUILTIN_ENV.is_file():
-        return load(BUILTIN_ENV, layout="latlong")
-    return EnvMap.from_function(studio_environment, "latlong", 256)  # a broken install still renders
+    if not _builtin_cache:
+        if BUILTIN_ENV.is_file():
+            _builtin_cache.append(load(BUILTIN_ENV, layout="latlong"))
+        else:  # a broken install still renders
+            _builtin_cache.append(EnvMap.from_function(studio_environment, "latlong", 256))
+    return _builtin_cache[0]
+
+
+def _halve(image):
+    """Box-filter an (H, W, C) image to half size (H, W even)."""
+    h, w = image.shape[:2]
+    return image.reshape(h // 2, 2, w // 2, 2, -1).mean(axis=(1, 3))
 
 
 # -- geometry ------------------------------------------------------------------------------
@@ -627,7 +640,7 @@ class SceneRenderer:
             tex.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
         else:
             tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
-        tex.anisotropy = 8.0
+        # no anisotropic filtering: llvmpipe's speckles isolated 2x2 quads with coarse mip levels
         self.textures.append(tex)
         return tex
 
@@ -653,6 +666,13 @@ class SceneRenderer:
             img = np.repeat(img, 3, -1)
         return img[..., :3]
 
+    def _limited(self, image):
+        """Halved (box filter) while wider than 4 texels per output pixel: a 360-degree map seen
+        in a frame W pixels wide never needs more, and smaller textures mipmap much faster."""
+        while image.shape[1] > 4 * self.width and image.shape[0] % 2 == 0 and image.shape[1] % 2 == 0:
+            image = _halve(image)
+        return image
+
     def map_size(self):
         return self.scene.env_size or int(min(1024, max(128, 2 ** math.ceil(math.log2(max(self.width, self.height) / 2)))))
 
@@ -677,7 +697,7 @@ class SceneRenderer:
         if scene.mapping == "cube":
             self.env_texture = self._texture_cube(self._env_as("cube", size // 2))
         elif scene.mapping == "latlong":
-            self.env_texture = self._texture2d(self._rgb(self._env_as("latlong", size)), True)
+            self.env_texture = self._texture2d(self._limited(self._rgb(self._env_as("latlong", size))), True)
         elif scene.mapping == "cylinder":
             if self.base_image is not None and scene.omap != "reflected":
                 self.env_texture = self._texture2d(self.base_image, True)
@@ -690,7 +710,7 @@ class SceneRenderer:
         if scene.background == "skybox":
             if self.environment.param.name == "latlong":
                 sky = 3
-                self.sky_texture = self._texture2d(self._rgb(self.environment), True)
+                self.sky_texture = self._texture2d(self._limited(self._rgb(self.environment)), True)
             else:
                 sky = 2
                 self.sky_texture = (self.env_texture if scene.mapping == "cube"
