@@ -65,25 +65,26 @@ def bench_sphere(gl):
     gl.glNewList(lst, gl.GL_COMPILE)
     _sphere(gl)
     gl.glEndList()
-    times = []
+    times, cpu = [], []
     for frame in range(FRAMES + 5):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         gl.glCallList(lst)
         gl.glFinish()
         if frame >= 5:  # warm-up: program compilation, buffer upload
             times.append(time.perf_counter() - start)
+            cpu.append(time.process_time() - start_cpu)  # all threads, llvmpipe's included
     pixels = gl.glReadPixels(0, 0, SIZE, SIZE, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
     lit = sum(1 for i in range(0, len(pixels), 4) if pixels[i]) / (SIZE * SIZE)  # the sphere was drawn
-    return {"frame_ms": statistics.median(times) * 1e3, "covered": lit}
+    return {"frame_ms": statistics.median(times) * 1e3, "cpu_ms": statistics.median(cpu) * 1e3, "covered": lit}
 
 
 def bench_immediate(gl):
     _setup(gl)
     normal, vertex = gl.glNormal3f, gl.glVertex3f
-    rates = []
+    rates, cpu_rates = [], []
     for attempt in range(4):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         gl.glBegin(gl.GL_TRIANGLES)
         for i in range(PAIRS):
             normal(0.0, 0.0, 1.0)
@@ -92,7 +93,8 @@ def bench_immediate(gl):
         gl.glFinish()
         if attempt:
             rates.append(PAIRS / (time.perf_counter() - start))
-    return {"pairs_per_s": statistics.median(rates)}
+            cpu_rates.append(PAIRS / max(time.process_time() - start_cpu, 1e-9))
+    return {"pairs_per_s": statistics.median(rates), "cpu_pairs_per_s": statistics.median(cpu_rates)}
 
 
 BENCHES = {"sphere": bench_sphere, "immediate": bench_immediate}
@@ -145,18 +147,19 @@ def main():
             order = ("glenv", "mesa") if round_ % 2 == 0 else ("mesa", "glenv")
             for side in order:
                 results[side].append(run_worker(side, bench))
-        key = "frame_ms" if bench == "sphere" else "pairs_per_s"
-        med = {side: statistics.median(r[key] for r in rs) for side, rs in results.items()}
         renderer = results["mesa"][0]["renderer"]
-        for side in ("glenv", "mesa"):
-            values = ", ".join(f"{r[key]:.3g}" for r in results[side])
-            print(f"  {bench:9s} {side:5s} median {med[side]:.4g} {key}  [{values}]")
-        if bench == "sphere":
+        keys = ("frame_ms", "cpu_ms") if bench == "sphere" else ("pairs_per_s", "cpu_pairs_per_s")
+        for key in keys:
+            med = {side: statistics.median(r[key] for r in rs) for side, rs in results.items()}
+            for side in ("glenv", "mesa"):
+                values = ", ".join(f"{r[key]:.3g}" for r in results[side])
+                print(f"  {bench:9s} {side:5s} median {med[side]:.4g} {key}  [{values}]")
             ratio = med["glenv"] / med["mesa"]
-            print(f"  sphere: glenv frame time = {ratio:.2f}x Mesa's ({renderer}; goal <= 1.0x)")
-        else:
-            ratio = med["glenv"] / med["mesa"]
-            print(f"  immediate: glenv pairs/s = {ratio:.2f}x PyOpenGL-on-Mesa's (goal >= 2x)")
+            clock = "wall clock" if key in ("frame_ms", "pairs_per_s") else "CPU time, all threads"
+            if bench == "sphere":
+                print(f"  sphere: glenv frame time = {ratio:.2f}x Mesa's ({clock}; {renderer}; goal <= 1.0x)")
+            else:
+                print(f"  immediate: glenv pairs/s = {ratio:.2f}x PyOpenGL-on-Mesa's ({clock}; goal >= 2x)")
     return 0
 
 

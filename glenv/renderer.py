@@ -98,6 +98,20 @@ class _Uniforms:
             self.program[name].write(np.ascontiguousarray(np.asarray(m, _F32).T).tobytes())
 
 
+def _material_values(m):
+    return (m.ambient, m.diffuse, m.specular, m.emission, m.shininess)
+
+
+def _lighting_fingerprint(state):
+    """Everything _set_lighting uploads, as a comparable tuple."""
+    enables = state.enables
+    lights = tuple((l.ambient, l.diffuse, l.specular, l.position, l.spot_direction, l.spot_exponent,
+                    l.spot_cutoff, l.attenuation)
+                   for i, l in enumerate(state.lights) if enables.get(E.GL_LIGHT0 + i))
+    return (lights, state.light_model_ambient, _material_values(state.front_material),
+            _material_values(state.back_material))
+
+
 def _bool(value):
     return 1 if value else 0
 
@@ -208,17 +222,28 @@ class Renderer:
 
     def _set_uniforms(self, state, key, program):
         u = _Uniforms(program)
+        # A program keeps its uniforms between draws: skip what is unchanged since this
+        # program's last draw. Matrices are never modified in place (matrix.py / gl.py replace
+        # the stack's top), so the same object means the same values; lighting is compared by value.
+        last = program.extra.setdefault("last_uniforms", {})
         modelview = state.modelview.top
-        u.matrix("u_modelview", modelview)
-        u.matrix("u_projection", state.projection.top)
-        if key.needs_normal:
-            inverse = safe_inverse(modelview)
-            u.set("u_normal_matrix", np.ascontiguousarray(inverse[:3, :3]))  # (M^-1)^T, column-major = M^-1 rows
-            row = inverse[2, :3]
-            length2 = float(row @ row)
-            u.set("u_normal_rescale", 1.0 / math.sqrt(length2) if length2 >= 1e-12 else 1.0)
+        if last.get("modelview") is not modelview:
+            u.matrix("u_modelview", modelview)
+            if key.needs_normal:
+                inverse = safe_inverse(modelview)
+                u.set("u_normal_matrix", np.ascontiguousarray(inverse[:3, :3]))  # (M^-1)^T, column-major = M^-1 rows
+                row = inverse[2, :3]
+                length2 = float(row @ row)
+                u.set("u_normal_rescale", 1.0 / math.sqrt(length2) if length2 >= 1e-12 else 1.0)
+            last["modelview"] = modelview
+        if last.get("projection") is not state.projection.top:
+            u.matrix("u_projection", state.projection.top)
+            last["projection"] = state.projection.top
         if key.lights is not None:
-            self._set_lighting(state, u)
+            fingerprint = _lighting_fingerprint(state)
+            if last.get("lighting") != fingerprint:
+                self._set_lighting(state, u)
+                last["lighting"] = fingerprint
         if key.units:
             count = len(key.units)
             u.set("u_texture_matrix", np.stack([
