@@ -4,7 +4,8 @@
 
 The environment is a smooth analytic function of direction (analytic_env). Each source map
 holds its exact texel-centre values at a resolution with the same texel density as the target;
-the converted map is compared with the exact values at its own texel centres (point filters:
+the converted map is compared with the exact values at its own texel centres inside its domain
+(the corners around a disc do not count; GL never samples them) (point filters:
 nearest, bilinear) and with the exact texel means (16x16 stratified, for the averaging filters:
 supersampled, area), since a filtered texel is meant to hold its footprint's mean.
 """
@@ -79,14 +80,18 @@ def table(size=64, device="gpu", samples=4, filters=S.FILTERS, names=NAMES, upsa
 
 
 def covered(dst, size, src):
-    """Mask of target texels whose direction the source covers (the cylinder has no poles)."""
+    """Target texels that count: centre inside the target's domain (not the corners around a
+    disc, which GL never samples) and a direction the source covers (the cylinder has no poles)."""
     dst = P.get(dst)
     h, w = dst.face_shape(size)
-    if src != "cylindrical":
-        return np.ones((dst.faces, h, w), bool)
-    d = S.evaluate(lambda v: v, dst, size)
-    cyl = P.Cylindrical()
-    return np.abs(d[..., 1]) <= 0.5 * cyl.height * np.hypot(d[..., 0], d[..., 2])
+    uv = S.evaluate(lambda v: v, dst, size)  # only for the shape
+    rows, cols = np.mgrid[0:h, 0:w]
+    centres = np.stack([(cols + 0.5) / w, (rows + 0.5) / h], axis=-1)
+    mask = np.broadcast_to(dst.inside(centres), uv.shape[:-1]).copy()
+    if src == "cylindrical":
+        d = uv
+        mask &= np.abs(d[..., 1]) <= 0.5 * P.Cylindrical().height * np.hypot(d[..., 0], d[..., 2])
+    return mask
 
 
 def markdown(rows, filters=S.FILTERS, size=64, device="gpu", samples=4):

@@ -33,6 +33,8 @@ def add_arguments(p):
     p.add_argument("--face-names", default="posx", choices=tuple(L.FACE_NAME_SETS), help="six-file output naming")
     p.add_argument("--flip-x", action="store_true", help="input cube faces are mirrored in x (some tools)")
     p.add_argument("--flip-y", action="store_true", help="input cube faces are mirrored in y")
+    p.add_argument("--view", metavar="X,Y,Z", help="viewing direction of a sphere/mirrorball/angular "
+                   "output (default 0,0,-1: eye space)")
     p.add_argument("--device", default="gpu", choices=("gpu", "cpu"), help="gpu (moderngl) or the float64 cpu path")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
@@ -95,6 +97,19 @@ def _target(dst, output):
     return P.get(dst), None
 
 
+def _with_view(param, text):
+    if param.name not in ("sphere", "mirrorball", "angular"):
+        raise EnvMapError(f"--view applies to sphere, mirrorball and angular outputs, not {param.name}")
+    try:
+        forward = [float(v) for v in text.split(",")]
+    except ValueError:
+        forward = []
+    if len(forward) != 3 or not any(forward):
+        raise EnvMapError(f"--view needs three numbers X,Y,Z, not all 0; got {text!r}")
+    up = (0.0, 0.0, 1.0) if abs(forward[1]) > 0.99 * max(abs(v) for v in forward) else (0.0, 1.0, 0.0)
+    return type(param)(rotation=P.look_rotation(forward, up))
+
+
 def run(args):
     """Run `glenv convert` from parsed arguments; 0 on success, 2 on bad input (one stderr line)."""
     try:
@@ -111,6 +126,8 @@ def run(args):
             raise EnvMapError(f"unknown --from {args.src!r}; choose one of {', '.join(LAYOUTS)}")
         env = load(args.input, src_layout, args.flip_x, args.flip_y)
         to, out_layout = _target(args.dst, args.output)
+        if args.view:
+            to = _with_view(to, args.view)
         size = args.size or default_size(env, to)
         h, w = to.face_shape(size)
         label = f"{os.path.basename(args.input)} -> {os.path.basename(args.output)}"

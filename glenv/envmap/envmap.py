@@ -134,6 +134,26 @@ class EnvMap:
             return self.data
         return np.ascontiguousarray(self.image()[::-1])
 
+    def to_gl(self):
+        """What glTexImage2D needs, free of any GL library: {'target': GL_TEXTURE_CUBE_MAP or
+        GL_TEXTURE_2D, 'images': [(image target, (H, W, C) float32), ...]} in gl_image order."""
+        from .. import enums
+
+        pixels = self.gl_image()
+        if self.param.name == "cube":
+            return {"target": enums.GL_TEXTURE_CUBE_MAP,
+                    "images": [(enums.GL_TEXTURE_CUBE_MAP_POSITIVE_X + i, pixels[i]) for i in range(6)]}
+        return {"target": enums.GL_TEXTURE_2D, "images": [(enums.GL_TEXTURE_2D, pixels)]}
+
+    def face_list(self, flip_x=False, flip_y=False):
+        """The faces as a list of (H, W, C) arrays (GL order for a cube), optionally mirrored."""
+        return [L._orient(f, flip_x, flip_y).copy() for f in self.data]
+
+    def sphere_map(self, forward=(0.0, 0.0, -1.0), up=(0.0, 1.0, 0.0), size=None, **kwargs):
+        """The GL sphere map a viewer looking along `forward` would use: each texel holds the
+        environment in its reflection direction (convert() it back for the inverse)."""
+        return self.convert(P.SphereMap(rotation=P.look_rotation(forward, up)), size=size, **kwargs)
+
     def upload(self, ctx, dtype="f4"):
         """moderngl texture of this map on `ctx` (moderngl.Context or object with .mgl):
         texture_cube for cube maps, a 2D texture (gl_image orientation) otherwise."""

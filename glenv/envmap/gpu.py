@@ -62,10 +62,10 @@ class Converter:
         if src.faces == 6:
             tex = self.ctx.texture_cube((w, h), c, np.ascontiguousarray(data, np.float32), dtype="f4")
         else:
-            # Mip levels cannot carry a wrap ring; level 0 for the other filters does (see convert.frag).
-            raw = data if filter == "area" else S.pad_faces(data, src)
-            tex = self.ctx.texture_array((raw.shape[2], raw.shape[1], f), c,
-                                         np.ascontiguousarray(raw, np.float32), dtype="f4")
+            if filter == "area":  # mip levels cannot carry a wrap ring (see convert.frag)
+                tex = self.ctx.texture_array((w, h, f), c, np.ascontiguousarray(data), dtype="f4")
+            else:
+                tex = self.padded_texture(data, src)
             tex.repeat_x = filter == "area" and src.wrap in ("latlong", "cylindrical")
             tex.repeat_y = False
         if filter == "area":
@@ -75,6 +75,20 @@ class Converter:
             tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
         else:
             tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
+        return tex
+
+    def padded_texture(self, data, src):
+        """The faces with their wrap ring (sampling.pad_faces), written in place: the face data
+        goes up as it is, without a padded copy of it."""
+        f, h, w, c = data.shape
+        tex = self.ctx.texture_array((w + 2, h + 2, f), c, dtype="f4")
+        tex.write(np.ascontiguousarray(data), viewport=(1, 1, 0, w, h, f))
+        top, bottom, left, right = (np.ascontiguousarray(a, np.float32) for a in S.ring_texels(data, src))
+        for face in range(f):
+            tex.write(top[face], viewport=(0, 0, face, w + 2, 1, 1))
+            tex.write(bottom[face], viewport=(0, h + 1, face, w + 2, 1, 1))
+            tex.write(left[face], viewport=(0, 1, face, 1, h, 1))
+            tex.write(right[face], viewport=(w + 1, 1, face, 1, h, 1))
         return tex
 
     def run(self, data, src, dst, size, filter, samples, jitter, seed, progress):

@@ -73,6 +73,10 @@ class Parameterization:
         """(face, uv) for any parameterization: the uniform form the converters use."""
         raise NotImplementedError
 
+    def inside(self, uv):
+        """True where uv lies in the map's domain (False in the corners around a disc)."""
+        return np.ones(np.shape(uv)[:-1], bool)
+
     def face_shape(self, size):
         """(height, width) of one face for an output of nominal size `size` (= face height)."""
         return size, int(round(size * self.aspect))
@@ -191,17 +195,32 @@ def _disc_xy(uv):
     return x * scale, y * scale, rho2 >= 1
 
 
-class SphereMap(_Rotated):
+class _Disc:
+    """Mixin for maps whose domain is the unit disc of each face."""
+
+    def inside(self, uv):
+        x, y = 2 * uv[..., 0] - 1, 1 - 2 * uv[..., 1]
+        return x * x + y * y < 1
+
+
+class SphereMap(_Disc, _Rotated):
     """GL_SPHERE_MAP in eye space (viewer looks along -z, up +y); u = s, v = 1 - t.
 
     `rotation` (world->eye, see look_rotation) builds the map for a given view direction;
     without it directions are taken as eye space. Inverse: REFERENCE §5, r = 2z(x, y, z) - (0,0,1).
+    Texgen's (0,0,-1) -> (0.5, 0.5) is sphere_map_st; to_uv, which reads the stored map, gives
+    that direction's rim texel (1, 0.5) instead.
     """
 
     name = "sphere"
 
     def locate(self, directions):
-        s, t = sphere_map_st(self._to_local(directions))
+        r = self._to_local(directions)
+        s, t = sphere_map_st(r)
+        # GL texgen sends r = (0,0,-1) to the centre (sphere_map_st keeps that), but a sphere
+        # map stores that direction only on its rim: reading the map, take the rim at (1, 0.5).
+        away = (r[..., 0] == 0) & (r[..., 1] == 0) & (r[..., 2] < 0)
+        s = np.where(away, 1, s).astype(s.dtype)
         return np.zeros(s.shape, np.int64), np.stack([s, 1 - t], axis=-1)
 
     def to_direction(self, uv, face=None):
@@ -224,7 +243,7 @@ class MirrorBall(SphereMap):
     name = "mirrorball"
 
 
-class AngularMap(_Rotated):
+class AngularMap(_Disc, _Rotated):
     """Debevec's light-probe (angular) map: radius = angle from -z / pi, x right, y up.
 
     The centre looks along -z (forward), the rim is +z (+z itself maps to (1, 0.5)); equal
@@ -291,7 +310,7 @@ class LatLong(_Rotated):
         return self._to_world(_normalize(d))
 
 
-class DualParaboloid(_Rotated):
+class DualParaboloid(_Disc, _Rotated):
     """Heidrich & Seidel paraboloids: face 0 the +z hemisphere, face 1 the -z one (sign bit).
 
     Each disc is seen from the centre (x right when looking along -z, so face 0 has -x right):

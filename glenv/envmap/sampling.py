@@ -94,18 +94,25 @@ def wrap_texels(param, face, i, j, h, w):
     return face, np.clip(i, 0, h - 1), np.clip(j, 0, w - 1)
 
 
-def pad_faces(data, param):
-    """(F, H+2, W+2, C): each face with a one-texel ring holding the texels `wrap_texels` says
-    lie there, so that clamped bilinear on the padded face equals wrapped bilinear on the face.
-    (The GPU path uploads this; for a cube the ring would be the neighbouring faces.)"""
+def ring_texels(data, param):
+    """The one-texel ring around each face: (top row, bottom row, left column, right column),
+    each (F, n, C), holding the texels `wrap_texels` says lie there. Rows run from column -1 to
+    W (corners included), columns from row 0 to H-1."""
     f, h, w, c = data.shape
-    out = np.empty((f, h + 2, w + 2, c), data.dtype)
-    out[:, 1:-1, 1:-1] = data
     ring_i = np.concatenate([np.full(w + 2, -1), np.full(w + 2, h), np.arange(h), np.arange(h)])
     ring_j = np.concatenate([np.arange(-1, w + 1), np.arange(-1, w + 1), np.full(h, -1), np.full(h, w)])
-    for face in range(f):
-        fi, i, j = wrap_texels(param, np.full(ring_i.shape, face), ring_i, ring_j, h, w)
-        out[face, ring_i + 1, ring_j + 1] = data[fi, i, j]
+    values = np.stack([data[wrap_texels(param, np.full(ring_i.shape, face), ring_i, ring_j, h, w)]
+                       for face in range(f)])
+    return np.split(values, [w + 2, 2 * w + 4, 2 * w + 4 + h], axis=1)
+
+
+def pad_faces(data, param):
+    """(F, H+2, W+2, C): each face inside its ring_texels, so that clamped bilinear on the padded
+    face equals wrapped bilinear on the face (what the GPU path samples)."""
+    top, bottom, left, right = ring_texels(data, param)
+    out = np.empty((data.shape[0], data.shape[1] + 2, data.shape[2] + 2, data.shape[3]), data.dtype)
+    out[:, 1:-1, 1:-1] = data
+    out[:, 0], out[:, -1], out[:, 1:-1, 0], out[:, 1:-1, -1] = top, bottom, left, right
     return out
 
 

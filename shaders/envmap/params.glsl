@@ -56,7 +56,8 @@ vec3 cube_direction(int face, vec2 uv) {
 }
 
 vec2 sphere_uv(vec3 r) {
-    // 3-term form; r = (0,0,-1) gives the centre, as Mesa's TNL path.
+    // 3-term form. Reading a stored map, r = (0,0,-1) is its rim (texgen would give the centre).
+    if (r.x == 0.0 && r.y == 0.0 && r.z < 0.0) return vec2(1.0, 0.5);
     float m = 2.0 * sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));
     if (m == 0.0) return vec2(0.5);
     return vec2(r.x / m + 0.5, 1.0 - (r.y / m + 0.5));

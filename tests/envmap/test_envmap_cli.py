@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from glenv.envmap import EnvMap, load
+from glenv.envmap import EnvMap, SphereMap, evaluate, load, look_rotation
 from glenv.envmap import cli
 from glenv.envmap.accuracy import analytic_env
 
@@ -105,3 +105,26 @@ def test_module_entry_point(tmp_path, latlong_png):
     proc = subprocess.run([sys.executable, "-m", "glenv.envmap.cli", "--info", str(latlong_png)],
                           capture_output=True, text=True, env=env, timeout=60)
     assert proc.returncode == 0 and "latlong" in proc.stdout
+
+
+def test_sphere_map_for_a_view_from_the_command_line(tmp_path, latlong_png, capsys):
+    out = tmp_path / "sphere.png"
+    assert run(latlong_png, out, "--to", "sphere", "--view", "1,0,0", "--size", "16",
+               "--device", "cpu", "--quiet") == 0
+    sm = load(out, layout="sphere")
+    exact = evaluate(analytic_env, SphereMap(rotation=look_rotation((1, 0, 0))), 16)
+    unrotated = evaluate(analytic_env, "sphere", 16)
+    assert np.sqrt(np.mean((sm.data - exact) ** 2)) < 2 / 255
+    assert np.sqrt(np.mean((sm.data - unrotated) ** 2)) > 10 / 255
+    # looking along +x, the disc centre reflects back along -x
+    centre = sm.data[0, 7:9, 7:9].mean(axis=(0, 1))
+    np.testing.assert_allclose(centre, analytic_env(np.array([-1.0, 0, 0])), atol=0.02)
+    assert run(latlong_png, tmp_path / "c.png", "--to", "cube", "--view", "1,0,0") == 2
+    assert "--view applies" in capsys.readouterr().err
+
+
+def test_glenv_main_dispatches_convert(latlong_png, capsys):
+    from glenv.cli import main
+
+    assert main(["convert", "--info", str(latlong_png)]) == 0
+    assert "latlong" in capsys.readouterr().out

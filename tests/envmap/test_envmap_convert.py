@@ -187,3 +187,23 @@ def test_bad_arguments():
         env.convert("cube", size=0, device="cpu")
     with pytest.raises(ValueError, match="device"):
         env.convert("cube", size=4, device="tpu")
+
+
+def test_to_gl_hands_over_images_in_upload_order():
+    from glenv import enums
+
+    cube = EnvMap.from_function(analytic_env, "cube", 4)
+    gl = cube.to_gl()
+    assert gl["target"] == enums.GL_TEXTURE_CUBE_MAP
+    assert [t for t, _ in gl["images"]] == [enums.GL_TEXTURE_CUBE_MAP_POSITIVE_X + i for i in range(6)]
+    np.testing.assert_array_equal(gl["images"][3][1], cube.data[3])
+    ll = EnvMap.from_function(analytic_env, "latlong", 4).to_gl()
+    assert ll["target"] == enums.GL_TEXTURE_2D and ll["images"][0][1].shape == (4, 8, 3)
+    assert len(cube.face_list()) == 6 and np.array_equal(cube.face_list(flip_x=True)[0], cube.data[0][:, ::-1])
+
+
+def test_sphere_map_helper_matches_explicit_rotation():
+    env = EnvMap.from_function(analytic_env, "cube", 16)
+    a = env.sphere_map(forward=(0.2, 0.1, -1), size=8, device="cpu")
+    b = env.convert(P.SphereMap(rotation=look_rotation((0.2, 0.1, -1))), size=8, device="cpu")
+    np.testing.assert_array_equal(a.data, b.data)

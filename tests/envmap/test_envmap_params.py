@@ -39,8 +39,6 @@ def extreme_directions():
 def test_round_trip_float64_random_and_extreme(name, rng):
     p = P.get(name)
     d = np.concatenate([unit(rng, 5000), extreme_directions()])
-    if name in ("sphere", "mirrorball"):
-        d = d[d[:, 2] != -1]  # GL maps r = (0,0,-1) to the centre (tested below), not invertible
     back = round_trip(p, d)
     err = np.linalg.norm(back - d, axis=1)
     if name == "cylindrical":
@@ -55,8 +53,6 @@ def test_round_trip_float64_random_and_extreme(name, rng):
 def test_float32_stays_float32_and_close(name, rng):
     p = P.get(name)
     d = np.concatenate([unit(rng, 2000), extreme_directions()])
-    if name in ("sphere", "mirrorball"):
-        d = d[d[:, 2] != -1]
     f64, uv64 = p.locate(d)
     f32, uv32 = p.locate(d.astype(np.float32))
     assert uv32.dtype == np.float32
@@ -139,8 +135,11 @@ def test_sphere_map_gl_formula_and_pole():
     s32, _ = P.sphere_map_st(np.array([[2.4e-4, 0, -1]], np.float32))
     assert np.isfinite(s32[0]) and abs(s32[0] - 1) < 1e-3
     # image v runs down: GL t = 1 - v
-    _, uv = P.SphereMap().locate(r[:1])
+    _, uv = P.SphereMap().locate(r[:2])
     assert uv[0, 1] == pytest.approx(1 - t[0])
+    # reading a stored map, -z is on the rim, not at the centre texgen gives
+    assert tuple(uv[1]) == (1.0, 0.5)
+    np.testing.assert_allclose(P.SphereMap().to_direction(uv[1:2]), [[0, 0, -1]], atol=1e-15)
 
 
 def test_sphere_map_inverse_is_reference_formula():
