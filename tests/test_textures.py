@@ -474,3 +474,82 @@ def test_shader_cache_counts_distinct_keys():
         assert stats["hits"] == 12 * 2 - 3
     finally:
         ctx.close()
+
+
+GLU_MIPMAPS = program("""
+    try:
+        from OpenGL.GLU import gluBuild2DMipmaps, gluBuild1DMipmaps, gluScaleImage
+    except ImportError:  # glenv.glu re-exports them once the GLU side lands
+        from glenv.mipmaps import gluBuild2DMipmaps, gluBuild1DMipmaps, gluScaleImage
+    def image(w, h, n, seed):
+        return ((np.arange(w * h * n).reshape(h, w, n) * (37 + seed) + seed * 11) % 251).astype(np.uint8)
+    for name, (w, h, fmt, n, internal, align) in CASES.items():
+        tex = glGenTextures(1)
+        glBindTexture(GL_TEXTURE_2D, tex)
+        glPixelStorei(GL_UNPACK_ALIGNMENT, align)
+        data = image(w, h, n, len(name))
+        if align == 4 and (w * n) % 4:
+            data = np.concatenate([data.reshape(h, w * n), np.zeros((h, (-(w * n)) % 4), np.uint8)], 1)
+        record(name + "_rc", gluBuild2DMipmaps(GL_TEXTURE_2D, internal, w, h, fmt, GL_UNSIGNED_BYTE, data))
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4)
+        level = 0
+        while glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_WIDTH) > 0 and level < 16:
+            record("%s_%d_size" % (name, level), (glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_WIDTH),
+                                                 glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_HEIGHT)))
+            record("%s_%d" % (name, level), glGetTexImage(GL_TEXTURE_2D, level, GL_RGBA, GL_UNSIGNED_BYTE))
+            level += 1
+    tex = glGenTextures(1)
+    glBindTexture(GL_TEXTURE_1D, tex)
+    record("1d_rc", gluBuild1DMipmaps(GL_TEXTURE_1D, GL_RGB, 11, GL_RGB, GL_UNSIGNED_BYTE, image(11, 1, 3, 5)))
+    for level in range(5):
+        record("1d_%d" % level, glGetTexImage(GL_TEXTURE_1D, level, GL_RGB, GL_UNSIGNED_BYTE))
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1); glPixelStorei(GL_PACK_ALIGNMENT, 1)
+    out = np.zeros(12 * 3 * 3, np.uint8)
+    record("scaled_rc", gluScaleImage(GL_RGB, 7, 5, GL_UNSIGNED_BYTE, image(7, 5, 3, 2), 12, 3, GL_UNSIGNED_BYTE, out))
+    record("scaled", out)
+    out = np.zeros(4 * 2, np.uint8)
+    gluScaleImage(GL_LUMINANCE, 9, 9, GL_UNSIGNED_BYTE, image(9, 9, 1, 4), 4, 2, GL_UNSIGNED_BYTE, out)
+    record("scaled_down", out)
+""")
+GLU_CASES = {
+    "rgba16x8": (16, 8, "GL_RGBA", 4, "GL_RGBA", 4), "rgb13x7": (13, 7, "GL_RGB", 3, "GL_RGB", 1),
+    "rgb6x6": (6, 6, "GL_RGB", 3, "3", 4), "lum5x3": (5, 3, "GL_LUMINANCE", 1, "GL_LUMINANCE", 1),
+    "la3x12": (3, 12, "GL_LUMINANCE_ALPHA", 2, "GL_LUMINANCE_ALPHA", 2), "rgb2x8": (2, 8, "GL_RGB", 3, "GL_RGB", 4),
+    "rgba1x1": (1, 1, "GL_RGBA", 4, "GL_RGBA", 4),
+}
+
+
+def test_glu_mipmaps_match_libglu_levels():
+    cases = "{" + ", ".join(f"{k!r}: ({w}, {h}, {f}, {n}, {i}, {a})" for k, (w, h, f, n, i, a) in GLU_CASES.items()) + "}"
+    source = GLU_MIPMAPS.replace("CASES", cases)
+    comparison = O.compare_programs(source, 16, 16)
+    records = _records_equal(comparison)
+    assert records["rgb13x7_0_size"] == (16, 8) and records["rgb6x6_0_size"] == (8, 8)  # 3·2^k rounds up
+    assert records["rgba16x8_4_size"] == (1, 1) and "rgba16x8_5_size" not in records
+
+
+GLU_SCENE = program("""
+    try:
+        from OpenGL.GLU import gluBuild2DMipmaps
+    except ImportError:
+        from glenv.mipmaps import gluBuild2DMipmaps
+    y, x = np.mgrid[0:40, 0:50]
+    img = np.stack([(x * 5) % 256, (y * 6) % 256, ((x // 5 + y // 5) % 2) * 255], -1).astype(np.uint8)
+    tex = glGenTextures(1)
+    glBindTexture(GL_TEXTURE_2D, tex)
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+    gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGB, 50, 40, GL_RGB, GL_UNSIGNED_BYTE, img)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR)
+    glEnable(GL_TEXTURE_2D)
+    glMatrixMode(GL_PROJECTION); glFrustum(-0.1, 0.1, -0.08, 0.08, 0.1, 50.0); glMatrixMode(GL_MODELVIEW)
+    glTranslatef(0, -0.3, -3); glRotatef(-70, 1, 0, 0)
+    glBegin(GL_QUADS)
+    glTexCoord2f(0, 0); glVertex2f(-2, -4); glTexCoord2f(8, 0); glVertex2f(2, -4)
+    glTexCoord2f(8, 16); glVertex2f(2, 12); glTexCoord2f(0, 16); glVertex2f(-2, 12)
+    glEnd()
+""")
+
+
+def test_glu_mipmaps_in_perspective():
+    comparison = O.compare_programs(GLU_SCENE, W, H)
+    comparison.assert_close(name="textures-glu-mipmaps")
