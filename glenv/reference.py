@@ -344,39 +344,53 @@ def quad_lod(mapping, r, face, s, t, hit, size):
     """λ per sample from coarse 2×2-quad derivatives (window quads: rows paired from the bottom).
 
     r, face, s, t, hit: (H, W[, 3]) arrays top row first; size: (level-0 width, height) in texels.
-    A quad whose neighbour samples miss the object takes the other row / column, else λ = 0.
+    A quad whose neighbour samples miss the object takes the other row / column; a quad with no
+    pair of hits in a direction borrows the mean derivative of its neighbouring quads (the GPU
+    extrapolates helper pixels along the triangle instead), else λ = 0.
     """
     hgt, wid = hit.shape
     W0, H0 = size
     lam = np.zeros(hit.shape)
-    # pad to even sizes; the bottom row of a window quad is the odd image row when H is even
-    off = hgt % 2  # rows are paired from the bottom of the frame
-    for qi in range(off, hgt - 1, 2):
-        rows = (qi + 1, qi)  # (bottom, top) of the quad in image rows
-        for_row = []
-        for row in rows:
-            a, b = slice(0, wid - 1 - (wid % 2), 2), slice(1, wid - (wid % 2), 2)
-            for_row.append((row, a, b))
-        cols = (slice(0, wid - 1 - (wid % 2), 2), slice(1, wid - (wid % 2), 2))
-        # x derivatives along each row of the quad, y derivatives along each column
-        ds_x = []
-        for row, a, b in for_row:
-            ds_x.append(_diff(mapping, r, face, s, t, hit, (row, a), (row, b), (rows[0], cols[0])))
-        ds_y = []
-        for col in cols:
-            ds_y.append(_diff(mapping, r, face, s, t, hit, (rows[0], col), (rows[1], col), (rows[0], cols[0])))
-        dx = np.where(np.isfinite(ds_x[0][0]), 0, 1)
-        gx = [np.where(dx == 0, ds_x[0][k], ds_x[1][k]) for k in range(2)]
-        dy = np.where(np.isfinite(ds_y[0][0]), 0, 1)
-        gy = [np.where(dy == 0, ds_y[0][k], ds_y[1][k]) for k in range(2)]
-        rho_x = np.hypot(gx[0] * W0, gx[1] * H0)
-        rho_y = np.hypot(gy[0] * W0, gy[1] * H0)
-        rho = np.fmax(rho_x, rho_y)
-        q = np.where(np.isfinite(rho) & (rho > 0), np.log2(np.where(rho > 0, rho, 1.0)), 0.0)
-        q = np.repeat(q, 2)[: wid - (wid % 2)]
-        lam[qi, : wid - (wid % 2)] = q
-        lam[qi + 1, : wid - (wid % 2)] = q
+    top = np.arange(hgt % 2, hgt - 1, 2)  # rows are paired from the bottom of the frame
+    left = np.arange(0, wid - 1, 2)
+    if top.size == 0 or left.size == 0:
+        return lam
+    bottom, right = top + 1, left + 1
+    p00 = (bottom[:, None], left[None, :])  # the quad's first (window bottom-left) pixel
+    p10 = (bottom[:, None], right[None, :])
+    p01 = (top[:, None], left[None, :])
+    p11 = (top[:, None], right[None, :])
+    gx = _prefer(_diff(mapping, r, face, s, t, hit, p00, p10, p00), _diff(mapping, r, face, s, t, hit, p01, p11, p00))
+    gy = _prefer(_diff(mapping, r, face, s, t, hit, p00, p01, p00), _diff(mapping, r, face, s, t, hit, p10, p11, p00))
+    any_hit = hit[p00] | hit[p10] | hit[p01] | hit[p11]
+    gx, gy = _borrow(gx, any_hit), _borrow(gy, any_hit)
+    rho = np.fmax(np.hypot(gx[0] * W0, gx[1] * H0), np.hypot(gy[0] * W0, gy[1] * H0))
+    q = np.where(np.isfinite(rho) & (rho > 0), np.log2(np.where(rho > 0, rho, 1.0)), 0.0)
+    q = np.repeat(q, 2, axis=1)
+    lam[top[0]:bottom[-1] + 1, :q.shape[1]] = np.repeat(q, 2, axis=0)
     return lam
+
+
+def _prefer(a, b):
+    ok = np.isfinite(a[0])
+    return np.where(ok, a[0], b[0]), np.where(ok, a[1], b[1])
+
+
+def _borrow(g, wanted, rounds=2):
+    """Fill NaN quad derivatives that `wanted` from the mean of their finite 4-neighbours."""
+    g = [np.array(c, dtype=np.float64) for c in g]
+    for _ in range(rounds):
+        missing = ~np.isfinite(g[0]) & wanted
+        if not missing.any():
+            break
+        for k in range(2):
+            c = g[k]
+            pad = np.pad(c, 1, constant_values=np.nan)
+            stack = np.stack([pad[:-2, 1:-1], pad[2:, 1:-1], pad[1:-1, :-2], pad[1:-1, 2:]])
+            valid = np.isfinite(stack)
+            mean = np.where(valid, stack, 0).sum(0) / np.maximum(valid.sum(0), 1)
+            g[k] = np.where(missing & valid.any(0), mean, c)
+    return g
 
 
 def _diff(mapping, r, face, s, t, hit, p0, p1, ref):
