@@ -267,16 +267,18 @@ class MesaCell:
 def _time_glenv(member, runs):
     times = []
     for _ in range(runs):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         member.frame()
-        times.append(time.perf_counter() - t0)
+        times.append((time.perf_counter() - t0, time.process_time() - c0))
     return times
 
 
 def time_interleaved(members, warmup, runs, per_round=2):
     """Frame times per member, in rounds that cycle through the members, so a change in the
     machine's load falls on all of them alike. Each round starts with one untimed frame
-    (the switch of context); `runs` timed frames per member in all."""
+    (the switch of context); `runs` timed frames per member in all. Wall time and the process's
+    CPU time (llvmpipe rasterizes on threads of the same process, so CPU time counts all the
+    work and is far less sensitive to other processes on a shared machine)."""
     times = [[] for _ in members]
 
     def timer(m):
@@ -291,7 +293,12 @@ def time_interleaved(members, warmup, runs, per_round=2):
                 m.activate()
                 timer(m)(1)
                 t.extend(timer(m)(min(per_round, runs - len(t))))
-    return [{"median": statistics.median(t), "min": min(t), "times": t} for t in times]
+    out = []
+    for t in times:
+        wall, cpu = [w for w, _ in t], [c for _, c in t]
+        out.append({"median": statistics.median(wall), "min": min(wall), "times": wall,
+                    "cpu_median": statistics.median(cpu), "cpu_min": min(cpu)})
+    return out
 
 
 def render_cell(cell, width, height, warmup=2, runs=7):
@@ -406,6 +413,8 @@ def run_grid(cells, width=512, height=512, warmup=2, runs=7, mesa=True, quiet=Fa
                         row["mesa_ms"] = mesa_timing["median"] * 1e3
                         row["x_mesa"] = timing["median"] / mesa_timing["median"]
                         row["x_mesa_min"] = timing["min"] / mesa_timing["min"]
+                        row["mesa_cpu_ms"] = mesa_timing["cpu_median"] * 1e3
+                        row["x_mesa_cpu"] = timing["cpu_median"] / mesa_timing["cpu_median"]
                         row["mesa_rms"] = error_stats(mesa_image, ref)["rms"]
                         diff = imagediff.compare(frame[..., :3], mesa_image[..., :3])
                         row["vs_mesa_rms"], row["vs_mesa_max"] = diff.rms, diff.max_abs
@@ -416,6 +425,7 @@ def run_grid(cells, width=512, height=512, warmup=2, runs=7, mesa=True, quiet=Fa
                     f, v = group_rows["fragment"], group_rows["vertex"]
                     f["x_vertex"] = f["ms"] / v["ms"]
                     f["x_vertex_min"] = f["ms_min"] / v["ms_min"]
+                    f["x_vertex_cpu"] = f["cpu_ms"] / v["cpu_ms"]
             finally:
                 for m in members:
                     m.close()
@@ -433,7 +443,7 @@ def _row(cell, member, timing, frame, ref, width, height):
     row["id"] = cell.id
     row["width"], row["height"] = width, height
     t = timing["median"]
-    row.update(ms=t * 1e3, ms_min=timing["min"] * 1e3, triangles=member.triangles,
+    row.update(ms=t * 1e3, ms_min=timing["min"] * 1e3, cpu_ms=timing["cpu_median"] * 1e3, triangles=member.triangles,
                programs=member.stats["compiled"], mtri_s=member.triangles / t / 1e6,
                mpix_s=width * height * cell.ss ** 2 / t / 1e6, ref_seconds=ref.seconds, ref_x=ref.seconds / t)
     row.update(error_stats(frame, ref))
@@ -457,11 +467,14 @@ def _fmt(v, spec):
     return format(v, spec)
 
 
-COLUMNS = (("object", "object", "s"), ("mapping", "map", "s"), ("eval", "eval", "s"), ("segments", "seg", "d"),
-           ("env_size", "env", "d"), ("filter", "filter", "s"), ("ss", "ss", "d"), ("ms", "ms", ".2f"),
-           ("x_mesa", "×Mesa", ".2f"), ("x_vertex", "×vert", ".2f"), ("rms", "RMS", ".3f"), ("max", "max", ".1f"),
-           ("psnr", "PSNR", ".1f"), ("mesa_rms", "MesaRMS", ".3f"), ("programs", "progs", "d"),
-           ("mtri_s", "Mtri/s", ".2f"), ("mpix_s", "Mpix/s", ".1f"), ("ref_x", "ref×", ".0f"))
+COLUMNS = (
+    ("object", "object", "s"), ("mapping", "map", "s"), ("eval", "eval", "s"), ("segments", "seg", "d"),
+    ("env_size", "env", "d"), ("filter", "filter", "s"), ("ss", "ss", "d"), ("ms", "ms", ".2f"),
+    ("cpu_ms", "cpu ms", ".2f"), ("x_mesa", "×Mesa", ".2f"), ("x_mesa_cpu", "×Mesa cpu", ".2f"),
+    ("x_vertex", "×vert", ".2f"), ("x_vertex_cpu", "×vert cpu", ".2f"), ("rms", "RMS", ".3f"),
+    ("max", "max", ".1f"), ("psnr", "PSNR", ".1f"), ("mesa_rms", "MesaRMS", ".3f"), ("programs", "progs", "d"),
+    ("mtri_s", "Mtri/s", ".2f"), ("mpix_s", "Mpix/s", ".1f"), ("ref_x", "ref×", ".0f"),
+)
 
 
 def format_table(rows, markdown=False):
@@ -590,10 +603,11 @@ def summary(result):
     for key, what in (("x_mesa", "glenv per-vertex / Mesa compat"), ("x_vertex", "per-fragment / per-vertex")):
         med = [r[key] for r in rows if key in r]
         mins = [r[key + "_min"] for r in rows if key + "_min" in r]
+        cpus = [r[key + "_cpu"] for r in rows if key + "_cpu" in r]
         if med:
-            lines.append(f"{what} frame time over {len(med)} cells: ratio of medians: median {np.median(med):.2f}x, "
-                         f"worst {max(med):.2f}x; ratio of best frames: median {np.median(mins):.2f}x, "
-                         f"worst {max(mins):.2f}x")
+            lines.append(f"{what} over {len(med)} cells: wall time (ratio of medians) median {np.median(med):.2f}x, "
+                         f"worst {max(med):.2f}x; best frames {np.median(mins):.2f}x; CPU time "
+                         f"{np.median(cpus):.2f}x (worst {max(cpus):.2f}x)")
     return lines
 
 

@@ -192,9 +192,9 @@ def _serve(requests, replies):
                 lst = current[2]
                 reply = []
                 for _ in range(message[1]):
-                    t0 = time.perf_counter()
+                    t0, c0 = time.perf_counter(), time.process_time()
                     frame(GL, lst)
-                    reply.append(time.perf_counter() - t0)
+                    reply.append((time.perf_counter() - t0, time.process_time() - c0))
             elif kind == "image":
                 spec = current[1]
                 reply = _read_frame(GL, spec["width"], spec["height"])
@@ -247,6 +247,7 @@ class MesaWorker:
         return info
 
     def time(self, runs):
+        """(wall seconds, process CPU seconds) of each of `runs` frames."""
         return self._call("time", int(runs))
 
     def image(self):
@@ -280,7 +281,7 @@ def run_mesa(cells, warmup=3, runs=7):
         for spec in cells:
             mesa.setup(spec)
             mesa.time(warmup)
-            times = mesa.time(runs)
+            times = [wall for wall, _ in mesa.time(runs)]
             out["cells"][spec["id"]] = {"timing": {"median": statistics.median(times), "min": min(times),
                                                    "times": times}, "image": mesa.image()}
             out["renderer"] = mesa.renderer
