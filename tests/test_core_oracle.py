@@ -539,6 +539,23 @@ LISTS = {
         glCallLists(3, GL_UNSIGNED_BYTE, bytes([1, 0, 2]))
         record("base", glGetIntegerv(GL_LIST_BASE))
     """,
+    "merged-draws-inherit-then-set": """
+        flat2d()
+        lst = glGenLists(1)
+        glNewList(lst, GL_COMPILE)           # draw 1 inherits the colour, draw 2 sets it, draw 3 keeps it
+        glBegin(GL_QUADS); glVertex2f(-1, -1); glVertex2f(-0.4, -1); glVertex2f(-0.4, 0.9); glVertex2f(-1, 0.9); glEnd()
+        glBegin(GL_TRIANGLES); glColor3f(1, 0.5, 0); glVertex2f(-0.3, -1); glVertex2f(0.3, -1); glVertex2f(0, 0.9); glEnd()
+        glBegin(GL_TRIANGLES); glVertex2f(0.4, -1); glVertex2f(1, -1); glVertex2f(0.7, 0.9); glEnd()
+        glNormal3f(0, 1, 0)
+        glEndList()
+        glColor3f(0.2, 0.4, 1.0)
+        glPushMatrix(); glScalef(1, 0.5, 1); glTranslatef(0, 0.9, 0); glCallList(lst); glPopMatrix()
+        record("after-first", glGetFloatv(GL_CURRENT_COLOR))
+        glColor3f(0.0, 1.0, 0.3)
+        glPushMatrix(); glScalef(1, 0.5, 1); glTranslatef(0, -1.0, 0); glCallList(lst); glPopMatrix()
+        record("after-second", glGetFloatv(GL_CURRENT_COLOR))
+        record("normal", glGetFloatv(GL_CURRENT_NORMAL))
+    """,
     "attributes-inherited-flat": """
         flat2d()
         lst = glGenLists(1)
