@@ -513,76 +513,87 @@ SERIES_COLORS = {("sphere", "vertex"): (31, 119, 180), ("sphere", "fragment"): (
                  ("latlong", "vertex"): (44, 160, 44), ("latlong", "fragment"): (152, 223, 138)}
 
 
-def plot(rows, path, title="glenv bench: time vs error"):
-    """The Pareto chart (log time × log RMS), one series per mapping × evaluation, with Pillow."""
+def _log_ticks(lo, hi):
+    ticks = []
+    for dec in range(math.floor(lo) - 1, math.ceil(hi) + 1):
+        for m in (1, 2, 5):
+            v = math.log10(m) + dec
+            if lo <= v <= hi:
+                ticks.append((v, f"{m * 10 ** dec:g}"))
+    return ticks
+
+
+def plot(rows, path, title="glenv bench: frame time vs error against glenv.reference"):
+    """The Pareto chart (log time × log RMS), one panel per object, one series per mapping ×
+    evaluation, each with its Pareto front; drawn with Pillow (no matplotlib)."""
     from PIL import Image, ImageDraw, ImageFont
 
-    W, H, left, right, top, bottom = 960, 620, 80, 220, 50, 60
+    pts = [r for r in rows if r.get("rms") is not None and not math.isnan(r["rms"]) and r["ms"] > 0]
+    objects = [o for o in GRID["object"] if any(r["object"] == o for r in pts)] or ["-"]
+    pw, ph, left, gap, legend, top, bottom = 520, 520, 70, 40, 200, 60, 60
+    W = left + len(objects) * pw + (len(objects) - 1) * gap + legend
+    H = top + ph + bottom
     img = Image.new("RGB", (W, H), "white")
     d = ImageDraw.Draw(img)
     font = ImageFont.load_default()
-    pts = [r for r in rows if r.get("rms") is not None and not math.isnan(r["rms"]) and r["ms"] > 0]
+    d.text((left, 12), title, fill="black", font=font)
     if not pts:
         d.text((left, top), "no cells with an error figure", fill="black", font=font)
         img.save(path)
         return path
-    xs = [math.log10(r["ms"]) for r in pts]
-    ys = [math.log10(max(r["rms"], 1e-2)) for r in pts]
-    x0, x1 = math.floor(min(xs) * 4) / 4, math.ceil(max(xs) * 4) / 4 + 1e-9
-    y0, y1 = math.floor(min(ys) * 2) / 2, math.ceil(max(ys) * 2) / 2 + 1e-9
-    if x1 - x0 < 0.25:
-        x1 = x0 + 0.25
-    if y1 - y0 < 0.5:
-        y1 = y0 + 0.5
+    ylog = [math.log10(max(r["rms"], 1e-2)) for r in pts]
+    xlog = [math.log10(r["ms"]) for r in pts]
+    x0, x1 = math.floor(min(xlog) * 4) / 4, math.ceil(max(xlog) * 4) / 4 + 1e-9
+    y0, y1 = math.floor(min(ylog) * 4) / 4, math.ceil(max(ylog) * 4) / 4 + 1e-9
+    x1, y1 = max(x1, x0 + 0.25), max(y1, y0 + 0.5)
+    for k, obj in enumerate(objects):
+        ox = left + k * (pw + gap)
 
-    def px(x, y):
-        return (left + (x - x0) / (x1 - x0) * (W - left - right), H - bottom - (y - y0) / (y1 - y0) * (H - top - bottom))
+        def px(x, y, ox=ox):
+            return ox + (x - x0) / (x1 - x0) * pw, top + ph - (y - y0) / (y1 - y0) * ph
 
-    d.rectangle([left, top, W - right, H - bottom], outline="black")
-    for dec in range(math.floor(x0), math.ceil(x1) + 1):
-        for m in (1, 2, 5):
-            v = math.log10(m) + dec
-            if x0 <= v <= x1:
-                X, _ = px(v, y0)
-                d.line([X, top, X, H - bottom], fill=(225, 225, 225))
-                d.text((X - 8, H - bottom + 6), f"{m * 10 ** dec:g}", fill="black", font=font)
-    for dec in range(math.floor(y0), math.ceil(y1) + 1):
-        for m in (1, 2, 5):
-            v = math.log10(m) + dec
-            if y0 <= v <= y1:
-                _, Y = px(x0, v)
-                d.line([left, Y, W - right, Y], fill=(225, 225, 225))
-                d.text((left - 40, Y - 6), f"{m * 10 ** dec:g}", fill="black", font=font)
-    if y0 <= 0 <= y1:  # the 1-level budget line
-        _, Y = px(x0, 0)
-        d.line([left, Y, W - right, Y], fill=(120, 120, 120), width=1)
-        d.text((W - right - 70, Y - 14), "RMS 1 level", fill=(90, 90, 90), font=font)
-    d.text((left, 15), title, fill="black", font=font)
-    d.text(((W - right + left) // 2 - 70, H - 25), "median frame time (ms, log)", fill="black", font=font)
-    d.text((5, top - 20), "RMS error vs reference (levels, log)", fill="black", font=font)
-    ly = top
+        for v, label in _log_ticks(x0, x1):
+            X, _ = px(v, y0)
+            d.line([X, top, X, top + ph], fill=(228, 228, 228))
+            d.text((X - 6, top + ph + 6), label, fill="black", font=font)
+        for v, label in _log_ticks(y0, y1):
+            _, Y = px(x0, v)
+            d.line([ox, Y, ox + pw, Y], fill=(228, 228, 228))
+            if k == 0:
+                d.text((ox - 32, Y - 6), label, fill="black", font=font)
+        if y0 <= 0 <= y1:  # the 1-level budget line
+            _, Y = px(x0, 0)
+            d.line([ox, Y, ox + pw, Y], fill=(110, 110, 110))
+            d.text((ox + pw - 75, Y - 14), "RMS 1 level", fill=(90, 90, 90), font=font)
+        d.rectangle([ox, top, ox + pw, top + ph], outline="black")
+        d.text((ox + pw // 2 - 20, top - 16), f"{obj}", fill="black", font=font)
+        d.text((ox + pw // 2 - 80, top + ph + 24), "median frame time (ms, log)", fill="black", font=font)
+        for (mapping, ev), color in SERIES_COLORS.items():
+            series = [r for r in pts if r["object"] == obj and r["mapping"] == mapping and r["eval"] == ev]
+            for r in series:
+                X, Y = px(math.log10(r["ms"]), math.log10(max(r["rms"], 1e-2)))
+                if ev == "vertex":
+                    d.ellipse([X - 3, Y - 3, X + 3, Y + 3], fill=color, outline=color)
+                else:
+                    d.rectangle([X - 3, Y - 3, X + 3, Y + 3], outline=color, width=2)
+            front = [px(math.log10(r["ms"]), math.log10(max(r["rms"], 1e-2))) for r in pareto(series)]
+            stairs = []
+            for a, b in zip(front, front[1:]):  # a staircase: the best error so far holds until the next cell
+                stairs += [a, (b[0], a[1])]
+            stairs += front[-1:]
+            if len(stairs) > 1:
+                d.line(stairs, fill=color, width=2)
+    d.text((4, top - 16), "RMS error vs reference (levels, log)", fill="black", font=font)
+    lx, ly = W - legend + 15, top
     for (mapping, ev), color in SERIES_COLORS.items():
-        series = [r for r in pts if r["mapping"] == mapping and r["eval"] == ev]
-        if not series:
-            continue
-        for r in series:
-            X, Y = px(math.log10(r["ms"]), math.log10(max(r["rms"], 1e-2)))
-            if ev == "vertex":
-                d.ellipse([X - 3, Y - 3, X + 3, Y + 3], fill=color, outline=color)
-            else:
-                d.rectangle([X - 3, Y - 3, X + 3, Y + 3], outline=color, width=2)
-        front = pareto(series)
-        line = [px(math.log10(r["ms"]), math.log10(max(r["rms"], 1e-2))) for r in front]
-        if len(line) > 1:
-            d.line(line, fill=color, width=2)
-        d.rectangle([W - right + 15, ly + 3, W - right + 27, ly + 13], fill=color)
-        d.text((W - right + 33, ly + 2), f"{mapping} map, per {ev}", fill="black", font=font)
+        d.rectangle([lx, ly + 3, lx + 12, ly + 13], fill=color)
+        d.text((lx + 18, ly + 2), f"{mapping} map, per {ev}", fill="black", font=font)
         ly += 20
-    d.text((W - right + 15, ly + 10), "lines: Pareto front", fill=(90, 90, 90), font=font)
-    d.text((W - right + 15, ly + 26), "dots: per vertex", fill=(90, 90, 90), font=font)
-    d.text((W - right + 15, ly + 42), "squares: per fragment", fill=(90, 90, 90), font=font)
+    for line in ("lines: Pareto fronts", "dots: per vertex", "squares: per fragment"):
+        ly += 16
+        d.text((lx, ly), line, fill=(90, 90, 90), font=font)
     tmp = str(path) + ".tmp.png"
-    img.save(tmp)
+    img.save(tmp, format="PNG")
     os.replace(tmp, path)
     return path
 
