@@ -701,6 +701,9 @@ def run(args):
 
 
 def main(argv=None):
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["--"]:  # `glenv bench -- --quick` (an argparse REMAINDER passes the "--" on)
+        argv = argv[1:]
     parser = _configure(argparse.ArgumentParser(prog="glenv bench", description=__doc__,
                                                 formatter_class=argparse.RawDescriptionHelpFormatter))
     return run(parser.parse_args(argv))
