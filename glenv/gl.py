@@ -576,6 +576,8 @@ def glEnd():
                 return
         _fail(E.GL_INVALID_OPERATION, "glEnd", "glEnd without glBegin")
     ctx.immediate = None
+    normal = ctx.state.normal
+    ctx.state.normal = (float(normal[0]), float(normal[1]), float(normal[2]))  # glNormal3f stored it raw
     if immediate.vertices:
         _submit(ctx, immediate.to_batch(MAX_TEXTURE_UNITS))
         if ctx.compiler is not None:
@@ -699,6 +701,10 @@ glVertex4dv = glVertex4iv = glVertex4sv = glVertex4fv
 def glNormal3f(x, y, z):
     try:
         ctx = _local.context
+        if ctx.immediate is not None:
+            # inside glBegin/glEnd (the hot path) glEnd's conversion checks the numbers
+            ctx.state.normal = (x, y, z)
+            return
         ctx.state.normal = (x + 0.0, y + 0.0, z + 0.0)  # floats (TypeError for non-numbers), cheaper than float()
     except AttributeError:
         current().state  # raises ContextError
