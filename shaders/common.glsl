@@ -28,11 +28,13 @@ vec3 reflect_eye(vec4 eye, vec3 n) {
 }
 
 // GL_SPHERE_MAP with the 3-term m (exact for unnormalized r); r = (0,0,-1) gives (0.5, 0.5).
+// |r.x|, |r.y| <= m/2 exactly, so (s,t) lies in [0,1]; inversesqrt may be 2 ulp low, and the
+// clamp keeps s = 1 + 2^-22 from wrapping to 0 under GL_REPEAT near the pole.
 vec2 sphere_map(vec3 r) {
     float m2 = r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0);
     if (m2 <= 0.0) return vec2(0.5);
     float inv_m = 0.5 * inversesqrt(m2);
-    return r.xy * inv_m + 0.5;
+    return clamp(r.xy * inv_m + 0.5, 0.0, 1.0);
 }
 
 // Generated coordinates for the modes in `modes` (compile-time constants, so each loop
