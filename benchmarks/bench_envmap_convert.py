@@ -49,35 +49,50 @@ def main(argv=None):
     t = time.perf_counter()
     env.convert("cube", size=8)  # context + program compilation
     setup = time.perf_counter() - t
+    try:
+        import py360convert
+    except ImportError:
+        py360convert = None
+        print("py360convert not installed (pip install py360convert): glenv timings only")
+    image = latlong[0]
 
     def glenv_round_trip():
         cube = env.convert("cube", size=n, filter="bilinear")
         return cube, cube.convert("latlong", size=h, filter="bilinear")
 
-    t_glenv, (cube, back) = best_of(args.repeat, glenv_round_trip)
-    t_to_cube, _ = best_of(args.repeat, lambda: env.convert("cube", size=n))
-    print(f"machine: {platform.node()} {platform.machine()}, {os.cpu_count()} cores, "
-          f"{time.strftime('%Y-%m-%d')}")
-    print(f"input: lat-long {w}x{h} float32 RGB; cube faces {n}^2; bilinear")
-    print(f"glenv    round trip {t_glenv:.3f} s (to cube {t_to_cube:.3f} s; first-call setup {setup:.2f} s)")
-    print(f"glenv    RMS cube vs exact {rms(cube.data, exact_cube):.2e}, round trip vs input {rms(back.data, latlong):.2e}")
-
-    try:
-        import py360convert
-    except ImportError:
-        print("py360convert not installed (pip install py360convert): no comparison")
-        return 0
-    image = latlong[0]
-
     def p360_round_trip():
         faces = py360convert.e2c(image, face_w=n, mode="bilinear", cube_format="list")
         return py360convert.c2e(faces, h, w, mode="bilinear", cube_format="list")
 
-    t_p360, p_back = best_of(max(1, args.repeat - 1), p360_round_trip)
+    # Interleaved, best of each: other load on the machine slows both alike.
+    # CPU seconds (this process, llvmpipe's threads included) are reported too: they do not
+    # depend on what else the machine runs.
+    t_glenv, t_p360, c_glenv, c_p360 = [], [], [], []
+    for _ in range(args.repeat):
+        t, c = time.perf_counter(), time.process_time()
+        cube, back = glenv_round_trip()
+        t_glenv.append(time.perf_counter() - t)
+        c_glenv.append(time.process_time() - c)
+        if py360convert:
+            t, c = time.perf_counter(), time.process_time()
+            p_back = p360_round_trip()
+            t_p360.append(time.perf_counter() - t)
+            c_p360.append(time.process_time() - c)
+    print(f"machine: {platform.node()} {platform.machine()} {platform.processor() or ''}, {os.cpu_count()} cores, "
+          f"load {os.getloadavg()[0]:.1f}, {time.strftime('%Y-%m-%d %H:%M')}")
+    print(f"input: lat-long {w}x{h} float32 RGB; cube faces {n}^2; bilinear both ways")
+    print(f"glenv    round trip {min(t_glenv):.3f} s wall, {min(c_glenv):.3f} s CPU "
+          f"(first-call setup {setup:.2f} s, not included)")
+    print(f"glenv    RMS cube vs exact {rms(cube.data, exact_cube):.2e}, round trip vs input {rms(back.data, latlong):.2e}")
+    if not py360convert:
+        return 0
     err_glenv, err_p360 = rms(back.data[0], image), rms(p_back, image)
-    print(f"py360    round trip {t_p360:.3f} s, RMS round trip vs input {err_p360:.2e}")
-    print(f"speed-up {t_p360 / t_glenv:.1f}x at {'equal or lower' if err_glenv <= err_p360 * 1.05 else 'HIGHER'} "
-          f"error ({err_glenv:.2e} vs {err_p360:.2e})")
+    print(f"py360    round trip {min(t_p360):.3f} s wall, {min(c_p360):.3f} s CPU, "
+          f"RMS round trip vs input {err_p360:.2e}")
+    ratios = sorted(p / g for p, g in zip(t_p360, t_glenv))
+    print(f"speed-up {min(t_p360) / min(t_glenv):.1f}x wall (best vs best; per-round median "
+          f"{ratios[len(ratios) // 2]:.1f}x), {min(c_p360) / min(c_glenv):.1f}x CPU time "
+          f"at {'equal or lower' if err_glenv <= err_p360 else 'HIGHER'} error ({err_glenv:.2e} vs {err_p360:.2e})")
     return 0
 
 

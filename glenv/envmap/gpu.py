@@ -1,4 +1,6 @@
 """GPU conversion on moderngl: one draw per output face, the same math as sampling.convert_cpu."""
+import collections
+
 import numpy as np
 
 from . import params as P
@@ -34,7 +36,10 @@ class Converter:
     def __init__(self, ctx):
         self.ctx = ctx
         self.programs = {}
-        self.target = None  # (size, texture, framebuffer), kept: allocating 128 MB costs ~70 ms
+        # Kept between calls: llvmpipe spends ~70 ms allocating a 100 MB texture and ~7 ms
+        # writing it, so recent source textures and framebuffers are reused (see release()).
+        # Four entries: a round trip (lat-long -> cube -> lat-long) keeps two of each.
+        self.kept = collections.OrderedDict()  # key -> tuple of moderngl objects
 
     @classmethod
     def for_context(cls, ctx):
@@ -59,13 +64,18 @@ class Converter:
         import moderngl
 
         f, h, w, c = data.shape
-        if src.faces == 6:
-            tex = self.ctx.texture_cube((w, h), c, np.ascontiguousarray(data, np.float32), dtype="f4")
+        data = np.ascontiguousarray(data, np.float32)
+        cube, padded = src.faces == 6, src.faces != 6 and filter != "area"
+        size = (w, h) if cube else ((w + 2, h + 2, f) if padded else (w, h, f))
+        tex = self.texture(("cube" if cube else "array", size, c, filter == "area"))
+        if cube:
+            for face in range(6):
+                tex.write(face, data[face])
+        elif padded:  # mip levels cannot carry a wrap ring (see convert.frag)
+            self.write_padded(tex, data, src)
         else:
-            if filter == "area":  # mip levels cannot carry a wrap ring (see convert.frag)
-                tex = self.ctx.texture_array((w, h, f), c, np.ascontiguousarray(data), dtype="f4")
-            else:
-                tex = self.padded_texture(data, src)
+            tex.write(data)
+        if not cube:
             tex.repeat_x = filter == "area" and src.wrap in ("latlong", "cylindrical")
             tex.repeat_y = False
         if filter == "area":
@@ -77,19 +87,41 @@ class Converter:
             tex.filter = (moderngl.LINEAR, moderngl.LINEAR)
         return tex
 
-    def padded_texture(self, data, src):
+    KEEP = 4
+
+    def keep(self, key, make):
+        """The objects `make()` builds for `key`, reused while among the KEEP most recent."""
+        if key in self.kept:
+            self.kept.move_to_end(key)
+        else:
+            self.kept[key] = make()
+            while len(self.kept) > self.KEEP:
+                for obj in self.kept.popitem(last=False)[1]:
+                    obj.release()
+        return self.kept[key]
+
+    def texture(self, key):
+        kind, size, c, _ = key
+        make = self.ctx.texture_cube if kind == "cube" else self.ctx.texture_array
+        return self.keep(("source",) + key, lambda: (make(size, c, dtype="f4"),))[0]
+
+    def release(self):
+        """Free the kept textures and framebuffers (they are rebuilt on the next call)."""
+        while self.kept:
+            for obj in self.kept.popitem()[1]:
+                obj.release()
+
+    def write_padded(self, tex, data, src):
         """The faces with their wrap ring (sampling.pad_faces), written in place: the face data
         goes up as it is, without a padded copy of it."""
         f, h, w, c = data.shape
-        tex = self.ctx.texture_array((w + 2, h + 2, f), c, dtype="f4")
-        tex.write(np.ascontiguousarray(data), viewport=(1, 1, 0, w, h, f))
+        tex.write(data, viewport=(1, 1, 0, w, h, f))
         top, bottom, left, right = (np.ascontiguousarray(a, np.float32) for a in S.ring_texels(data, src))
         for face in range(f):
             tex.write(top[face], viewport=(0, 0, face, w + 2, 1, 1))
             tex.write(bottom[face], viewport=(0, h + 1, face, w + 2, 1, 1))
             tex.write(left[face], viewport=(0, 1, face, 1, h, 1))
             tex.write(right[face], viewport=(w + 1, 1, face, 1, h, 1))
-        return tex
 
     def run(self, data, src, dst, size, filter, samples, jitter, seed, progress):
         ctx = self.ctx
@@ -129,17 +161,21 @@ class Converter:
                     progress(face + 1, dst.faces)
         finally:
             vao.release()
-            tex.release()
         return out
 
     def framebuffer(self, w, h):
-        if self.target is None or self.target[0] != (w, h):
-            if self.target is not None:
-                self.target[2].release()
-                self.target[1].release()
+        def make():
             tex = self.ctx.texture((w, h), 4, dtype="f4")
-            self.target = ((w, h), tex, self.ctx.framebuffer(color_attachments=[tex]))
-        return self.target[2]
+            return self.ctx.framebuffer(color_attachments=[tex]), tex
+
+        return self.keep(("target", w, h), make)[0]
+
+
+def release(ctx=None):
+    """Free the textures glenv.envmap keeps on `ctx` between conversions."""
+    conv = Converter._per_context.get(id(get_context(ctx)))
+    if conv is not None:
+        conv.release()
 
 
 def _rot(param):
