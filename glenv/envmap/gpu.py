@@ -13,6 +13,7 @@ WRAP_IDS = {"clamp": 0, "cube": 0, "latlong": 1, "octahedral": 2, "cylindrical":
 FILTER_IDS = {"nearest": 0, "bilinear": 1, "supersampled": 2, "area": 3}
 
 _standalone = None
+SOURCE_UNIT = 15  # away from the low units the fixed-function emulation binds
 
 
 def get_context(ctx=None):
@@ -134,33 +135,35 @@ class Converter:
         fbo = self.framebuffer(dw, dh)
         vao = ctx.vertex_array(prog, [])
         out = np.empty((dst.faces, dh, dw, c), np.float32)
-        try:
-            tex.use(0)
-            name = "src_cube" if src.faces == 6 else "src_tex"
-            if name in prog:
-                prog[name].value = 0
-            uniforms = {
-                "src_rot": _rot(src), "dst_rot": _rot(dst),
-                "src_height": getattr(src, "height", 2.0), "dst_height": getattr(dst, "height", 2.0),
-                "src_size": (data.shape[2], data.shape[1]), "dst_size": (dw, dh),
-                "seed": int(seed) & 0xFFFFFFFF,
-                "max_lod": float(len(S.build_mips_shapes(data.shape)) - 1),
-            }
-            for key, value in uniforms.items():
-                if key in prog:  # the compiler drops uniforms a variant does not use
-                    prog[key].value = value
-            fbo.use()
-            ctx.viewport = (0, 0, dw, dh)
-            for face in range(dst.faces):
-                if "dst_face" in prog:
-                    prog["dst_face"].value = face
-                vao.render(mode=ctx.TRIANGLES, vertices=3)
-                # Framebuffer row 0 is gl_FragCoord.y = 0.5, which the shader made texel row 0.
-                fbo.read_into(out[face], components=c, dtype="f4")
-                if progress:
-                    progress(face + 1, dst.faces)
-        finally:
-            vao.release()
+        name = "src_cube" if src.faces == 6 else "src_tex"
+        if name in prog:
+            prog[name].value = SOURCE_UNIT
+        uniforms = {
+            "src_rot": _rot(src), "dst_rot": _rot(dst),
+            "src_height": getattr(src, "height", 2.0), "dst_height": getattr(dst, "height", 2.0),
+            "src_size": (data.shape[2], data.shape[1]), "dst_size": (dw, dh),
+            "seed": int(seed) & 0xFFFFFFFF,
+            "max_lod": float(len(S.build_mips_shapes(data.shape)) - 1),
+        }
+        for key, value in uniforms.items():
+            if key in prog:  # the compiler drops uniforms a variant does not use
+                prog[key].value = value
+        fbo.viewport = (0, 0, dw, dh)
+        # The scope restores the caller's framebuffer and enable flags (a glenv.Context may be
+        # mid-frame with depth test or blending on); the source sits on a unit of its own.
+        with ctx.scope(fbo, enable_only=0):
+            tex.use(SOURCE_UNIT)
+            try:
+                for face in range(dst.faces):
+                    if "dst_face" in prog:
+                        prog["dst_face"].value = face
+                    vao.render(mode=ctx.TRIANGLES, vertices=3)
+                    # Framebuffer row 0 is gl_FragCoord.y = 0.5, which the shader made texel row 0.
+                    fbo.read_into(out[face], components=c, dtype="f4")
+                    if progress:
+                        progress(face + 1, dst.faces)
+            finally:
+                vao.release()
         return out
 
     def framebuffer(self, w, h):

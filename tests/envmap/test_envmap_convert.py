@@ -207,3 +207,24 @@ def test_sphere_map_helper_matches_explicit_rotation():
     a = env.sphere_map(forward=(0.2, 0.1, -1), size=8, device="cpu")
     b = env.convert(P.SphereMap(rotation=look_rotation((0.2, 0.1, -1))), size=8, device="cpu")
     np.testing.assert_array_equal(a.data, b.data)
+
+
+def test_caller_state_survives_and_does_not_leak_in(mgl):
+    import moderngl
+
+    own = mgl.simple_framebuffer((8, 8))
+    own.use()
+    mgl.enable(moderngl.BLEND | moderngl.DEPTH_TEST)
+    mgl.blend_func = moderngl.ONE, moderngl.ONE
+    try:
+        data = evaluate(analytic_env, "latlong", 8)
+        out = convert_gpu(data, "latlong", "cube", 4, "bilinear", ctx=mgl)
+        np.testing.assert_allclose(out, S.convert_cpu(data, "latlong", "cube", 4, "bilinear"), atol=1e-5)
+        # the GL binding is the caller's framebuffer again: a clear lands there
+        mgl.clear(0.25, 0.5, 0.75, 1.0)
+        assert tuple(own.read(components=3)[:3]) == (64, 128, 191)
+    finally:
+        mgl.disable(moderngl.BLEND | moderngl.DEPTH_TEST)
+        mgl.blend_func = moderngl.DEFAULT_BLENDING
+        mgl.screen.use() if mgl.screen is not None else None
+        own.release()
