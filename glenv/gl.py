@@ -136,7 +136,9 @@ def _cap_key(ctx, cap, function):
 @_recorded
 def glEnable(ctx, cap):
     key = _cap_key(ctx, cap, "glEnable")
-    if key is not None:
+    if key is None:  # a client array: the compatibility profile's glEnable enables it too (Mesa)
+        ctx.client_enables.add(_client_cap(ctx, cap, "glEnable"))
+    else:
         ctx.state.enables[key] = True
         if key == E.GL_COLOR_MATERIAL:
             _track_color_material(ctx)
@@ -145,7 +147,9 @@ def glEnable(ctx, cap):
 @_recorded
 def glDisable(ctx, cap):
     key = _cap_key(ctx, cap, "glDisable")
-    if key is not None:
+    if key is None:
+        ctx.client_enables.discard(_client_cap(ctx, cap, "glDisable"))
+    else:
         if key == E.GL_COLOR_MATERIAL and ctx.state.enabled(E.GL_COLOR_MATERIAL):
             _track_color_material(ctx)  # the tracked properties keep the last colour
         ctx.state.enables[key] = False
@@ -885,6 +889,7 @@ def glActiveTexture(ctx, texture):
 @_entry
 def glClientActiveTexture(texture):
     ctx = current()
+    _outside_begin(ctx, "glClientActiveTexture")
     ctx.state.client_active_texture = _unit_of(texture, "glClientActiveTexture")
 
 
@@ -1334,11 +1339,11 @@ def glGenLists(count):
 def glNewList(name, mode):
     ctx = current()
     _outside_begin(ctx, "glNewList")
+    if ctx.compiler is not None:  # checked first: Mesa's save_NewList fails whatever the arguments
+        _fail(E.GL_INVALID_OPERATION, "glNewList", "glNewList inside glNewList")
     if int(name) == 0:
         _fail(E.GL_INVALID_VALUE, "glNewList", "list name 0")
     mode = _enum(mode, (E.GL_COMPILE, E.GL_COMPILE_AND_EXECUTE), "glNewList", "mode")
-    if ctx.compiler is not None:
-        _fail(E.GL_INVALID_OPERATION, "glNewList", "glNewList inside glNewList")
     ctx.compiler = ListCompiler(int(name), mode, ctx.state)
 
 

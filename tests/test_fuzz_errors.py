@@ -399,7 +399,11 @@ def disagreements(calls, comparison):
 
 def run_sequence(calls):
     source = program(calls)
-    comparison = O.compare_programs(source, WIDTH, HEIGHT, error_checking=False)
+    # Frames: up to 2 of the 576 pixels may differ. Mesa draws GL_POINT/GL_LINE polygon modes
+    # after clipping, so it shows points/edges at the vertices clipping creates on the frame
+    # border; glenv draws the original vertices (a known difference, docs/reliability.md).
+    comparison = O.compare_programs(source, WIDTH, HEIGHT, error_checking=False, rms=16.0,
+                                    max_bad_fraction=2.5 / (WIDTH * HEIGHT))
     return source, comparison
 
 
