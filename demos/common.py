@@ -142,18 +142,26 @@ def label(image, text):
 
 
 def panels(images, labels=None, columns=None, gap=4):
-    """Images (same height) side by side, optionally labelled, on a dark background."""
+    """Images side by side (rows of `columns`), optionally labelled, on a dark background;
+    each image keeps its own size, rows are as tall as their tallest image."""
     images = [to_uint8(im)[..., :3] for im in images]
     if labels:
         images = [label(im, text) for im, text in zip(images, labels)]
     columns = columns or len(images)
     rows = [images[i:i + columns] for i in range(0, len(images), columns)]
-    h = max(im.shape[0] for im in images)
-    w = max(im.shape[1] for im in images)
-    out = np.full((len(rows) * (h + gap) - gap, columns * (w + gap) - gap, 3), 24, np.uint8)
-    for r, row in enumerate(rows):
-        for c, im in enumerate(row):
-            out[r * (h + gap):r * (h + gap) + im.shape[0], c * (w + gap):c * (w + gap) + im.shape[1]] = im
+    width = max(sum(im.shape[1] for im in row) + gap * (len(row) - 1) for row in rows)
+    strips = []
+    for row in rows:
+        h = max(im.shape[0] for im in row)
+        strip = np.full((h, width, 3), 24, np.uint8)
+        x = 0
+        for im in row:
+            strip[:im.shape[0], x:x + im.shape[1]] = im
+            x += im.shape[1] + gap
+        strips.append(strip)
+    out = strips[0]
+    for strip in strips[1:]:
+        out = np.concatenate([out, np.full((gap, width, 3), 24, np.uint8), strip])
     return out
 
 
@@ -163,7 +171,9 @@ def save(image, name, folder=None):
 
     folder = Path(folder or os.environ.get("GLENV_GALLERY", GALLERY))
     folder.mkdir(parents=True, exist_ok=True)
-    return save_png(folder / f"{name}.png", to_uint8(image))
+    from glenv.runner import default_mode
+
+    return default_mode(save_png(folder / f"{name}.png", to_uint8(image)))
 
 
 def heat(error, vmax):

@@ -10,7 +10,8 @@ environment (a file or folder in any layout glenv.envmap.load reads, or the buil
 the mapping (sphere: GL_SPHERE_MAP built for the camera; cube: a world-space cube map looked
 up by the reflected ray; latlong: Blinn & Newell's map; cylinder: the two-part S/O mapping
 through an intermediate cylinder, cube or sphere, O-mapped by reflected ray, normal or
-centroid), evaluation (vertex: the coordinate is computed per vertex and interpolated, as
+centroid; with a base texture the two-part mapping maps that texture, as Bier & Sloan's
+S/O mapping does, else the environment's cylindrical image), evaluation (vertex: the coordinate is computed per vertex and interpolated, as
 GL's texgen; fragment: per fragment), background (skybox | colour | transparent), camera,
 size, supersampling, a base texture with a texenv mode, and the output path.
 
@@ -423,9 +424,15 @@ class Scene:
         s.background = _parse_background(s.background, where)
         for name in ("environment", "base_texture"):
             value = getattr(s, name)
+            if type(value).__name__ == "EnvMap" and name == "environment":  # Python API: an EnvMap
+                continue
+            if isinstance(value, np.ndarray) and name == "base_texture":  # Python API: an image array
+                if value.ndim not in (2, 3) or value.size == 0:
+                    raise RenderError(f"{where}{name}: an image array must be (H, W) or (H, W, C)")
+                continue
             if value is not None and not os.path.exists(value):
                 raise RenderError(f"{where}{name} {value}: no such file or folder")
-        if s.base_texture is not None and os.path.isdir(s.base_texture):
+        if isinstance(s.base_texture, str) and os.path.isdir(s.base_texture):
             raise RenderError(f"{where}base_texture {s.base_texture} is a folder, not an image")
         ext = Path(str(s.output)).suffix.lower()
         if ext not in OUTPUT_EXTS:
@@ -587,7 +594,7 @@ class SceneRenderer:
         self.width, self.height = w * ss, h * ss
         self.environment = self._load_environment()
         self.mesh = load_obj(scene.object) if scene.object.endswith(".obj") else shape_mesh(scene.object, scene.tessellation)
-        self.base_image = self._load_base() if scene.base_texture else None
+        self.base_image = self._load_base() if scene.base_texture is not None else None
         self.own_ctx = ctx is None
         if ctx is None:
             from .context import Context
@@ -601,11 +608,13 @@ class SceneRenderer:
 
     # inputs
     def _load_environment(self):
-        from .envmap import EnvMapError, load
+        from .envmap import EnvMap, EnvMapError, load
 
         scene = self.scene
         if scene.environment is None:
             return builtin_environment()
+        if isinstance(scene.environment, EnvMap):  # the Python API takes an EnvMap too
+            return scene.environment
         try:
             return load(scene.environment, layout=scene.environment_layout)
         except (EnvMapError, ValueError, OSError) as exc:
@@ -616,10 +625,14 @@ class SceneRenderer:
     def _load_base(self):
         from .envmap import read_image
 
-        try:
-            image, _ = read_image(self.scene.base_texture)
-        except Exception as exc:  # Pillow / codecs raise many kinds for an unreadable file
-            raise RenderError(f"base_texture {self.scene.base_texture}: {_one_line(exc)}") from None
+        base = self.scene.base_texture
+        if isinstance(base, np.ndarray):  # top row first, uint8 or float in [0, 1]
+            image = base.astype(np.float32) / 255 if base.dtype == np.uint8 else base
+        else:
+            try:
+                image, _ = read_image(base)
+            except Exception as exc:  # Pillow / codecs raise many kinds for an unreadable file
+                raise RenderError(f"base_texture {base}: {_one_line(exc)}") from None
         image = np.asarray(image, np.float32)
         if image.ndim == 2:
             image = image[..., None]
@@ -690,7 +703,8 @@ class SceneRenderer:
         mapping = MAPPINGS[scene.mapping]
         defines = {"MAPPING": mapping, "INTERMEDIATE": INTERMEDIATES[scene.intermediate],
                    "OMAP": OMAPS[scene.omap], "EVAL_FRAGMENT": int(scene.evaluation == "fragment"),
-                   "HAS_BASE": int(self.base_image is not None), "TEXENV": TEXENVS[scene.texenv]}
+                   "HAS_BASE": int(self.base_image is not None and scene.mapping != "cylinder"),
+                   "TEXENV": TEXENVS[scene.texenv]}
         self.object_program = self._program("object.vert", "object.frag", defines, "object")
         size = self.map_size()
         self.sphere_env = None
@@ -699,13 +713,14 @@ class SceneRenderer:
         elif scene.mapping == "latlong":
             self.env_texture = self._texture2d(self._limited(self._rgb(self._env_as("latlong", size))), True)
         elif scene.mapping == "cylinder":
-            if self.base_image is not None and scene.omap != "reflected":
+            if self.base_image is not None:  # the two-part mapping of a texture (Bier & Sloan)
                 self.env_texture = self._texture2d(self.base_image, True)
             else:
                 self.env_texture = self._texture2d(self._rgb(self._env_as("cylindrical", size)), True)
         else:
             self.env_texture = None  # built per camera in render(): a sphere map is view-dependent
-        self.base_texture = self._texture2d(self.base_image, True) if self.base_image is not None else None
+        self.base_texture = (self._texture2d(self.base_image, True)
+                             if self.base_image is not None and scene.mapping != "cylinder" else None)
         self.sky_program = self.sky_texture = None
         if scene.background == "skybox":
             if self.environment.param.name == "latlong":
@@ -863,7 +878,9 @@ def save_image(path, image):
         from .imagediff import save_png
 
         save_png(path, np.clip(image, 0.0, 1.0))
-    return path
+    from .runner import default_mode
+
+    return default_mode(path)
 
 
 # -- command line --------------------------------------------------------------------------

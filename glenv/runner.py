@@ -260,6 +260,15 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
     return result
 
 
+def default_mode(path):
+    """Give a file written through a temp file (mkstemp makes it 0600) the permissions a plain
+    open() would have: 0666 less the umask."""
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(path, 0o666 & ~umask)
+    return path
+
+
 def write_frames(output, frames, every):
     """Write the kept frames, each atomically; returns the paths."""
     from .imagediff import save_png
@@ -273,7 +282,7 @@ def write_frames(output, frames, every):
     for index, rgba in frames:
         path = output % index if every else output
         try:
-            save_png(path, rgba)
+            default_mode(save_png(path, rgba))
         except OSError as exc:
             raise RunError(f"cannot write {path}: {exc.strerror or exc}", 1) from None
         paths.append(path)
