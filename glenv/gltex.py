@@ -16,7 +16,7 @@ from .context import current
 from .gl import _enum, _entry, _fail, _outside_begin, _recorded, _scalar_or_vector
 from .matrix import safe_inverse
 from .state import MAX_TEXTURE_UNITS
-from .texture import BASE_FORMATS, CUBE_FACES, MAG_FILTERS, MIN_FILTERS, WRAP_MODES, expand
+from .texture import BASE_FORMATS, CUBE_FACES, MAG_FILTERS, MIN_FILTERS, WRAP_MODES, LevelImage, expand
 
 MAX_TEXTURE_LEVELS = 15  # 16384 = 2^14, as llvmpipe
 MAX_SIZE = 1 << (MAX_TEXTURE_LEVELS - 1)
@@ -295,9 +295,35 @@ def _validate_image(ctx, function, target, targets, level, internal_format, widt
     return target, level, border
 
 
+_PROXIES = (E.GL_PROXY_TEXTURE_1D, E.GL_PROXY_TEXTURE_2D, E.GL_PROXY_TEXTURE_CUBE_MAP)
+
+
+def _proxy_image(ctx, function, target, level, internal_format, sizes, border, fmt, gl_type):
+    """glTexImage* on a proxy target: the level parameters say whether the image would fit
+    (all zero when it would not), with no image and no error for a size GL cannot hold."""
+    level = _check_level(function, level)
+    border = int(border)
+    if border not in (0, 1):
+        _fail(E.GL_INVALID_VALUE, function, f"border must be 0 or 1, got {border}")
+    if any(int(size) < 0 for size in sizes):
+        _fail(E.GL_INVALID_VALUE, function, "negative width or height")
+    internal_format, base = _internal_format(function, internal_format)
+    _check_format_type(function, fmt, gl_type)
+    fits = all(2 * border <= int(size) and int(size) - 2 * border <= (MAX_SIZE >> level) for size in sizes)
+    if target == E.GL_PROXY_TEXTURE_CUBE_MAP and len(set(int(v) for v in sizes)) != 1:
+        fits = False
+    width, height = (int(sizes[0]) - 2 * border, (int(sizes[1]) - 2 * border) if len(sizes) > 1 else 1)
+    ctx.textures.proxies[(target, level)] = (
+        LevelImage(width, height, internal_format, base, border) if fits else None)
+
+
 @_entry
 def glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels=None):
     ctx = current()
+    if int(target) in (E.GL_PROXY_TEXTURE_2D, E.GL_PROXY_TEXTURE_CUBE_MAP):
+        _outside_begin(ctx, "glTexImage2D")
+        return _proxy_image(ctx, "glTexImage2D", int(target), level, internalformat, (width, height), border,
+                            format, type)
     target, level, border = _validate_image(ctx, "glTexImage2D", target, _TARGETS_2D, level, internalformat,
                                             width, height, border)
     fmt, gl_type = _check_format_type("glTexImage2D", format, type)
@@ -309,6 +335,10 @@ def glTexImage2D(target, level, internalformat, width, height, border, format, t
 @_entry
 def glTexImage1D(target, level, internalformat, width, border, format, type, pixels=None):
     ctx = current()
+    if int(target) == E.GL_PROXY_TEXTURE_1D:
+        _outside_begin(ctx, "glTexImage1D")
+        return _proxy_image(ctx, "glTexImage1D", int(target), level, internalformat, (width,), border,
+                            format, type)
     target, level, border = _validate_image(ctx, "glTexImage1D", target, (E.GL_TEXTURE_1D,), level,
                                             internalformat, width, 1 + 2 * int(border), border)
     fmt, gl_type = _check_format_type("glTexImage1D", format, type)
@@ -397,6 +427,86 @@ def glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height):
     _copy_tex_sub_image(target, level, int(xoffset), int(yoffset), int(x), int(y), int(width), int(height))
 
 
+@_recorded
+def _copy_tex_image_1d(ctx, level, internal_format, x, y, width, border):
+    rgba = _read_framebuffer(ctx, x, y, width, 1)
+    _define(ctx, "glCopyTexImage1D", E.GL_TEXTURE_1D, level, internal_format, width, 1, border, rgba)
+
+
+@_entry
+def glCopyTexImage1D(target, level, internalformat, x, y, width, border):
+    ctx = current()
+    target, level, border = _validate_image(ctx, "glCopyTexImage1D", target, (E.GL_TEXTURE_1D,), level,
+                                            internalformat, width, 1 + 2 * int(border), border)
+    _copy_tex_image_1d(level, internalformat, int(x), int(y), int(width), border)
+
+
+@_recorded
+def _copy_tex_sub_image_1d(ctx, level, xoffset, x, y, width):
+    obj = _bound(ctx, E.GL_TEXTURE_1D)
+    image = obj.level(level)
+    if image is None:
+        _fail(E.GL_INVALID_OPERATION, "glCopyTexSubImage1D", f"level {level} has no image to update")
+    if xoffset < 0 or xoffset + width > image.width:
+        _fail(E.GL_INVALID_VALUE, "glCopyTexSubImage1D", "the region lies outside the level image")
+    if width:
+        rgba = _read_framebuffer(ctx, x, y, width, 1)
+        obj.upload_sub(E.GL_TEXTURE_1D, level, xoffset, 0, width, 1, expand(rgba, image.base_format))
+
+
+@_entry
+def glCopyTexSubImage1D(target, level, xoffset, x, y, width):
+    ctx = current()
+    target, level = _validate_sub(ctx, "glCopyTexSubImage1D", target, (E.GL_TEXTURE_1D,), level, width, 1)
+    _copy_tex_sub_image_1d(level, int(xoffset), int(x), int(y), int(width))
+
+
+@_entry
+def glPrioritizeTextures(*args):
+    """glPrioritizeTextures(textures, priorities) as PyOpenGL, or (n, textures, priorities)."""
+    ctx = current()
+    _outside_begin(ctx, "glPrioritizeTextures")
+    if len(args) == 3:
+        if int(args[0]) < 0:
+            _fail(E.GL_INVALID_VALUE, "glPrioritizeTextures", "negative count")
+        names = _names(args[:2], "glPrioritizeTextures")
+        priorities = np.asarray(args[2], np.float64).ravel()[:len(names)]
+    else:
+        names = _names(args[:1], "glPrioritizeTextures")
+        priorities = np.asarray(args[1], np.float64).ravel()
+    for name, priority in zip(names, priorities):
+        obj = ctx.textures.objects.get(name)
+        if obj is not None:
+            obj.priority = min(max(float(priority), 0.0), 1.0)
+
+
+@_entry
+def glAreTexturesResident(*args):
+    """As PyOpenGL: (textures), (textures, output), (n, textures) or (n, textures, output);
+    every texture is resident here, so the returned GLboolean array is all GL_TRUE."""
+    ctx = current()
+    _outside_begin(ctx, "glAreTexturesResident")
+    output = None
+    if len(args) == 1:
+        names = _names(args, "glAreTexturesResident")
+    elif len(args) == 2 and np.ndim(args[0]) == 0:
+        names = _names(args, "glAreTexturesResident")
+    elif len(args) == 2:
+        names, output = _names(args[:1], "glAreTexturesResident"), args[1]
+    elif len(args) == 3:
+        names, output = _names(args[:2], "glAreTexturesResident"), args[2]
+    else:
+        raise TypeError("Expected 1 to 3 arguments to glAreTexturesResident")
+    for name in names:
+        if name == 0 or name not in ctx.textures.objects:
+            _fail(E.GL_INVALID_VALUE, "glAreTexturesResident", f"{name} is not a texture")
+    if output is None:
+        return np.ones(len(names), np.uint8)
+    for i in range(len(names)):
+        output[i] = 1
+    return output
+
+
 # -- reading textures back ----------------------------------------------------------------
 def _texel_to_rgba(texel, base):
     """Stored (expanded) texel → the RGBA that glGetTexImage packs (GL 2.1 table 6.1)."""
@@ -480,7 +590,7 @@ _CHANNELS = {E.GL_ALPHA: "a", E.GL_LUMINANCE: "l", E.GL_LUMINANCE_ALPHA: "la", E
 def _level_parameter(function, target, level, pname):
     ctx = current()
     _outside_begin(ctx, function)
-    target = _enum(target, (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D) + CUBE_FACES, function,
+    target = _enum(target, (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D) + CUBE_FACES + _PROXIES, function,
                    "texture target")
     level = _check_level(function, level)
     pname = int(pname)
@@ -488,8 +598,11 @@ def _level_parameter(function, target, level, pname):
              E.GL_TEXTURE_BORDER, E.GL_TEXTURE_COMPRESSED) + tuple(_LEVEL_SIZES)
     if pname not in known:
         _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texture level parameter")
-    obj = _bound(ctx, target)
-    image = obj.level(level, target) if obj is not None else None
+    if target in _PROXIES:
+        image = ctx.textures.proxies.get((target, level))
+    else:
+        obj = _bound(ctx, target)
+        image = obj.level(level, target) if obj is not None else None
     if image is None:
         return E.GL_RGBA if pname == E.GL_TEXTURE_INTERNAL_FORMAT else 0  # as Mesa for no image
     if pname == E.GL_TEXTURE_WIDTH:

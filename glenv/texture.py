@@ -105,6 +105,7 @@ class TextureObject:
         self.priority = 1.0
         self.glo = 0
         self._dirty = True
+        self._applied_bias = 0.0
 
     # -- GL storage ------------------------------------------------------------------------
     @property
@@ -264,6 +265,7 @@ class TextureObject:
         raw.glTexParameteri(target, E.GL_TEXTURE_BASE_LEVEL, self.base_level)
         raw.glTexParameteri(target, E.GL_TEXTURE_MAX_LEVEL, self.max_level)
         raw.glTexParameterf(target, E.GL_TEXTURE_LOD_BIAS, self.lod_bias)
+        self._applied_bias = self.lod_bias
         self._dirty = False
 
     def touch(self):
@@ -273,8 +275,12 @@ class TextureObject:
         raw = self.raw
         raw.glActiveTexture(E.GL_TEXTURE0 + unit)
         raw.glBindTexture(self.target, self.ensure())
-        if self._dirty:
+        # glTexEnv(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS) adds to the texture's own bias
+        bias = self.lod_bias + getattr(self.registry.context.state.units[unit], "lod_bias", 0.0)
+        if self._dirty or bias != self._applied_bias:
             self._apply_parameters()
+            raw.glTexParameterf(self.target, E.GL_TEXTURE_LOD_BIAS, bias)
+            self._applied_bias = bias
 
     def release(self):
         if self.glo:
@@ -294,6 +300,7 @@ class TextureRegistry:
         self.objects = {}  # name > 0 -> TextureObject (its target fixed at first bind)
         self.defaults = {}  # target -> the default (name 0) object
         self.generated = set()  # names from glGenTextures not yet bound
+        self.proxies = {}  # (proxy target, level) -> LevelImage, or None when it would not fit
         self.next_name = 1
         self.unpack = {"alignment": 4, "row_length": 0, "skip_rows": 0, "skip_pixels": 0,
                        "swap_bytes": False, "lsb_first": False, "image_height": 0, "skip_images": 0}

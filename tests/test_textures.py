@@ -195,14 +195,18 @@ def program(body):
         textwrap.dedent(body), "    ")
 
 
-def _records_equal(comparison):
+def _records_equal(comparison, tolerant=()):
+    """Records equal on both sides; `tolerant` keys (pixels read from rendered frames) within 2 levels."""
     for side in (comparison.oracle, comparison.glenv):
         assert side.error is None, side.error
     oracle, ours = comparison.oracle.records, comparison.glenv.records
     assert sorted(oracle) == sorted(ours)
     for key in oracle:
         a, b = oracle[key], ours[key]
-        if isinstance(a, bytes) or isinstance(b, bytes):
+        if key in tolerant:
+            a, b = (np.frombuffer(v, np.uint8) if isinstance(v, bytes) else np.asarray(v) for v in (a, b))
+            assert a.shape == b.shape and np.abs(a.astype(int) - b.astype(int)).max() <= 2, key
+        elif isinstance(a, bytes) or isinstance(b, bytes):
             assert bytes(a) == bytes(b), key
         else:
             np.testing.assert_allclose(np.asarray(a, np.float64).ravel(), np.asarray(b, np.float64).ravel(),
@@ -553,3 +557,61 @@ GLU_SCENE = program("""
 def test_glu_mipmaps_in_perspective():
     comparison = O.compare_programs(GLU_SCENE, W, H)
     comparison.assert_close(name="textures-glu-mipmaps")
+
+
+MORE_ENTRY_POINTS = program("""
+    for name, args in (("fits", (GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 64, 32)), ("too_big", (GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 1 << 15, 4)),
+                       ("level3", (GL_PROXY_TEXTURE_2D, 3, GL_LUMINANCE, 2048, 2048)),
+                       ("level3_big", (GL_PROXY_TEXTURE_2D, 3, GL_RGB, 4096, 8)),
+                       ("cube", (GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_RGB, 16, 16))):
+        glTexImage2D(*args, 0, GL_RGBA, GL_UNSIGNED_BYTE, None)
+        for pname in ("WIDTH", "HEIGHT", "INTERNAL_FORMAT", "RED_SIZE"):
+            record(name + pname, glGetTexLevelParameteriv(args[0], args[1], eval("GL_TEXTURE_" + pname)))
+    glTexImage1D(GL_PROXY_TEXTURE_1D, 0, GL_RGBA, 100, 0, GL_RGBA, GL_UNSIGNED_BYTE, None)
+    record("proxy1d", glGetTexLevelParameteriv(GL_PROXY_TEXTURE_1D, 0, GL_TEXTURE_WIDTH))
+    tex = glGenTextures(2)
+    glBindTexture(GL_TEXTURE_2D, tex[0]); glBindTexture(GL_TEXTURE_1D, tex[1])
+    glPrioritizeTextures(2, tex, (0.25, 2.0))
+    glBindTexture(GL_TEXTURE_2D, tex[0])
+    record("priority0", glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY))
+    record("priority1", glGetTexParameterfv(GL_TEXTURE_1D, GL_TEXTURE_PRIORITY))
+    record("resident", bool(np.all(glAreTexturesResident(tex))))
+    # glCopyTexImage1D / glCopyTexSubImage1D from a drawn row, then drawn as a 1D texture
+    glBegin(GL_TRIANGLES)
+    glColor3f(1, 0, 0); glVertex2f(-1, -1); glColor3f(0, 0, 1); glVertex2f(1, -1); glColor3f(0, 1, 0); glVertex2f(0, 1)
+    glEnd()
+    glBindTexture(GL_TEXTURE_1D, tex[1])
+    glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 20, 5, 128, 0)
+    glCopyTexSubImage1D(GL_TEXTURE_1D, 0, 100, 60, 70, 28)
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
+    record("copied", glGetTexImage(GL_TEXTURE_1D, 0, GL_RGB, GL_UNSIGNED_BYTE))
+    glClear(GL_COLOR_BUFFER_BIT)
+    glEnable(GL_TEXTURE_1D)
+    glColor3f(1, 1, 1)
+    glBegin(GL_QUADS)
+    glTexCoord1f(0); glVertex2f(-1, -1); glTexCoord1f(1); glVertex2f(1, -1); glTexCoord1f(1); glVertex2f(1, 1)
+    glTexCoord1f(0); glVertex2f(-1, 1)
+    glEnd()
+""")
+
+
+def test_proxies_priorities_and_1d_copies():
+    comparison = O.compare_programs(MORE_ENTRY_POINTS, W, H)
+    records = _records_equal(comparison, tolerant=("copied",))
+    comparison.assert_close(name="textures-1d-copy")
+    assert records["fitsWIDTH"] == 64 and records["too_bigWIDTH"] == 0 and records["level3WIDTH"] == 2048
+    assert records["level3_bigWIDTH"] == 0 and records["resident"]
+
+
+UNIT_LOD_BIAS = SCENE.replace("    quad(", "    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 1.5)\n"
+                              "    record('bias', glGetTexEnvfv(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS))\n"
+                              "    quad(")
+
+
+def test_unit_lod_bias_adds_to_the_texture_bias():
+    params = dict(SCENES["mipmap-lod-bias"])
+    comparison = O.compare_programs(UNIT_LOD_BIAS.replace("PARAMS", repr(params)), W, H)
+    comparison.assert_close(name="textures-unit-lod-bias")
+    assert _records_equal(comparison)["bias"] == 1.5
+    plain = O.run_glenv(SCENE.replace("PARAMS", repr(params)), W, H).frame
+    assert np.abs(plain.astype(int) - comparison.glenv.frame.astype(int)).max() > 30  # the bias shows
