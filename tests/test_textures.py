@@ -615,3 +615,80 @@ def test_unit_lod_bias_adds_to_the_texture_bias():
     assert _records_equal(comparison)["bias"] == 1.5
     plain = O.run_glenv(SCENE.replace("PARAMS", repr(params)), W, H).frame
     assert np.abs(plain.astype(int) - comparison.glenv.frame.astype(int)).max() > 30  # the bias shows
+
+
+SOURCE_TYPES = program("""
+    base = (np.arange(4 * 3 * 4).reshape(3, 4, 4) * 21 % 256).astype(np.float64) / 255.0
+    tex = glGenTextures(1)
+    glBindTexture(GL_TEXTURE_2D, tex)
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+    for name, gltype, dtype, scale in (("ubyte", GL_UNSIGNED_BYTE, np.uint8, 255), ("ushort", GL_UNSIGNED_SHORT, np.uint16, 65535),
+                                       ("short", GL_SHORT, np.int16, 32767), ("byte", GL_BYTE, np.int8, 127),
+                                       ("uint", GL_UNSIGNED_INT, np.uint32, 4294967295), ("float", GL_FLOAT, np.float32, 1.0)):
+        data = np.round(base * scale).astype(dtype)
+        for fmt, n, sub in (("rgba", GL_RGBA, slice(0, 4)), ("bgr", GL_BGR, slice(0, 3)), ("la", GL_LUMINANCE_ALPHA, slice(0, 2)),
+                            ("green", GL_GREEN, slice(1, 2))):
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 3, 0, n, gltype, np.ascontiguousarray(data[..., sub]))
+            record(name + "_" + fmt, glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE))
+    swapped = np.round(base * 65535).astype(np.uint16).byteswap()
+    glPixelStorei(GL_UNPACK_SWAP_BYTES, 1)
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 3, 0, GL_RGBA, GL_UNSIGNED_SHORT, swapped)
+    glPixelStorei(GL_UNPACK_SWAP_BYTES, 0)
+    record("swapped", glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE))
+    # a bordered image: Mesa keeps the inner 4x2 texels
+    bordered = (np.arange(6 * 4 * 4).reshape(4, 6, 4) * 9 % 256).astype(np.uint8)
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 6, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE, bordered)
+    record("border_w", glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH))
+    record("border_h", glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT))
+    record("border_b", glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_BORDER))
+    record("border", glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE))
+""")
+
+
+def test_source_types_formats_swap_bytes_and_borders():
+    """Every client type and a few formats convert as Mesa's pixel transfer does (±1 level:
+    Mesa rounds 16/32-bit and signed sources through its own fixed-point paths)."""
+    comparison = O.compare_programs(SOURCE_TYPES, 16, 16)
+    keys = [k for k in comparison.oracle.records if not k.startswith("border_")]
+    records = _records_equal(comparison, tolerant=keys)
+    assert records["border_w"] == 4 and records["border_h"] == 2
+
+
+PUSH_POP = program("""
+    y, x = np.mgrid[0:8, 0:8]
+    tex = glGenTextures(2)
+    for name, seed in zip(tex, (0, 3)):
+        glBindTexture(GL_TEXTURE_2D, name)
+        img = np.stack([x * 32 + seed * 20, y * 32, (x ^ y) * 30 + seed * 40, np.full_like(x, 255)], -1).astype(np.uint8)
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, img)
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR)
+    glBindTexture(GL_TEXTURE_2D, tex[0])
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE)
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR)
+    glTexGenfv(GL_S, GL_OBJECT_PLANE, (0.5, 0.0, 0.0, 0.5))
+    glEnable(GL_TEXTURE_GEN_S)
+    glEnable(GL_TEXTURE_2D)
+    glPushAttrib(GL_TEXTURE_BIT | GL_ENABLE_BIT)
+    glBindTexture(GL_TEXTURE_2D, tex[1])
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
+    glTexGenfv(GL_S, GL_OBJECT_PLANE, (2.0, 0.0, 0.0, 0.0))
+    glDisable(GL_TEXTURE_GEN_S)
+    glActiveTexture(GL_TEXTURE1)
+    glEnable(GL_TEXTURE_2D)
+    glPopAttrib()
+    record("active", glGetIntegerv(GL_ACTIVE_TEXTURE))
+    record("binding", glGetIntegerv(GL_TEXTURE_BINDING_2D))
+    record("plane", glGetTexGenfv(GL_S, GL_OBJECT_PLANE))
+    glColor3f(1, 0.8, 0.6)
+    glBegin(GL_QUADS)
+    glTexCoord2f(0, 0); glVertex2f(-1, -1); glTexCoord2f(1, 0); glVertex2f(1, -1)
+    glTexCoord2f(1, 1); glVertex2f(1, 1); glTexCoord2f(0, 1); glVertex2f(-1, 1)
+    glEnd()
+""")
+
+
+def test_push_pop_texture_bit():
+    comparison = O.compare_programs(PUSH_POP, W, H)
+    comparison.assert_close(name="textures-push-pop")
+    records = _records_equal(comparison)
+    assert records["active"] == 0x84C0 and records["binding"] == 1
