@@ -228,3 +228,12 @@ def test_caller_state_survives_and_does_not_leak_in(mgl):
         mgl.blend_func = moderngl.DEFAULT_BLENDING
         mgl.screen.use() if mgl.screen is not None else None
         own.release()
+
+
+def test_lookup_and_default_size():
+    env = EnvMap.from_function(analytic_env, "latlong", 64)
+    d = np.array([[0.3, 0.4, -0.5], [0, 1, 0], [0, 0, 1.0]])
+    np.testing.assert_allclose(env.lookup(d), analytic_env(d), atol=2e-3)
+    assert env.convert("cube", device="cpu", filter="nearest").size == 32  # 128 wide / 4
+    cube = EnvMap.from_function(analytic_env, "cube", 16)
+    assert cube.convert("latlong", device="cpu", filter="nearest").data.shape[1:3] == (32, 64)

@@ -111,20 +111,15 @@ def test_missing_extra_names_the_pip_install(tmp_path, monkeypatch):
     assert "\n" not in str(e.value)
 
 
-@needs_imagecodecs
-def test_nan_and_inf_in_hdr_are_named(tmp_path):
-    import imagecodecs
+def test_nan_in_float_tiff_is_named(tmp_path):
+    """Radiance RGBE cannot hold NaN/Inf at all; float TIFF (Pillow, always there) and EXR can."""
+    from PIL import Image
 
-    a = smooth()
-    a[3, 4, 0] = np.inf
-    (tmp_path / "bad.hdr").write_bytes(imagecodecs.rgbe_encode(a))
-    b, _ = read_image(tmp_path / "bad.hdr") if False else (None, None)
-    # RGBE cannot hold Inf itself: what comes back is either rejected or finite
-    try:
-        data, _ = read_image(tmp_path / "bad.hdr")
-        assert np.all(np.isfinite(data))
-    except EnvMapError as e:
-        assert "Inf" in str(e)
+    a = smooth(c=1)[..., 0]
+    a[5, 9] = np.nan
+    Image.fromarray(a, mode="F").save(tmp_path / "nan.tif")
+    with pytest.raises(EnvMapError, match=r"1 NaN and 0 Inf values \(first at row 5, column 9\)"):
+        read_image(tmp_path / "nan.tif")
 
 
 @needs_openexr
