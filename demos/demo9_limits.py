@@ -7,10 +7,10 @@
    would show there (two bounces, right); the environment-mapped frame shows the single
    bounce everywhere.
 2. Curved versus flat. A curved mirror sweeps its reflected rays over a large part of the
-   map: many texels per pixel, detail compressed and convincing. A flat mirror reflects
-   nearly one direction: its whole face samples a small patch of the map, magnified (far
-   less than one texel per pixel), and without any parallax, which is exactly where the
-   "infinitely far environment" assumption shows.
+   map: each pixel spans several degrees of it, detail compressed and convincing. A flat
+   mirror reflects a narrow cone, no wider than the camera's own view of it: its whole face
+   samples a small patch of the map, magnified, and without any parallax, which is exactly
+   where the "infinitely far environment" assumption shows.
 
     python demos/demo9_limits.py
 """
@@ -67,7 +67,7 @@ def torus_analysis(width, height):
     r2 = r - 2 * np.sum(r * n2, -1, keepdims=True) * n2
     one = studio(r)
     two = np.where(again[..., None], studio(r2), one)
-    return {"hit": hit, "facing": facing, "self": hit & again, "one_bounce": one, "two_bounce": two}
+    return {"hit": hit, "facing": facing, "self": hit & again, "one_bounce": one, "two_bounce": two, "r": r}
 
 
 def scene(obj, eye, width, height, supersampling=1, tessellation=0):
@@ -76,14 +76,14 @@ def scene(obj, eye, width, height, supersampling=1, tessellation=0):
                         camera=render.Camera(eye=eye), output="unused.png", env_size=512)
 
 
-def texels_per_pixel(directions, grid=(512, 256)):
-    """How many distinct lat-long texels (of a 512x256 map) the directions of N pixels touch,
-    divided by N: above 1 the map is minified on screen, below 1 magnified."""
-    from glenv.envmap import LatLong
-
-    _, uv = LatLong().locate(directions.reshape(-1, 3))
-    cells = np.floor(uv * np.array(grid)).astype(np.int64)
-    return len(np.unique(cells[:, 0] * grid[1] + cells[:, 1])) / len(cells)
+def degrees_per_pixel(directions, mask):
+    """Mean angle (degrees) between the reflected directions of horizontally adjacent pixels
+    inside `mask`: how much of the environment one pixel spans. A flat mirror spans what a
+    camera ray spans (the field of view over the width); a curved one many times more."""
+    both = mask[:, 1:] & mask[:, :-1]
+    a, b = directions[:, 1:][both], directions[:, :-1][both]
+    cos = np.sum(a * b, -1) / (np.linalg.norm(a, axis=-1) * np.linalg.norm(b, axis=-1))
+    return float(np.degrees(np.arccos(np.clip(cos, -1, 1))).mean())
 
 
 def flat_face(width, height):
@@ -112,8 +112,8 @@ def make(width=240, height=180):
         "cube": render.render_scene(scene("cube", FLAT_EYE, width, height)).image,
         "sphere": render.render_scene(scene("sphere", FLAT_EYE, width, height, tessellation=128)).image,
         "flat_mask": on, "flat_r": r_flat, "sphere_mask": sphere_mask, "sphere_r": r_sphere,
-        "flat_texels_per_pixel": texels_per_pixel(r_flat[on]),
-        "sphere_texels_per_pixel": texels_per_pixel(r_sphere[sphere_mask]),
+        "flat_degrees_per_pixel": degrees_per_pixel(r_flat, on),
+        "sphere_degrees_per_pixel": degrees_per_pixel(r_sphere, sphere_mask),
     }
 
 
@@ -126,8 +126,8 @@ def main():
     share = torus["self"].sum() / max(torus["hit"].sum(), 1)
     images = [torus["frame"], marked, truth, result["cube"], result["sphere"]]
     labels = ["environment-mapped torus", f"reflects itself ({share:.0%} of it)", "a real mirror (2 bounces)",
-              f"flat: {result['flat_texels_per_pixel']:.2f} texels/pixel",
-              f"curved: {result['sphere_texels_per_pixel']:.1f} texels/pixel"]
+              f"flat: {result['flat_degrees_per_pixel']:.2f} deg of environment/pixel",
+              f"curved: {result['sphere_degrees_per_pixel']:.2f} deg/pixel"]
     path = save(panels(images, labels, columns=3), "demo9_limits")
     print(path)
 

@@ -680,9 +680,12 @@ class SceneRenderer:
         return img[..., :3]
 
     def _limited(self, image):
-        """Halved (box filter) while wider than 4 texels per output pixel: a 360-degree map seen
-        in a frame W pixels wide never needs more, and smaller textures mipmap much faster."""
-        while image.shape[1] > 4 * self.width and image.shape[0] % 2 == 0 and image.shape[1] % 2 == 0:
+        """Halved (box filter) while wider than both 1024 and 8 texels per output pixel: smaller
+        textures mipmap much faster, and even a flat mirror (which magnifies the map: one
+        pixel spans about fov / width of it) keeps a texel per pixel at fields of view of 45
+        degrees and more."""
+        while (image.shape[1] > max(1024, 8 * self.width) and image.shape[0] % 2 == 0
+               and image.shape[1] % 2 == 0):
             image = _halve(image)
         return image
 
