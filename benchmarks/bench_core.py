@@ -6,12 +6,16 @@
 (a) sphere: a 16,384-triangle lit sphere (QUAD_STRIPs, glNormal3f + glVertex3f) compiled into
     a display list once, then per frame glClear + glCallList + glFinish at 512x512. Median
     frame time; goal: glenv <= 1.0x Mesa's.
-(b) immediate: glBegin(GL_TRIANGLES), 30,000 glNormal3f + glVertex3f pairs, glEnd, glFinish.
-    Pairs per second; goal: glenv >= 2x PyOpenGL-on-Mesa (PyOpenGL's default settings, i.e.
+(b) immediate: glBegin(GL_TRIANGLES), 30,000 glNormal3f + glVertex3f pairs, glEnd, glFinish,
+    six timed attempts per process. Pairs per second; goal: glenv >= 2x PyOpenGL-on-Mesa (PyOpenGL's default settings, i.e.
     ERROR_CHECKING on; PyOpenGL skips the check between glBegin and glEnd anyway).
 
 Each measurement runs in its own process (two GL libraries must not share one); glenv and
-Mesa alternate, the order flipping every round; the ratio is of the medians over rounds.
+Mesa alternate, the order flipping every round. Printed per metric: the ratio of the medians
+over rounds and the median of per-round ratios (neighbours in time, so slow load changes
+cancel). Metrics: wall clock (median frame / attempt), CPU time of all threads (llvmpipe's
+rasterizer threads included; steadier on a shared machine), and the best frame / attempt
+(least disturbed by other processes, as timeit recommends).
 """
 import argparse
 import json
@@ -26,7 +30,7 @@ import time
 SIZE = 512
 SLICES, STACKS = 128, 64  # 2 * 128 * 64 = 16,384 triangles
 PAIRS = 30_000
-FRAMES = 40
+FRAMES = 60
 
 
 def _sphere(gl):
@@ -76,14 +80,15 @@ def bench_sphere(gl):
             cpu.append(time.process_time() - start_cpu)  # all threads, llvmpipe's included
     pixels = gl.glReadPixels(0, 0, SIZE, SIZE, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
     lit = sum(1 for i in range(0, len(pixels), 4) if pixels[i]) / (SIZE * SIZE)  # the sphere was drawn
-    return {"frame_ms": statistics.median(times) * 1e3, "cpu_ms": statistics.median(cpu) * 1e3, "covered": lit}
+    return {"frame_ms": statistics.median(times) * 1e3, "cpu_ms": statistics.median(cpu) * 1e3,
+            "best_ms": min(times) * 1e3, "covered": lit}
 
 
 def bench_immediate(gl):
     _setup(gl)
     normal, vertex = gl.glNormal3f, gl.glVertex3f
     rates, cpu_rates = [], []
-    for attempt in range(4):
+    for attempt in range(7):
         start, start_cpu = time.perf_counter(), time.process_time()
         gl.glBegin(gl.GL_TRIANGLES)
         for i in range(PAIRS):
@@ -94,7 +99,8 @@ def bench_immediate(gl):
         if attempt:
             rates.append(PAIRS / (time.perf_counter() - start))
             cpu_rates.append(PAIRS / max(time.process_time() - start_cpu, 1e-9))
-    return {"pairs_per_s": statistics.median(rates), "cpu_pairs_per_s": statistics.median(cpu_rates)}
+    return {"pairs_per_s": statistics.median(rates), "cpu_pairs_per_s": statistics.median(cpu_rates),
+            "best_pairs_per_s": max(rates)}
 
 
 BENCHES = {"sphere": bench_sphere, "immediate": bench_immediate}
@@ -148,14 +154,21 @@ def main():
             for side in order:
                 results[side].append(run_worker(side, bench))
         renderer = results["mesa"][0]["renderer"]
-        keys = ("frame_ms", "cpu_ms") if bench == "sphere" else ("pairs_per_s", "cpu_pairs_per_s")
+        keys = ("frame_ms", "cpu_ms", "best_ms") if bench == "sphere" else (
+            "pairs_per_s", "cpu_pairs_per_s", "best_pairs_per_s")
         for key in keys:
             med = {side: statistics.median(r[key] for r in rs) for side, rs in results.items()}
             for side in ("glenv", "mesa"):
                 values = ", ".join(f"{r[key]:.3g}" for r in results[side])
                 print(f"  {bench:9s} {side:5s} median {med[side]:.4g} {key}  [{values}]")
             ratio = med["glenv"] / med["mesa"]
-            clock = "wall clock" if key in ("frame_ms", "pairs_per_s") else "CPU time, all threads"
+            # each round's glenv and Mesa runs are neighbours in time: their ratio cancels slow
+            # changes in machine load, so the median of per-round ratios is the steadier figure
+            paired = statistics.median(g[key] / m[key] for g, m in zip(results["glenv"], results["mesa"]))
+            print(f"  {bench:9s} median of per-round ratios {paired:.2f}x ({key})")
+            clock = {"frame_ms": "wall clock, median frame", "pairs_per_s": "wall clock, median attempt",
+                     "cpu_ms": "CPU time of all threads", "cpu_pairs_per_s": "CPU time of all threads",
+                     "best_ms": "wall clock, best frame", "best_pairs_per_s": "wall clock, best attempt"}[key]
             if bench == "sphere":
                 print(f"  sphere: glenv frame time = {ratio:.2f}x Mesa's ({clock}; {renderer}; goal <= 1.0x)")
             else:
