@@ -742,7 +742,51 @@ def glGetTexParameteriv(target, pname):
 
 
 # -- texture environment ------------------------------------------------------------------
-_ENV_MODES = (E.GL_MODULATE, E.GL_REPLACE, E.GL_DECAL, E.GL_BLEND, E.GL_ADD)
+_ENV_MODES = (E.GL_MODULATE, E.GL_REPLACE, E.GL_DECAL, E.GL_BLEND, E.GL_ADD, E.GL_COMBINE)
+
+# GL_COMBINE (ARB_texture_env_combine, GL 1.3): pname -> (field, allowed values); per unit
+_COMBINE_RGB_MODES = (E.GL_REPLACE, E.GL_MODULATE, E.GL_ADD, E.GL_ADD_SIGNED, E.GL_INTERPOLATE, E.GL_SUBTRACT,
+                      E.GL_DOT3_RGB, E.GL_DOT3_RGBA)
+_COMBINE_ALPHA_MODES = (E.GL_REPLACE, E.GL_MODULATE, E.GL_ADD, E.GL_ADD_SIGNED, E.GL_INTERPOLATE, E.GL_SUBTRACT)
+_COMBINE_SOURCES = (E.GL_TEXTURE, E.GL_CONSTANT, E.GL_PRIMARY_COLOR, E.GL_PREVIOUS)
+_RGB_OPERANDS = (E.GL_SRC_COLOR, E.GL_ONE_MINUS_SRC_COLOR, E.GL_SRC_ALPHA, E.GL_ONE_MINUS_SRC_ALPHA)
+_ALPHA_OPERANDS = (E.GL_SRC_ALPHA, E.GL_ONE_MINUS_SRC_ALPHA)
+_COMBINE_PNAMES = {E.GL_COMBINE_RGB: ("rgb", _COMBINE_RGB_MODES), E.GL_COMBINE_ALPHA: ("alpha", _COMBINE_ALPHA_MODES)}
+for _k in range(3):
+    _COMBINE_PNAMES[E.GL_SOURCE0_RGB + _k] = (f"src{_k}_rgb", _COMBINE_SOURCES)
+    _COMBINE_PNAMES[E.GL_SOURCE0_ALPHA + _k] = (f"src{_k}_alpha", _COMBINE_SOURCES)
+    _COMBINE_PNAMES[E.GL_OPERAND0_RGB + _k] = (f"op{_k}_rgb", _RGB_OPERANDS)
+    _COMBINE_PNAMES[E.GL_OPERAND0_ALPHA + _k] = (f"op{_k}_alpha", _ALPHA_OPERANDS)
+COMBINE_DEFAULTS = {
+    "rgb": E.GL_MODULATE, "alpha": E.GL_MODULATE,
+    "src0_rgb": E.GL_TEXTURE, "src1_rgb": E.GL_PREVIOUS, "src2_rgb": E.GL_CONSTANT,
+    "src0_alpha": E.GL_TEXTURE, "src1_alpha": E.GL_PREVIOUS, "src2_alpha": E.GL_CONSTANT,
+    "op0_rgb": E.GL_SRC_COLOR, "op1_rgb": E.GL_SRC_COLOR, "op2_rgb": E.GL_SRC_ALPHA,
+    "op0_alpha": E.GL_SRC_ALPHA, "op1_alpha": E.GL_SRC_ALPHA, "op2_alpha": E.GL_SRC_ALPHA,
+    "rgb_scale": 1.0, "alpha_scale": 1.0,
+}
+COMBINE_ORDER = tuple(COMBINE_DEFAULTS)
+
+
+def combine_state(unit):
+    """The unit's GL_COMBINE settings (the defaults until glTexEnv sets one)."""
+    return getattr(unit, "combine", None) or dict(COMBINE_DEFAULTS)
+
+
+def _set_combine(unit, function, pname, value):
+    combine = dict(combine_state(unit))
+    if pname in (E.GL_RGB_SCALE, E.GL_ALPHA_SCALE):
+        if value not in (1.0, 2.0, 4.0):
+            _fail(E.GL_INVALID_VALUE, function, f"scale must be 1, 2 or 4, got {value}")
+        combine["rgb_scale" if pname == E.GL_RGB_SCALE else "alpha_scale"] = float(value)
+    else:
+        field, allowed = _COMBINE_PNAMES[pname]
+        value = int(value)
+        if field.startswith("src") and E.GL_TEXTURE0 <= value < E.GL_TEXTURE0 + MAX_TEXTURE_UNITS:
+            _fail(E.GL_INVALID_ENUM, function, "GL_TEXTUREn sources (texture_env_crossbar) are not implemented "
+                                               "by glenv")
+        combine[field] = _enum(value, allowed, function, "combine parameter")
+    unit.combine = combine
 
 
 @_recorded
@@ -751,10 +795,9 @@ def _tex_env(ctx, function, target, pname, values, vector, integer):
     unit = _unit(ctx)
     if target == E.GL_TEXTURE_ENV:
         if pname == E.GL_TEXTURE_ENV_MODE:
-            mode = int(values[0])
-            if mode == E.GL_COMBINE:
-                _fail(E.GL_INVALID_ENUM, function, "GL_COMBINE is not implemented by glenv")
-            unit.env_mode = _enum(mode, _ENV_MODES, function, "texture environment mode")
+            unit.env_mode = _enum(int(values[0]), _ENV_MODES, function, "texture environment mode")
+        elif pname in _COMBINE_PNAMES or pname in (E.GL_RGB_SCALE, E.GL_ALPHA_SCALE):
+            _set_combine(unit, function, pname, values[0])
         elif pname == E.GL_TEXTURE_ENV_COLOR:
             if not vector:
                 _fail(E.GL_INVALID_ENUM, function, "GL_TEXTURE_ENV_COLOR needs the vector form")
@@ -809,6 +852,10 @@ def _get_tex_env(function, target, pname):
             return unit.env_mode
         if pname == E.GL_TEXTURE_ENV_COLOR:
             return unit.env_color
+        if pname in _COMBINE_PNAMES:
+            return combine_state(unit)[_COMBINE_PNAMES[pname][0]]
+        if pname in (E.GL_RGB_SCALE, E.GL_ALPHA_SCALE):
+            return combine_state(unit)["rgb_scale" if pname == E.GL_RGB_SCALE else "alpha_scale"]
         _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texture environment parameter")
     if target == E.GL_TEXTURE_FILTER_CONTROL and pname == E.GL_TEXTURE_LOD_BIAS:
         return getattr(unit, "lod_bias", 0.0)

@@ -31,6 +31,7 @@ class UnitKey:
     texgen: tuple  # TEXGEN_CODES per coordinate s, t, r, q; 0 = not generated
     fragment: bool  # some coordinate is generated per fragment
     clamp: int = 0  # GL_CLAMP under linear filtering: bits s=1, t=2, r=4 clamped to [0,1] in the shader
+    combine: tuple = ()  # GL_COMBINE settings in gltex.COMBINE_ORDER; () for the other env modes
 
 
 @dataclass(frozen=True)
@@ -91,8 +92,13 @@ def _unit_key(state, index, textures, fragment_texgen):
             codes = tuple(TEXGEN_CODES[unit.texgen[c].mode] if state.enables.get((cap, index)) else 0
                           for c, cap in enumerate(_TEXGEN_CAPS))
             fragment = fragment_texgen and any(code in _FRAGMENT_MODES for code in codes)
+            combine = ()
+            if unit.env_mode == E.GL_COMBINE:
+                from .gltex import COMBINE_ORDER, combine_state
+                settings = combine_state(unit)
+                combine = tuple(settings[name] for name in COMBINE_ORDER)
             return UnitKey(target, texture.base_format, unit.env_mode, codes, fragment,
-                           getattr(texture, "clamp_mask", 0))
+                           getattr(texture, "clamp_mask", 0), combine)
     return None
 
 
@@ -181,10 +187,17 @@ def preamble(key):
             d[f"UNIT{i}_ENV"] = unit.env_mode
             d[f"UNIT{i}_FORMAT"] = unit.base_format
             d[f"UNIT{i}_CLAMP"] = unit.clamp
+            d[f"UNIT{i}_COMBINE"] = int(bool(unit.combine))
+            if unit.combine:
+                c = unit.combine  # rgb, alpha, src0..2 rgb, src0..2 alpha, op0..2 rgb, op0..2 alpha, scales
+                d[f"UNIT{i}_COMBINE_ARGS"] = ("%d, %d, ivec3(%d, %d, %d), ivec3(%d, %d, %d), ivec3(%d, %d, %d), "
+                                              "ivec3(%d, %d, %d), %.1f, %.1f") % c
             d[f"UNIT{i}_FRAGMENT"] = "true" if unit.fragment else "false"
             d[f"UNIT{i}_VERTEX_TEXGEN"] = "ivec4(%d, %d, %d, %d)" % vertex_modes
             d[f"UNIT{i}_FRAGMENT_TEXGEN"] = "ivec4(%d, %d, %d, %d)" % fragment_modes
-        elif i < len(key.units):
+        else:
+            d[f"UNIT{i}_COMBINE"] = 0
+        if not target and i < len(key.units):
             d[f"UNIT{i}_FRAGMENT"] = "false"
             d[f"UNIT{i}_VERTEX_TEXGEN"] = "ivec4(0)"
     return "\n".join(f"#define {name} {value}" for name, value in d.items()) + "\n"

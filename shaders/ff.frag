@@ -50,6 +50,9 @@ out vec4 out_color;
 #else
 #define FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here) tc
 #endif
+#define APPLY_COMBINE(unit, sampler, tc, fragment_modes, fragment_here, clamp_mask, args) \
+    color = texenv_combine(color, primary_color, lookup(sampler, FRAGMENT_TEXCOORD(unit, tc, fragment_modes, \
+                           fragment_here), clamp_mask), u_env_color[unit], args)
 #define APPLY_UNIT(unit, sampler, tc, fragment_modes, fragment_here, mode, format, clamp_mask) \
     color = texenv(color, lookup(sampler, FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here), \
                                  clamp_mask), u_env_color[unit], mode, format)
@@ -74,19 +77,32 @@ void main() {
 #else
     vec4 color = v_color;
 #endif
-#if UNIT0_TARGET
+    vec4 primary_color = color;  // GL_PRIMARY_COLOR for GL_COMBINE
+#if UNIT0_TARGET && UNIT0_COMBINE
+    APPLY_COMBINE(0, u_sampler0, v_texcoord0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_CLAMP,
+                  UNIT0_COMBINE_ARGS);
+#elif UNIT0_TARGET
     APPLY_UNIT(0, u_sampler0, v_texcoord0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_ENV, UNIT0_FORMAT,
                UNIT0_CLAMP);
 #endif
-#if UNIT1_TARGET
+#if UNIT1_TARGET && UNIT1_COMBINE
+    APPLY_COMBINE(1, u_sampler1, v_texcoord1, UNIT1_FRAGMENT_TEXGEN, UNIT1_FRAGMENT, UNIT1_CLAMP,
+                  UNIT1_COMBINE_ARGS);
+#elif UNIT1_TARGET
     APPLY_UNIT(1, u_sampler1, v_texcoord1, UNIT1_FRAGMENT_TEXGEN, UNIT1_FRAGMENT, UNIT1_ENV, UNIT1_FORMAT,
                UNIT1_CLAMP);
 #endif
-#if UNIT2_TARGET
+#if UNIT2_TARGET && UNIT2_COMBINE
+    APPLY_COMBINE(2, u_sampler2, v_texcoord2, UNIT2_FRAGMENT_TEXGEN, UNIT2_FRAGMENT, UNIT2_CLAMP,
+                  UNIT2_COMBINE_ARGS);
+#elif UNIT2_TARGET
     APPLY_UNIT(2, u_sampler2, v_texcoord2, UNIT2_FRAGMENT_TEXGEN, UNIT2_FRAGMENT, UNIT2_ENV, UNIT2_FORMAT,
                UNIT2_CLAMP);
 #endif
-#if UNIT3_TARGET
+#if UNIT3_TARGET && UNIT3_COMBINE
+    APPLY_COMBINE(3, u_sampler3, v_texcoord3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_CLAMP,
+                  UNIT3_COMBINE_ARGS);
+#elif UNIT3_TARGET
     APPLY_UNIT(3, u_sampler3, v_texcoord3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_ENV, UNIT3_FORMAT,
                UNIT3_CLAMP);
 #endif

@@ -103,6 +103,11 @@ def draw():
                         np.full((2, 3, 4), (255, 255, 255, 255), np.uint8))
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, eval(P.get("env", "GL_MODULATE")))
     glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, (0.9, 0.3, 0.1, 0.6))
+    for pname, value in P.get("combine", ()):
+        if isinstance(value, float):
+            glTexEnvf(GL_TEXTURE_ENV, eval(pname), value)
+        else:
+            glTexEnvi(GL_TEXTURE_ENV, eval(pname), eval(value))
     glEnable(GL_TEXTURE_2D)
     quad(*P.get("range", (0.0, 1.0, 0.0, 1.0)), q=P.get("q", 1.0))
 '''
@@ -173,6 +178,30 @@ SCENES.update({
     "sub-image": dict(size=(8, 8), sub=True, params=NEAREST),
     "projective-q": dict(size=(8, 8), q=2.5, params=LINEAR, tilt=1.0),
 })
+
+
+# GL_COMBINE (ARB_texture_env_combine): each combiner, operand and scale
+_COMBINES = {
+    "defaults": (),
+    "replace-texture-alpha-primary": (("GL_COMBINE_RGB", "GL_REPLACE"), ("GL_COMBINE_ALPHA", "GL_REPLACE"),
+                                      ("GL_SOURCE0_ALPHA", "GL_PRIMARY_COLOR")),
+    "add-signed-scale2": (("GL_COMBINE_RGB", "GL_ADD_SIGNED"), ("GL_RGB_SCALE", 2.0),
+                          ("GL_COMBINE_ALPHA", "GL_ADD"), ("GL_ALPHA_SCALE", 1.0)),
+    "interpolate-by-primary-alpha": (("GL_COMBINE_RGB", "GL_INTERPOLATE"), ("GL_SOURCE1_RGB", "GL_CONSTANT"),
+                                     ("GL_SOURCE2_RGB", "GL_PRIMARY_COLOR"), ("GL_OPERAND2_RGB", "GL_SRC_ALPHA"),
+                                     ("GL_COMBINE_ALPHA", "GL_INTERPOLATE"), ("GL_SOURCE2_ALPHA", "GL_TEXTURE")),
+    "subtract-one-minus": (("GL_COMBINE_RGB", "GL_SUBTRACT"), ("GL_OPERAND1_RGB", "GL_ONE_MINUS_SRC_COLOR"),
+                           ("GL_COMBINE_ALPHA", "GL_SUBTRACT"), ("GL_OPERAND0_ALPHA", "GL_ONE_MINUS_SRC_ALPHA")),
+    "dot3-rgb": (("GL_COMBINE_RGB", "GL_DOT3_RGB"), ("GL_SOURCE1_RGB", "GL_PRIMARY_COLOR")),
+    "dot3-rgba-scale4": (("GL_COMBINE_RGB", "GL_DOT3_RGBA"), ("GL_SOURCE1_RGB", "GL_CONSTANT"), ("GL_RGB_SCALE", 4.0)),
+    "modulate-alpha-operands": (("GL_OPERAND0_RGB", "GL_SRC_ALPHA"), ("GL_OPERAND1_RGB", "GL_ONE_MINUS_SRC_ALPHA"),
+                                ("GL_COMBINE_ALPHA", "GL_MODULATE"), ("GL_ALPHA_SCALE", 4.0)),
+}
+for _name, _settings in _COMBINES.items():
+    SCENES[f"combine-{_name}"] = dict(env="GL_COMBINE", combine=_settings, params=LINEAR, size=(8, 6))
+SCENES["combine-luminance-alpha-texture"] = dict(env="GL_COMBINE", internal="GL_LUMINANCE_ALPHA",
+                                                 format="GL_LUMINANCE_ALPHA", params=LINEAR, size=(8, 6),
+                                                 combine=_COMBINES["interpolate-by-primary-alpha"])
 
 
 @pytest.mark.parametrize("name", sorted(SCENES))
@@ -325,6 +354,13 @@ ERRORS = program("""
     check("env_bad_target", glTexEnvi, GL_VERTEX_ARRAY, GL_TEXTURE_ENV_MODE, GL_MODULATE)
     check("env_bad_pname", glTexEnvi, GL_TEXTURE_ENV, GL_VERTEX_ARRAY, GL_MODULATE)
     record("env_after_errors", glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE))
+    check("combine_ok", glTexEnvi, GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGB)
+    check("combine_alpha_dot3", glTexEnvi, GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_DOT3_RGB)
+    check("combine_bad_operand", glTexEnvi, GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_SRC_COLOR)
+    check("combine_bad_scale", glTexEnvf, GL_TEXTURE_ENV, GL_RGB_SCALE, 3.0)
+    record("combine_rgb", glGetTexEnviv(GL_TEXTURE_ENV, GL_COMBINE_RGB))
+    record("operand2_default", glGetTexEnviv(GL_TEXTURE_ENV, GL_OPERAND2_RGB))
+    record("scale_default", glGetTexEnvfv(GL_TEXTURE_ENV, GL_RGB_SCALE))
     check("gen_sphere_r", glTexGeni, GL_R, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP)
     check("gen_sphere_q", glTexGeni, GL_Q, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP)
     check("gen_reflection_q", glTexGeni, GL_Q, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP)
