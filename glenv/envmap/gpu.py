@@ -14,6 +14,7 @@ FILTER_IDS = {"nearest": 0, "bilinear": 1, "supersampled": 2, "area": 3}
 
 _standalone = None
 SOURCE_UNIT = 15  # away from the low units the fixed-function emulation binds
+RGBA32F = 0x8814
 
 
 def get_context(ctx=None):
@@ -55,7 +56,7 @@ class Converter:
         if key not in self.programs:
             defines = {"SRC_PARAM": PARAM_IDS[src.name], "DST_PARAM": PARAM_IDS[dst.name],
                        "SRC_WRAP": WRAP_IDS[src.wrap], "FILTER": FILTER_IDS[filter],
-                       "SAMPLES": samples, "JITTER": int(jitter)}
+                       "SAMPLES": samples, "JITTER": int(jitter), "SRC_FACES": src.faces}
             self.programs[key] = self.ctx.program(
                 vertex_shader=load_source("convert.vert"),
                 fragment_shader=load_source("convert.frag", defines))
@@ -67,8 +68,9 @@ class Converter:
         f, h, w, c = data.shape
         data = np.ascontiguousarray(data, np.float32)
         cube, padded = src.faces == 6, src.faces != 6 and filter != "area"
-        size = (w, h) if cube else ((w + 2, h + 2, f) if padded else (w, h, f))
-        tex = self.texture(("cube" if cube else "array", size, c, filter == "area"))
+        kind = "cube" if cube else ("stacked" if padded else "array")
+        size = {"cube": (w, h), "stacked": (w + 2, (h + 2) * f), "array": (w, h, f)}[kind]
+        tex = self.texture((kind, size, c, filter == "area"))
         if cube:
             for face in range(6):
                 tex.write(face, data[face])
@@ -103,8 +105,16 @@ class Converter:
 
     def texture(self, key):
         kind, size, c, _ = key
-        make = self.ctx.texture_cube if kind == "cube" else self.ctx.texture_array
-        return self.keep(("source",) + key, lambda: (make(size, c, dtype="f4"),))[0]
+        if kind == "stacked":
+            # RGB data in an RGBA32F texture: llvmpipe samples 4-channel float texels ~25% faster
+            # here and converts on upload for ~5 ms per 100 MB (no gain measured for cubes).
+            fmt = {"internal_format": RGBA32F} if c == 3 else {}
+            make = lambda: self.ctx.texture(size, c, dtype="f4", **fmt)  # noqa: E731
+        elif kind == "cube":
+            make = lambda: self.ctx.texture_cube(size, c, dtype="f4")  # noqa: E731
+        else:
+            make = lambda: self.ctx.texture_array(size, c, dtype="f4")  # noqa: E731
+        return self.keep(("source",) + key, lambda: (make(),))[0]
 
     def release(self):
         """Free the kept textures and framebuffers (they are rebuilt on the next call)."""
@@ -113,16 +123,17 @@ class Converter:
                 obj.release()
 
     def write_padded(self, tex, data, src):
-        """The faces with their wrap ring (sampling.pad_faces), written in place: the face data
-        goes up as it is, without a padded copy of it."""
+        """The faces with their wrap ring (sampling.pad_faces), stacked top to bottom, written in
+        place: the face data goes up as it is, without a padded copy of it."""
         f, h, w, c = data.shape
-        tex.write(data, viewport=(1, 1, 0, w, h, f))
         top, bottom, left, right = (np.ascontiguousarray(a, np.float32) for a in S.ring_texels(data, src))
         for face in range(f):
-            tex.write(top[face], viewport=(0, 0, face, w + 2, 1, 1))
-            tex.write(bottom[face], viewport=(0, h + 1, face, w + 2, 1, 1))
-            tex.write(left[face], viewport=(0, 1, face, 1, h, 1))
-            tex.write(right[face], viewport=(w + 1, 1, face, 1, h, 1))
+            y = face * (h + 2)
+            tex.write(data[face], viewport=(1, y + 1, w, h))
+            tex.write(top[face], viewport=(0, y, w + 2, 1))
+            tex.write(bottom[face], viewport=(0, y + h + 1, w + 2, 1))
+            tex.write(left[face], viewport=(0, y + 1, 1, h))
+            tex.write(right[face], viewport=(w + 1, y + 1, 1, h))
 
     def run(self, data, src, dst, size, filter, samples, jitter, seed, progress):
         ctx = self.ctx

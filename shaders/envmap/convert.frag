@@ -2,19 +2,23 @@
 // Resample one output face: the GLSL twin of glenv/envmap/sampling.py (convert_cpu).
 // Preamble defines (from gpu.py): SRC_PARAM, DST_PARAM (PARAM_* ids), SRC_WRAP (0 clamp,
 // 1 latlong, 2 octahedral, 3 repeat-u), FILTER (0 nearest, 1 bilinear, 2 supersampled, 3 area),
-// SAMPLES (k: k*k samples per output texel), JITTER (0 stratified, 1 hashed jitter).
+// SAMPLES (k: k*k samples per output texel), JITTER (0 stratified, 1 hashed jitter),
+// SRC_FACES (faces of a 2D source).
 //
 // Seams without lines: a 2D source is uploaded with a one-texel ring around each face holding
 // the texels the wrap rule says lie there (sampling.pad_faces: the other side of the lat-long
-// pole, the folded octahedral edge...), so plain hardware bilinear on level 0 equals the CPU's
-// wrapped taps. Mip levels (FILTER 3) have no ring: there the taps near a border are explicit
+// pole, the folded octahedral edge...), faces stacked top to bottom in one 2D texture, so plain
+// hardware bilinear on level 0 equals the CPU's wrapped taps. Mip levels (FILTER 3) have no
+// ring: there the source is an array texture and the taps near a border are explicit
 // texelFetch calls with the same wrap rule. Cube sources use seamless cube filtering.
 #include "params.glsl"
 
 #if SRC_PARAM == 0
 uniform samplerCube src_cube;
-#else
+#elif FILTER == 3
 uniform sampler2DArray src_tex;
+#else
+uniform sampler2D src_tex;
 #endif
 uniform mat3 src_rot;
 uniform mat3 dst_rot;
@@ -120,7 +124,7 @@ vec4 sample_source(vec3 d, vec2 out_uv) {
     param_locate(SRC_PARAM, src_rot, src_height, d, face, uv);
     // floor(uv * size) lies in [0, size]: the ring (offset 1) holds index `size` wrapped.
     ivec2 xy = ivec2(floor(uv * vec2(src_size))) + 1;
-    return texelFetch(src_tex, ivec3(xy, face), 0);
+    return texelFetch(src_tex, ivec2(xy.x, xy.y + face * (src_size.y + 2)), 0);
 #endif
 #elif FILTER == 3
     float a_out = texel_angle(DST_PARAM, dst_rot, dst_height, dst_face, out_uv, vec2(dst_size));
@@ -140,8 +144,9 @@ vec4 sample_source(vec3 d, vec2 out_uv) {
     return texture(src_cube, d);     // seamless bilinear (moderngl enables it)
 #else
     param_locate(SRC_PARAM, src_rot, src_height, d, face, uv);
-    vec2 padded = vec2(src_size + 2);
-    return texture(src_tex, vec3((uv * vec2(src_size) + 1.0) / padded, float(face)));
+    vec2 padded = vec2(src_size + 2);  // one face with its ring; SRC_FACES of them stacked
+    vec2 xy = uv * vec2(src_size) + 1.0 + vec2(0.0, float(face) * padded.y);
+    return texture(src_tex, xy / vec2(padded.x, padded.y * float(SRC_FACES)));
 #endif
 #endif
 }
