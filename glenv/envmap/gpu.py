@@ -105,16 +105,18 @@ class Converter:
 
     def texture(self, key):
         kind, size, c, _ = key
-        if kind == "stacked":
+
+        def make():
+            if kind == "cube":
+                return (self.ctx.texture_cube(size, c, dtype="f4"),)
+            if kind == "array":
+                return (self.ctx.texture_array(size, c, dtype="f4"),)
             # RGB data in an RGBA32F texture: llvmpipe samples 4-channel float texels ~25% faster
             # here and converts on upload for ~5 ms per 100 MB (no gain measured for cubes).
             fmt = {"internal_format": RGBA32F} if c == 3 else {}
-            make = lambda: self.ctx.texture(size, c, dtype="f4", **fmt)  # noqa: E731
-        elif kind == "cube":
-            make = lambda: self.ctx.texture_cube(size, c, dtype="f4")  # noqa: E731
-        else:
-            make = lambda: self.ctx.texture_array(size, c, dtype="f4")  # noqa: E731
-        return self.keep(("source",) + key, lambda: (make(),))[0]
+            return (self.ctx.texture(size, c, dtype="f4", **fmt),)
+
+        return self.keep(("source",) + key, make)[0]
 
     def release(self):
         """Free the kept textures and framebuffers (they are rebuilt on the next call)."""
