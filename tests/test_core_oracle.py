@@ -377,6 +377,42 @@ RASTER = {
         record("mode", glGetIntegerv(GL_POLYGON_MODE))
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL)
     """,
+    "polygon-mode-faces-cull": """
+        perspective()
+        glPolygonMode(GL_FRONT, GL_LINE)
+        glPolygonMode(GL_BACK, GL_POINT)
+        glPointSize(2.0)
+        glLineWidth(2.0)
+        glPushMatrix(); glTranslatef(-1.1, 0, 0); glRotatef(35, 1, 1, 0); sphere(0.9, 10, 6, colored=True)
+        glPopMatrix()
+        glEnable(GL_CULL_FACE)                 # culled before the polygon mode applies
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)
+        glShadeModel(GL_FLAT)
+        glPushMatrix(); glTranslatef(1.1, 0, 0); glRotatef(-25, 1, 0, 0); sphere(0.9, 10, 6, colored=True)
+        glPopMatrix()
+        record("modes", glGetIntegerv(GL_POLYGON_MODE))
+    """,
+    "stencil-ops": """
+        flat2d()
+        glClearStencil(0x80)
+        glClear(GL_STENCIL_BUFFER_BIT)
+        glEnable(GL_STENCIL_TEST)
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE)
+        ops = [GL_INVERT, GL_DECR, GL_INCR_WRAP, GL_ZERO, GL_DECR_WRAP, GL_INCR]
+        for i, op in enumerate(ops):
+            glStencilFunc(GL_ALWAYS, 0, 0xFF)
+            glStencilOp(GL_KEEP, GL_KEEP, op)
+            x0 = -1.2 + 0.4 * i
+            glBegin(GL_QUADS); glVertex2f(x0, -1); glVertex2f(x0 + 0.4, -1); glVertex2f(x0 + 0.4, 1); glVertex2f(x0, 1)
+            glEnd()
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP)
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE)
+        for ref, func, colour in ((0x7F, GL_EQUAL, (1, 0, 0)), (0x81, GL_EQUAL, (0, 1, 0)), (0, GL_EQUAL, (0, 0, 1)),
+                                  (0x80, GL_LESS, (1, 1, 0)), (0x7F, GL_GEQUAL, (0.5, 0.5, 0.5))):
+            glStencilFunc(func, ref, 0xFF)
+            glColor3f(*colour)
+            glBegin(GL_TRIANGLES); glVertex2f(-1.2, -1); glVertex2f(1.2, -1); glVertex2f(0, 1.5); glEnd()
+    """,
     "line-width-point-size": """
         flat2d()
         glLineWidth(1.0)
