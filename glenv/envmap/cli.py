@@ -8,6 +8,7 @@ import os
 import sys
 import time
 
+from ..errors import ContextError
 from . import layout as L
 from . import params as P
 from .envmap import SINGLE_IMAGE, default_size, detect_layout, load
@@ -141,7 +142,7 @@ def run(args):
             bits = 16  # keep a 16-bit input's depth where the output format can hold it
         out.save(args.output, layout=out_layout, bits=bits, tonemap=args.tonemap, face_names=args.face_names)
         return 0
-    except (ValueError, MissingExtraError, OSError) as e:  # EnvMapError is a ValueError
+    except (ValueError, MissingExtraError, OSError, ContextError) as e:  # EnvMapError is a ValueError
         print(f"glenv convert: error: {e}", file=sys.stderr)
         return 2
 

@@ -3,8 +3,10 @@ import collections
 
 import numpy as np
 
+from ..errors import ContextError
 from . import params as P
 from . import sampling as S
+from .files import EnvMapError
 from .shaderpath import load_source
 
 PARAM_IDS = {"cube": 0, "sphere": 1, "mirrorball": 1, "angular": 2, "latlong": 3,
@@ -26,7 +28,10 @@ def get_context(ctx=None):
     if _standalone is None:
         import moderngl  # only the GPU path needs it
 
-        _standalone = moderngl.create_standalone_context(require=330, backend="egl")
+        try:
+            _standalone = moderngl.create_standalone_context(require=330, backend="egl")
+        except Exception as e:  # moderngl raises a bare Exception when EGL finds nothing
+            raise ContextError(f"no EGL context for the GPU converter ({e}); use device='cpu'") from e
     return _standalone
 
 
@@ -141,6 +146,12 @@ class Converter:
         ctx = self.ctx
         c = data.shape[3]
         dh, dw = dst.face_shape(size)
+        limit = ctx.info["GL_MAX_TEXTURE_SIZE"]
+        f, h, w = data.shape[:3]
+        needed = max(dw, dh, w + 2, (h + 2) * (f if f != 6 else 1))
+        if needed > limit:
+            raise EnvMapError(f"{needed} texels exceed this GPU's texture size limit {limit}; "
+                              "use device='cpu' (--device cpu) or a smaller size")
         k = samples if filter == "supersampled" else 1
         jitter = bool(jitter and k > 1)
         prog = self.program(src, dst, filter, k, jitter)

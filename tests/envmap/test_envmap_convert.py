@@ -237,3 +237,10 @@ def test_lookup_and_default_size():
     assert env.convert("cube", device="cpu", filter="nearest").size == 32  # 128 wide / 4
     cube = EnvMap.from_function(analytic_env, "cube", 16)
     assert cube.convert("latlong", device="cpu", filter="nearest").data.shape[1:3] == (32, 64)
+
+
+def test_beyond_the_texture_size_limit_is_a_clear_error(mgl):
+    limit = mgl.info["GL_MAX_TEXTURE_SIZE"]
+    data = np.zeros((1, 2, 4, 3), np.float32)
+    with pytest.raises(ValueError, match="texture size limit"):
+        convert_gpu(data, "latlong", "latlong", limit, "nearest", ctx=mgl)
