@@ -161,6 +161,17 @@ def builtin_environment():
     return _builtin_cache[0]
 
 
+_halved_cache = {}
+
+
+def _builtin_rgb():
+    """The built-in map in GL row order (made once: every render of the default scene uses it)."""
+    if len(_builtin_cache) < 2:
+        builtin_environment()
+        _builtin_cache.append(np.ascontiguousarray(_builtin_cache[0].gl_image()[..., :3]))
+    return _builtin_cache[1]
+
+
 def _halve(image):
     """Box-filter an (H, W, C) image to half size (H, W even)."""
     h, w = image.shape[:2]
@@ -593,6 +604,9 @@ class SceneRenderer:
         ss = scene.supersampling
         self.width, self.height = w * ss, h * ss
         self.environment = self._load_environment()
+        info = self.environment.info
+        self.low_dynamic_range = (self.environment is builtin_environment()
+                                  or (info.get("bits") == 8 and not info.get("float")))
         self.mesh = load_obj(scene.object) if scene.object.endswith(".obj") else shape_mesh(scene.object, scene.tessellation)
         self.base_image = self._load_base() if scene.base_texture is not None else None
         self.own_ctx = ctx is None
@@ -641,12 +655,19 @@ class SceneRenderer:
         return np.ascontiguousarray(image[::-1, :, :3])  # GL rows: bottom first (t up)
 
     # GPU objects
+    def _pixels(self, image):
+        """(bytes, moderngl dtype): 8-bit for 8-bit sources (nothing to lose, and llvmpipe
+        builds their mipmaps fastest), half floats otherwise (HDR up to 65504 survives)."""
+        if self.low_dynamic_range and 0 <= image.min() and image.max() <= 1:
+            return np.ascontiguousarray(np.round(image * 255), np.uint8).tobytes(), "f1"
+        return np.ascontiguousarray(np.clip(image, -65504, 65504), np.float16).tobytes(), "f2"
+
     def _texture2d(self, image, repeat_x, mipmap=True):
         import moderngl
 
-        image = np.ascontiguousarray(image, np.float32)
         h, w, c = image.shape
-        tex = self.mgl.texture((w, h), c, image.tobytes(), dtype="f4")
+        data, dtype = self._pixels(np.asarray(image, np.float32))
+        tex = self.mgl.texture((w, h), c, data, dtype=dtype)
         tex.repeat_x, tex.repeat_y = repeat_x, False
         if mipmap:
             tex.build_mipmaps()
@@ -660,20 +681,32 @@ class SceneRenderer:
     def _texture_cube(self, env):
         import moderngl
 
-        data = np.ascontiguousarray(env.data[..., :3] if env.channels >= 3 else np.repeat(env.data, 3, -1))
-        tex = self.mgl.texture_cube((env.size, env.size), 3, data.tobytes(), dtype="f4")
+        data = env.data[..., :3] if env.channels >= 3 else np.repeat(env.data, 3, -1)
+        data, dtype = self._pixels(data)
+        tex = self.mgl.texture_cube((env.size, env.size), 3, data, dtype=dtype)
         tex.build_mipmaps()
         tex.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
         self.textures.append(tex)
         return tex
 
-    def _env_as(self, param, size):
+    def _env_as(self, param, size, filter="bilinear", samples=4):
+        """The environment in `param` at face height `size` (converted on the CPU, float64)."""
+        from .envmap import EnvMap
+
         env = self.environment
         if env.param.name == getattr(param, "name", param) and getattr(param, "rotation", None) is None:
             return env
-        return env.convert(param, size=size, device="cpu", filter="bilinear")
+        if env.param.name == "latlong":  # a source far finer than the target only costs time
+            data = env.data[0]
+            while data.shape[1] > 8 * size and data.shape[0] % 2 == 0 and data.shape[1] % 2 == 0:
+                data = _halve(data)
+            if data is not env.data[0]:
+                env = EnvMap(data.astype(np.float32), "latlong")
+        return env.convert(param, size=size, device="cpu", filter=filter, samples=samples)
 
     def _rgb(self, env):
+        if env is builtin_environment():
+            return _builtin_rgb()
         img = env.gl_image()
         if img.shape[-1] == 1:
             img = np.repeat(img, 3, -1)
@@ -684,9 +717,15 @@ class SceneRenderer:
         textures mipmap much faster, and even a flat mirror (which magnifies the map: one
         pixel spans about fov / width of it) keeps a texel per pixel at fields of view of 45
         degrees and more."""
+        key = (id(image), image.shape, max(1024, 8 * self.width))
+        if key in _halved_cache:
+            return _halved_cache[key][1]
+        source = image
         while (image.shape[1] > max(1024, 8 * self.width) and image.shape[0] % 2 == 0
                and image.shape[1] % 2 == 0):
             image = _halve(image)
+        if source is _builtin_rgb():
+            _halved_cache[key] = (source, image)  # the source is kept, so its id stays unique
         return image
 
     def map_size(self):
@@ -774,8 +813,7 @@ class SceneRenderer:
             if self.env_texture is not None:
                 self.env_texture.release()
                 self.textures.remove(self.env_texture)
-            sphere = self.environment.convert(SphereMap(rotation=view[:3, :3]), size=self.map_size(),
-                                              device="cpu", filter="supersampled", samples=2)
+            sphere = self._env_as(SphereMap(rotation=view[:3, :3]), self.map_size(), "supersampled", 2)
             self.env_texture = self._texture2d(self._rgb(sphere), False)
         self.fbo.use()
         mgl.viewport = (0, 0, self.width, self.height)

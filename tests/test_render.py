@@ -113,7 +113,9 @@ def test_vertex_and_fragment_differ_where_expected():
     assert compare(vertex, fragment).bad_fraction > 0.02
 
 
-def test_two_part_mapping_normal_and_centroid_agree_on_a_sphere():
+def test_two_part_mapping_normal_and_centroid_agree_on_a_sphere(monkeypatch):
+    monkeypatch.setattr(sys.modules[__name__], "W", 64)
+    monkeypatch.setattr(sys.modules[__name__], "H", 48)
     """For a sphere centred on the intermediate surface's centre, the O-mapping by normal (ray
     P + tN) and by centroid (ray C + t(P - C)) hit the same point; the reflected ray does not."""
     frames = {omap: render.render_scene(sphere_scene(mapping="cylinder", omap=omap)).image
@@ -125,7 +127,9 @@ def test_two_part_mapping_normal_and_centroid_agree_on_a_sphere():
     assert compare(teapot["normal"], teapot["centroid"]).bad_fraction > 0.02
 
 
-def test_transparent_background_base_texture_and_texenv(tmp_path):
+def test_transparent_background_base_texture_and_texenv(tmp_path, monkeypatch):
+    monkeypatch.setattr(sys.modules[__name__], "W", 64)
+    monkeypatch.setattr(sys.modules[__name__], "H", 48)
     base = tmp_path / "base.png"
     stripes = np.zeros((16, 16, 3), np.float32)
     stripes[:, ::4] = (1.0, 0.2, 0.2)
