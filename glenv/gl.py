@@ -66,7 +66,9 @@ def _entry_zero(fn):
 
 
 def _outside_begin(ctx, function):
-    if ctx.immediate is not None:
+    """Commands that are not compiled into lists fail inside an *executing* glBegin/glEnd only:
+    a glBegin compiled under GL_COMPILE is not executing (Mesa runs them as usual there)."""
+    if ctx.immediate is not None and (ctx.compiler is None or ctx.compiler.executes):
         _fail(E.GL_INVALID_OPERATION, function, "not allowed between glBegin and glEnd")
 
 
@@ -79,8 +81,9 @@ def _recorded(fn, inside_begin=False):
         ctx = current()
         compiler = ctx.compiler
         try:
-            if not inside_begin:
-                _outside_begin(ctx, name)
+            if not inside_begin and ctx.immediate is not None:
+                # compiling: Mesa's ASSERT_OUTSIDE_SAVE_BEGIN_END, a compile error
+                _compile_fail(ctx, E.GL_INVALID_OPERATION, name, "not allowed between glBegin and glEnd")
             if compiler is None:
                 return fn(ctx, *args)
             compiler.list.add((fn, args))
@@ -556,12 +559,13 @@ def glBegin(mode):
 
 
 def _compile_fail(ctx, code, function, message):
-    """An error found while compiling a list (Mesa's _mesa_compile_error): under GL_COMPILE it is
-    stored in the list and raised each time the list runs; otherwise it is raised now."""
+    """An error found while compiling a list (Mesa's _mesa_compile_error): it is stored in the
+    list and raised each time the list runs, and raised now too unless under GL_COMPILE."""
     compiler = ctx.compiler
-    if compiler is not None and not compiler.executes:
+    if compiler is not None:
         compiler.list.add((_deferred_error, (code, function, message)))
-        raise _Silenced()
+        if not compiler.executes:
+            raise _Silenced()
     _fail(code, function, message)
 
 
@@ -700,6 +704,24 @@ glVertex4d = glVertex4i = glVertex4s = glVertex4f
 glVertex2dv = glVertex2iv = glVertex2sv = glVertex2fv
 glVertex3dv = glVertex3iv = glVertex3sv = glVertex3fv
 glVertex4dv = glVertex4iv = glVertex4sv = glVertex4fv
+
+
+def glRectf(x1, y1, x2, y2):
+    """A rectangle in z = 0, drawn as Mesa's vbo_exec_Rectf does: one GL_QUADS quad."""
+    glBegin(E.GL_QUADS)
+    glVertex4f(x1, y1, 0.0, 1.0)
+    glVertex4f(x2, y1, 0.0, 1.0)
+    glVertex4f(x2, y2, 0.0, 1.0)
+    glVertex4f(x1, y2, 0.0, 1.0)
+    glEnd()
+
+
+def glRectfv(v1, v2):
+    glRectf(v1[0], v1[1], v2[0], v2[1])
+
+
+glRectd = glRecti = glRects = glRect = glRectf
+glRectdv = glRectiv = glRectsv = glRectfv
 
 
 def glNormal3f(x, y, z):
@@ -1355,6 +1377,8 @@ def glEndList():
     if compiler is None:
         _fail(E.GL_INVALID_OPERATION, "glEndList", "glEndList without glNewList")
     ctx.compiler = None
+    if ctx.immediate is not None:
+        ctx.immediate = None  # a glBegin compiled (GL_COMPILE) without its glEnd: the list ends it
     compiler.finish(ctx.state)
     old = ctx.lists.get(compiler.name)
     if old is not None:

@@ -199,8 +199,41 @@ CALLS = {
     "glFinish": (),
     "glFlush": (),
 }
+# Texture entry points (glenv.gltex), when this glenv has them.
+TEX_TARGETS = _e("GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP")
+TEX_PARAMS = _e("GL_TEXTURE_MIN_FILTER", "GL_TEXTURE_MAG_FILTER", "GL_TEXTURE_WRAP_S", "GL_TEXTURE_WRAP_T",
+                "GL_TEXTURE_WRAP_R", "GL_GENERATE_MIPMAP", "GL_TEXTURE_BASE_LEVEL", "GL_TEXTURE_MAX_LEVEL")
+TEX_VALUES = _e("GL_NEAREST", "GL_LINEAR", "GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_LINEAR", "GL_REPEAT",
+                "GL_CLAMP", "GL_CLAMP_TO_EDGE", "GL_CLAMP_TO_BORDER", "GL_MIRRORED_REPEAT") + (0, 1, -1, 1000)
+TEX_ENV_PARAMS = _e("GL_TEXTURE_ENV_MODE", "GL_COMBINE_RGB", "GL_COMBINE_ALPHA", "GL_RGB_SCALE", "GL_ALPHA_SCALE")
+TEX_ENV_VALUES = _e("GL_MODULATE", "GL_DECAL", "GL_BLEND", "GL_REPLACE", "GL_ADD", "GL_COMBINE", "GL_INTERPOLATE",
+                    "GL_ADD_SIGNED", "GL_DOT3_RGB") + (1, 2, 4, 3)
+TEX_COORDS = _e("GL_S", "GL_T", "GL_R", "GL_Q")
+TEXGEN_MODES = _e("GL_OBJECT_LINEAR", "GL_EYE_LINEAR", "GL_SPHERE_MAP", "GL_REFLECTION_MAP", "GL_NORMAL_MAP")
+IMAGE_FORMATS = _e("GL_RGBA", "GL_RGB", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA", "GL_ALPHA", "GL_BGRA")
+INTERNAL_FORMATS = IMAGE_FORMATS[:5] + _e("GL_INTENSITY", "GL_RGBA8", "GL_RGB8") + (1, 3, 4, 5)
+# PyOpenGL itself raises KeyError for a pixel type it does not know: types come from its table only
+PIXEL_TYPES = _e("GL_UNSIGNED_BYTE", "GL_FLOAT", "GL_UNSIGNED_SHORT", "GL_BYTE")
+TEXTURE_NAME = st.sampled_from((0, 1, 2, 5))
+TEX_SIZE = st.sampled_from((0, 1, 2, 3, 4, -1, 16384, 16385))
+HAVE_TEXTURES = O.glenv_available()[0] and hasattr(__import__("glenv.gl").gl, "glTexImage2D")
+if HAVE_TEXTURES:
+    CALLS.update({
+        "glBindTexture": (enum(*TEX_TARGETS), TEXTURE_NAME),
+        "glDeleteTextures": (st.lists(TEXTURE_NAME, min_size=1, max_size=2).map(tuple),),
+        "glIsTexture": (TEXTURE_NAME,),
+        "glTexParameteri": (enum(*TEX_TARGETS), enum(*TEX_PARAMS), st.sampled_from(TEX_VALUES)),
+        "glTexEnvi": (enum(E.GL_TEXTURE_ENV), enum(*TEX_ENV_PARAMS), st.sampled_from(TEX_ENV_VALUES)),
+        "glTexGeni": (enum(*TEX_COORDS), enum(E.GL_TEXTURE_GEN_MODE), enum(*TEXGEN_MODES)),
+        "glTexGenfv": (enum(*TEX_COORDS), enum(E.GL_OBJECT_PLANE, E.GL_EYE_PLANE), VECTOR4),
+        "glTexImage2D": (enum(E.GL_TEXTURE_2D, E.GL_TEXTURE_CUBE_MAP_POSITIVE_X, E.GL_TEXTURE_1D),
+                         st.sampled_from((0, 1, -1, 15)), enum(*INTERNAL_FORMATS), TEX_SIZE, TEX_SIZE,
+                         st.sampled_from((0, 1, 2)), enum(*IMAGE_FORMATS), st.sampled_from(PIXEL_TYPES),
+                         st.just(None)),
+    })
+
 # A few calls return a value worth comparing too.
-RETURNS = {"glIsEnabled", "glIsList", "glGenLists"}
+RETURNS = {"glIsEnabled", "glIsList", "glGenLists", "glIsTexture"}
 
 
 def _call(name):
@@ -246,6 +279,8 @@ def call_sequences(draw):
 
 # -- the program -------------------------------------------------------------------------
 def _literal(value):
+    if value is None:
+        return "None"
     if isinstance(value, float):
         return repr(float(value))
     if isinstance(value, tuple):
@@ -293,6 +328,16 @@ PROGRAM_TAIL = f"""
         for pname in {MATERIAL_QUERIES!r}:
             record(f"material:{{int(face)}}:{{pname}}", glGetMaterialfv(face, pname))
     record("lists", [bool(glIsList(n)) for n in range(1, 9)])
+    if {HAVE_TEXTURES!r}:
+        glActiveTexture(GL_TEXTURE0)
+        record("texture_binding_2d", glGetIntegerv(GL_TEXTURE_BINDING_2D))
+        record("texture_names", [bool(glIsTexture(n)) for n in range(1, 6)])
+        record("texenv_mode", glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE))
+        for coord in (GL_S, GL_T, GL_R, GL_Q):
+            record(f"texgen_mode:{{int(coord)}}", glGetTexGeniv(coord, GL_TEXTURE_GEN_MODE))
+        for pname in (GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T):
+            record(f"texparam:{{int(pname)}}", glGetTexParameteriv(GL_TEXTURE_2D, pname))
+        record("texture_error", glGetError())
     record("final_error", glGetError())
     # a fixed draw at the end shows the raster state in the frame
     glMatrixMode(GL_MODELVIEW)
