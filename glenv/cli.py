@@ -40,8 +40,20 @@ def _add_convert(subparsers):
     module.add_parser(subparsers)
 
 
-def _add_bench(subparsers):
-    p = subparsers.add_parser("bench", help="benchmarks (glenv.bench)", add_help=False)
+def _add_bench(subparsers, load):
+    """glenv.bench's own parser when the command is `bench` (imported only then: it is the
+    heaviest module); otherwise, or when it is missing, a stand-in that says so."""
+    if load:
+        try:
+            module = importlib.import_module("glenv.bench")
+        except ModuleNotFoundError as exc:
+            if exc.name != "glenv.bench":
+                raise
+        else:
+            if hasattr(module, "add_parser"):
+                module.add_parser(subparsers)
+                return
+    p = subparsers.add_parser("bench", help="speed vs accuracy benchmarks (glenv.bench)", add_help=False)
     p.add_argument("rest", nargs=argparse.REMAINDER)
     p.set_defaults(handler=_bench)
 
@@ -125,7 +137,7 @@ def _fail(message, code=1):
     return code
 
 
-def build_parser():
+def build_parser(argv=()):
     parser = _Parser(prog=PROG, description="OpenGL 1.x fixed-function texturing and environment "
                                             "mapping, headless.")
     from glenv import __version__
@@ -137,16 +149,19 @@ def build_parser():
     render.add_parser(subparsers)
     runner.add_parser(subparsers)
     _add_convert(subparsers)
-    _add_bench(subparsers)
+    _add_bench(subparsers, load="bench" in list(argv)[:1])
     _add_info(subparsers)
     return parser
 
 
 def main(argv=None):
     argv = list(sys.argv[1:] if argv is None else argv)
-    parser = build_parser()
+    parser = build_parser(argv)
     try:
-        args = parser.parse_args(argv)
+        args, extra = parser.parse_known_args(argv)
+        if extra:
+            where = f"{PROG} {args.command}" if getattr(args, "command", None) else PROG
+            raise _UsageError(f"{where}: unrecognized arguments: {' '.join(extra)} (see {where} --help)")
     except _UsageError as exc:
         print(str(exc), file=sys.stderr)
         return 2

@@ -267,3 +267,44 @@ def test_program_state_is_restored(tmp_path):
     assert run_cli("run", prog, "one", "two", "-o", tmp_path / "o.png") == 0
     assert (os.getcwd(), sys.argv, sys.path) == (cwd, argv, path)
     assert {name: sys.modules.get(name) for name in before} == before
+
+
+# -- the other commands' plumbing ------------------------------------------------------------
+
+def test_info_prints_backend_and_renderer(capsys):
+    assert cli.main(["info"]) == 0
+    out = capsys.readouterr().out
+    assert "backend: " in out and "renderer: " in out and "glenv " in out
+
+
+def test_info_shaders_of_a_program(capsys):
+    assert cli.main(["info", "--shaders", str(PROGRAMS / "multitexture.py")]) == 0
+    out = capsys.readouterr().out
+    assert "fixed-function program(s)" in out
+    assert "unit1:" in out and "lighting" in out  # the multitexture draw's key, described
+
+
+def test_bench_missing_is_one_line(monkeypatch, capsys):
+    monkeypatch.setitem(sys.modules, "glenv.bench", None)  # as if glenv.bench were not installed
+    assert cli.main(["bench"]) == 1
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "glenv.bench" in err
+
+
+def test_bench_bad_option_is_one_line(capsys):
+    assert cli.main(["bench", "--no-such-option"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "glenv bench" in err and "--no-such-option" in err
+
+
+def test_convert_dispatches_to_envmap(tmp_path, capsys):
+    from glenv.envmap import EnvMap
+
+    src = tmp_path / "pano.png"
+    EnvMap.from_function(lambda d: 0.5 + 0.5 * d, "latlong", 16).save(src)
+    out = tmp_path / "cross.png"
+    assert cli.main(["convert", str(src), str(out), "--to", "cube"]) == 0
+    assert load_png(out).shape[:2] == (24, 32)  # a horizontal cross of 8x8 faces
+    assert cli.main(["convert", str(tmp_path / "missing.png"), str(out), "--to", "cube"]) != 0
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "missing.png" in err[0]
