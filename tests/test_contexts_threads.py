@@ -268,3 +268,24 @@ def test_a_context_made_in_a_thread_cannot_be_used_by_the_thread_it_is_handed_to
         thread.join(timeout=30)
     assert not thread.is_alive() and ctx.closed
     assert (handed["frame"] == (0, 0, 255, 255)).all()  # the owner still had it intact
+
+
+def test_soak_smoke():
+    """A short run of benchmarks/soak.py: textures, lists and contexts created and deleted
+    leave nothing behind, and the last frame equals the first (memory is checked by the full
+    soak only: a few hundred frames are all warm-up)."""
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parent.parent / "benchmarks" / "soak.py"
+    spec = importlib.util.spec_from_file_location("glenv_soak", path)
+    soak = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(soak)
+    soak.SIZE = (32, 32)
+    result = soak.soak(frames=240, warmup=60, texture_every=5, list_every=3, context_every=60)
+    assert result["created_and_deleted"]["contexts"] == 4
+    assert result["created_and_deleted"]["display lists"] == 80
+    problems = [p for p in soak.verdict(result, max_growth_mb=float("inf"))]
+    assert not problems, problems
+    assert result["last_frame_equals_first"]
+    assert glenv.current_context() is None
