@@ -218,5 +218,26 @@ def convert_gpu(data, src, dst, size, filter="bilinear", samples=4, jitter=False
     src, dst = P.get(src), P.get(dst)
     filter = S.filter_name(filter)
     data = np.asarray(data, np.float32)
-    return Converter.for_context(ctx).run(data, src, dst, size, filter, samples, jitter, seed,
-                                          progress)
+    mgl = get_context(ctx)
+    conv = Converter.for_context(mgl)
+    args = (data, src, dst, size, filter, samples, jitter, seed, progress)
+    if ctx is None or mgl is _standalone:
+        # The standalone context must be current for its own objects; leaving it current would
+        # send the caller's next GL calls into it, so a glenv context current before is made
+        # current again (EGL's exit does not restore it).
+        from ..context import current_context
+
+        before = current_context()
+        mgl.__enter__()
+        try:
+            return conv.run(*args)
+        finally:
+            if before is not None and not before.closed:
+                before.make_current()
+    try:
+        return conv.run(*args)
+    finally:
+        if hasattr(ctx, "make_current"):
+            # a glenv.Context binds its framebuffer behind moderngl's back and caches GL state:
+            # let it rebind and forget what this draw changed
+            ctx.make_current()

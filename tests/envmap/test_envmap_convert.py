@@ -244,3 +244,29 @@ def test_beyond_the_texture_size_limit_is_a_clear_error(mgl):
     data = np.zeros((1, 2, 4, 3), np.float32)
     with pytest.raises(ValueError, match="texture size limit"):
         convert_gpu(data, "latlong", "latlong", limit, "nearest", ctx=mgl)
+
+
+def test_glenv_context_keeps_working_around_conversions(mgl):
+    import glenv
+    from glenv import gl
+
+    try:
+        gctx = glenv.Context(8, 8)
+    except glenv.ContextError as e:
+        pytest.skip(f"no glenv.Context here: {e}")
+    try:
+        gl.glClearColor(0.2, 0.4, 0.6, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        data = evaluate(analytic_env, "latlong", 8)
+        expected = S.convert_cpu(data, "latlong", "cube", 4, "bilinear")
+        on_glenv = convert_gpu(data, "latlong", "cube", 4, "bilinear", ctx=gctx)
+        standalone = convert_gpu(data, "latlong", "cube", 4, "bilinear")  # while gctx is current
+        np.testing.assert_allclose(on_glenv, expected, atol=1e-5)
+        np.testing.assert_allclose(standalone, expected, atol=1e-5)
+        assert glenv.current_context() is gctx
+        assert tuple(gctx.read_pixels()[0, 0]) == (51, 102, 153, 255)
+        gl.glClearColor(1.0, 0.0, 0.0, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)  # still lands in glenv's own framebuffer
+        assert tuple(gctx.read_pixels()[3, 3]) == (255, 0, 0, 255)
+    finally:
+        gctx.close()
