@@ -38,8 +38,10 @@ from . import reference as R
 __all__ = ["GRID", "QUICK_GRID", "Cell", "cells_of", "run_grid", "add_parser", "run", "main",
            "cheapest", "pareto", "plot", "format_table"]
 
+TEAPOT_SEGMENTS = 8  # glenv.shapes' solid teapot: 8×8 per Bezier patch, whatever the grid says
+
 GRID = {
-    "object": ("sphere", "torus"),
+    "object": ("sphere", "torus", "teapot"),
     "mapping": ("sphere", "cube", "latlong"),
     "eval": ("vertex", "fragment"),
     "segments": (16, 64),
@@ -87,7 +89,16 @@ class Cell:
 
 
 def cells_of(grid):
-    return [Cell(*values) for values in itertools.product(*(grid[a] for a in AXES))]
+    """The cells of a grid, in order; the teapot has one tessellation of its own (TEAPOT_SEGMENTS)."""
+    cells, seen = [], set()
+    for values in itertools.product(*(grid[a] for a in AXES)):
+        cell = Cell(*values)
+        if cell.object == "teapot":
+            cell = dataclasses.replace(cell, segments=TEAPOT_SEGMENTS)
+        if cell not in seen:
+            seen.add(cell)
+            cells.append(cell)
+    return cells
 
 
 def _spec(cell, width, height):

@@ -36,7 +36,13 @@ def mesh(obj, segments):
     sphere: radius 1, `segments` slices around z × `segments` stacks (gluSphere's layout);
     torus: tube radius 0.3 around a ring of radius 0.7 in the xy plane (glutSolidTorus' layout),
     `segments` sides × `segments` rings. Triangles wind counter-clockwise seen from outside.
+    teapot: glenv.shapes' glutSolidTeapot(0.6) triangles, upright (glenv.reference.teapot_mesh;
+    its tessellation is fixed, `segments` is ignored).
     """
+    if obj == "teapot":
+        from glenv.reference import TEAPOT_SIZE, teapot_mesh
+
+        return teapot_mesh(TEAPOT_SIZE)
     n = int(segments)
     if obj == "sphere":
         theta = np.linspace(0.0, np.pi, n + 1)  # from +z down to -z
@@ -52,7 +58,7 @@ def mesh(obj, segments):
         normals = np.stack(np.broadcast_arrays(np.cos(psi) * np.cos(phi), np.sin(psi) * np.cos(phi),
                                                np.sin(phi)), axis=-1)
     else:
-        raise ValueError(f"bench objects are sphere and torus, got {obj!r}")
+        raise ValueError(f"bench objects are sphere, torus and teapot, got {obj!r}")
     grid = np.arange((n + 1) * (n + 1)).reshape(n + 1, n + 1)
     a, b = grid[:-1, :-1].ravel(), grid[1:, :-1].ravel()
     c, d = grid[1:, 1:].ravel(), grid[:-1, 1:].ravel()

@@ -1,16 +1,17 @@
 """glenv.reference: a float64 numpy model of the benchmark scenes, the accuracy yardstick.
 
-**Slow, and meant to be**: pure numpy, one ray per (super)sample, about 0.3-3 s for a 512²
-frame on two cores (the torus solves one quartic per pixel). Use it for tests and for
+**Slow, and meant to be**: pure numpy, one ray per (super)sample, about 0.1-3 s for a 512²
+frame on two cores (the torus solves one quartic per pixel, the teapot casts ~3k triangles). Use it for tests and for
 `glenv bench`, never in a render loop.
 
 What it models, all in float64 on the *same* texture data the GPU gets:
 - the camera exactly as gluPerspective + gluLookAt build it (glenv.matrix), pixel centres
   at window (x + ½, y + ½), frames returned top row first like Context.read_pixels;
 - analytic objects ray-cast per sample: a sphere (radius 1 at the origin) and a torus in the
-  xy plane (glutSolidTorus' placement) with exact normals. The teapot is **not** modelled:
-  ray-casting its Bezier mesh in numpy is out of reach here, so reference scenes are limited
-  to sphere and torus;
+  xy plane (glutSolidTorus' placement) with exact normals; and the teapot as the very triangle
+  mesh glenv.shapes' glutSolidTeapot draws (freeglut's patches, 8×8 per patch), ray-cast in
+  float64 with interpolated, normalized normals: for it the reference is exact per-fragment
+  evaluation of the same geometry, so only the evaluation (and float32) differs;
 - the eye-space reflection of REFERENCE.md §2 (u = normalize(pe), r = u − 2(n·u)n) and the
   lookups of glenv.envmap.params (sphere_map_st, cube_face_st, LatLong): one piece of code per
   formula, imported, not re-derived;
@@ -38,14 +39,15 @@ import numpy as np
 from . import matrix as M
 from .envmap.params import CubeMap, LatLong, SphereMap, cube_face_st, sphere_map_st
 
-__all__ = ["Camera", "Scene", "ReferenceImage", "OBJECTS", "MAPPINGS", "FILTERS", "environment",
+__all__ = ["Camera", "Scene", "ReferenceImage", "OBJECTS", "MAPPINGS", "FILTERS", "environment", "teapot_mesh", "cast_mesh",
            "texture_levels", "quantize", "reflection", "render", "sample", "intersect",
            "TORUS_MAJOR", "TORUS_MINOR"]
 
-OBJECTS = ("sphere", "torus")
+OBJECTS = ("sphere", "torus", "teapot")
 MAPPINGS = ("sphere", "cube", "latlong")
 FILTERS = ("nearest", "linear", "trilinear")
 TORUS_MAJOR, TORUS_MINOR = 0.7, 0.3  # glutSolidTorus(innerRadius=0.3, outerRadius=0.7)
+TEAPOT_SIZE = 0.6  # glutSolidTeapot(0.6): about as wide as the unit sphere
 
 
 @dataclass(frozen=True)
@@ -93,7 +95,7 @@ class Scene:
 
     def __post_init__(self):
         if self.object not in OBJECTS:
-            raise ValueError(f"reference objects are {OBJECTS} (the teapot is not modelled), got {self.object!r}")
+            raise ValueError(f"reference objects are {OBJECTS}, got {self.object!r}")
         if self.mapping not in MAPPINGS:
             raise ValueError(f"mapping must be one of {MAPPINGS}, got {self.mapping!r}")
 
@@ -242,7 +244,8 @@ def intersect(obj, origin, directions):
     elif obj == "torus":
         t = _intersect_torus(origin, directions)
     else:
-        raise ValueError(f"reference objects are {OBJECTS}, got {obj!r}")
+        raise ValueError(f"intersect() ray-casts the analytic sphere and torus, got {obj!r} "
+                         f"(the teapot mesh goes through cast_mesh)")
     hit = np.isfinite(t)
     p = origin + directions * np.where(hit, t, 0.0)[:, None]
     if obj == "sphere":
@@ -254,6 +257,107 @@ def intersect(obj, origin, directions):
         n = p - TORUS_MAJOR * ring / np.where(rl > 0, rl, 1.0)
     n /= np.maximum(np.linalg.norm(n, axis=-1, keepdims=True), 1e-300)
     return t, p, n
+
+
+@lru_cache(maxsize=4)
+def teapot_mesh(size=1.0):
+    """glutSolidTeapot(size)'s triangles from glenv.shapes (freeglut's Bezier patches and
+    normals, float32), turned upright for the bench camera: the teapot's +y becomes +z
+    ((x, y, z) -> (x, -z, y), a rotation). Returns positions (N, 3) float32, unit normals
+    (N, 3) float32 and uint32 triangles (M, 3)."""
+    from . import shapes
+
+    captured = {}
+
+    def grab(vertices, normals, texcs, idx, num_parts, num_per_part):
+        captured.update(v=np.array(vertices, np.float32), n=np.array(normals, np.float32),
+                        idx=np.array(idx, np.int64), parts=num_parts, per=num_per_part)
+
+    draw, shapes._draw_solid = shapes._draw_solid, grab
+    try:
+        shapes.glutSolidTeapot(size)
+    finally:
+        shapes._draw_solid = draw
+    if captured.get("parts") != 1:
+        raise RuntimeError("glenv.shapes' teapot no longer draws one triangle list: update teapot_mesh")
+    turn = np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0]], np.float32)
+    tris = captured["idx"][: captured["per"]].reshape(-1, 3)
+    return (np.ascontiguousarray(captured["v"] @ turn.T), np.ascontiguousarray(captured["n"] @ turn.T),
+            np.ascontiguousarray(tris, np.uint32))
+
+
+def cast_mesh(mesh, camera, width, height, chunk=1 << 21):
+    """Ray-cast a triangle mesh per pixel centre in float64 (Möller–Trumbore on the pixels of
+    each triangle's screen bounding box, nearest hit wins, like the depth test). Returns hit
+    (H, W) bool, points and interpolated, normalized normals (H, W, 3), top row first."""
+    positions, normals, tris = (np.asarray(a) for a in mesh)
+    v = positions.astype(np.float64)
+    nv = normals.astype(np.float64)
+    tris = tris.astype(np.int64)
+    origin, d = camera.rays(width, height)
+    pm = camera.projection(width / height) @ camera.view()
+    clip = np.concatenate([v, np.ones((len(v), 1))], axis=1) @ pm.T
+    if np.any(clip[:, 3] <= 0):
+        raise ValueError("cast_mesh: the mesh crosses the camera plane")
+    ndc = clip[:, :2] / clip[:, 3:]
+    xw = (ndc[:, 0] + 1) * 0.5 * width
+    yi = (1 - ndc[:, 1]) * 0.5 * height
+    xs, ys = xw[tris], yi[tris]
+    j0 = np.clip(np.ceil(xs.min(1) - 0.5).astype(np.int64) - 1, 0, width - 1)
+    j1 = np.clip(np.floor(xs.max(1) - 0.5).astype(np.int64) + 1, 0, width - 1)
+    i0 = np.clip(np.ceil(ys.min(1) - 0.5).astype(np.int64) - 1, 0, height - 1)
+    i1 = np.clip(np.floor(ys.max(1) - 0.5).astype(np.int64) + 1, 0, height - 1)
+    nx, ny = np.maximum(j1 - j0 + 1, 0), np.maximum(i1 - i0 + 1, 0)
+    count = nx * ny
+    best_t = np.full(width * height, np.inf)
+    best_tri = np.full(width * height, -1)
+    best_uv = np.zeros((width * height, 2))
+    a, b, c = v[tris[:, 0]], v[tris[:, 1]], v[tris[:, 2]]
+    e1, e2 = b - a, c - a
+    start = 0
+    ends = np.cumsum(count)
+    while start < len(tris):
+        # triangles [start, stop) whose pixel pairs fit in one chunk
+        stop = max(start + 1, int(np.searchsorted(ends, (ends[start - 1] if start else 0) + chunk)))
+        stop = min(stop, len(tris))
+        ids = np.arange(start, stop)
+        cnt = count[ids]
+        tid = np.repeat(ids, cnt)
+        local = np.arange(tid.size) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+        jj = j0[tid] + local % np.maximum(nx[tid], 1)
+        ii = i0[tid] + local // np.maximum(nx[tid], 1)
+        dd = d[ii, jj]
+        pvec = np.cross(dd, e2[tid])
+        det = np.sum(e1[tid] * pvec, axis=1)
+        ok = np.abs(det) > 1e-300
+        inv = 1.0 / np.where(ok, det, 1.0)
+        tvec = origin - a[tid]
+        u = np.sum(tvec * pvec, axis=1) * inv
+        qvec = np.cross(tvec, e1[tid])
+        w = np.sum(dd * qvec, axis=1) * inv
+        t = np.sum(e2[tid] * qvec, axis=1) * inv
+        eps = 1e-12
+        ok &= (u >= -eps) & (w >= -eps) & (u + w <= 1 + eps) & (t > 0)
+        k = (ii * width + jj)[ok]
+        t, tid, u, w = t[ok], tid[ok], u[ok], w[ok]
+        order = np.lexsort((t, k))
+        k, t, tid, u, w = k[order], t[order], tid[order], u[order], w[order]
+        first = np.ones(k.size, bool)
+        first[1:] = k[1:] != k[:-1]
+        k, t, tid, u, w = k[first], t[first], tid[first], u[first], w[first]
+        better = t < best_t[k]
+        k, t, tid, u, w = k[better], t[better], tid[better], u[better], w[better]
+        best_t[k], best_tri[k] = t, tid
+        best_uv[k, 0], best_uv[k, 1] = u, w
+        start = stop
+    hit = best_tri >= 0
+    flat_d = d.reshape(-1, 3)
+    p = origin + flat_d * np.where(hit, best_t, 0.0)[:, None]
+    tri = tris[np.maximum(best_tri, 0)]
+    u, w = best_uv[:, 0:1], best_uv[:, 1:2]
+    n = (1 - u - w) * nv[tri[:, 0]] + u * nv[tri[:, 1]] + w * nv[tri[:, 2]]
+    n /= np.maximum(np.linalg.norm(n, axis=-1, keepdims=True), 1e-300)
+    return hit.reshape(height, width), p.reshape(height, width, 3), n.reshape(height, width, 3)
 
 
 def reflection(pe, n):
@@ -414,9 +518,13 @@ def shade(scene, filter="linear", ss=1, levels=None):
     """Per-sample colour, hit mask and eye-space reflection at ss× resolution (no averaging)."""
     W, H = scene.width * ss, scene.height * ss
     cam = scene.camera
-    origin, d = cam.rays(W, H)
-    t, p, n = intersect(scene.object, origin, d.reshape(-1, 3))
-    hit = np.isfinite(t).reshape(H, W)
+    if scene.object == "teapot":
+        hit, p, n = cast_mesh(teapot_mesh(TEAPOT_SIZE), cam, W, H)
+        p, n = p.reshape(-1, 3), n.reshape(-1, 3)
+    else:
+        origin, d = cam.rays(W, H)
+        t, p, n = intersect(scene.object, origin, d.reshape(-1, 3))
+        hit = np.isfinite(t).reshape(H, W)
     view = cam.view()
     pe = (p @ view[:3, :3].T + view[:3, 3]).reshape(H, W, 3)
     # the modelview is rigid here, so the normal matrix is its rotation

@@ -27,7 +27,7 @@ def test_camera_matches_glu_matrices():
     assert np.allclose(cam.view(), M.look_at(cam.eye, cam.target, cam.up))
 
 
-@pytest.mark.parametrize("obj", R.OBJECTS)
+@pytest.mark.parametrize("obj", ["sphere", "torus"])
 def test_hits_lie_on_the_surface_with_unit_normals(obj):
     cam = R.Camera()
     origin, d = cam.rays(64, 64)
@@ -99,9 +99,29 @@ def test_latlong_derivatives_wrap_at_the_seam():
 
 def test_render_rejects_unmodelled_objects():
     with pytest.raises(ValueError, match="teapot"):
-        R.Scene("teapot", "sphere")
+        R.Scene("cow", "sphere")
     with pytest.raises(ValueError):
         R.render(R.Scene(), filter="anisotropic")
+    with pytest.raises(ValueError, match="cast_mesh"):
+        R.intersect("teapot", np.zeros(3), np.ones((1, 3)))
+
+
+def test_teapot_mesh_cast():
+    positions, normals, tris = R.teapot_mesh(R.TEAPOT_SIZE)
+    assert tris.shape[1] == 3 and tris.max() < len(positions)
+    assert np.allclose(np.linalg.norm(normals, axis=-1), 1, atol=1e-5)
+    extent = positions.max(0) - positions.min(0)
+    assert extent[2] < extent[0] and extent[0] < 2.2  # upright (+z) and about sphere-sized
+    # a single triangle seen head-on: hits inside, none outside, barycentric normals
+    tri = (np.array([[-0.5, -0.5, 0], [0.5, -0.5, 0], [0, 0.5, 0]], np.float32),
+           np.array([[0, 0, 1], [0, 0, 1], [0, 0.6, 0.8]], np.float32), np.array([[0, 1, 2]], np.uint32))
+    cam = R.Camera(eye=(0.0, 0.0, 3.0), up=(0.0, 1.0, 0.0))
+    hit, p, n = R.cast_mesh(tri, cam, 32, 32)
+    assert 50 < hit.sum() < 32 * 32 / 2
+    assert np.abs(p[hit][:, 2]).max() < 1e-12 and np.allclose(np.linalg.norm(n[hit], axis=-1), 1)
+    assert not hit[0, 0] and not hit[-1, -1] and hit[16, 16]
+    ref = R.render(R.Scene("teapot", "cube", 48, 48, 16), "linear")
+    assert ref.mask.mean() > 0.2 and np.isfinite(ref.image).all()
 
 
 def test_supersampled_coverage():
@@ -137,6 +157,19 @@ def test_per_fragment_gpu_within_a_level_of_the_reference(obj, mapping, bound):
     assert err["covered"] > 0.9 * ref.mask.sum()
     assert err["rms"] < bound, err
     assert stats["compiled"] >= 1 and tris == len(BM.mesh(obj, 64)[2])
+
+
+@needs_gl
+def test_teapot_per_fragment_matches_its_exact_mesh_reference():
+    # the reference casts the very mesh glenv draws: per fragment only float32 and rasterization
+    # differ; per vertex the sphere map's interpolation artefacts show
+    errs = {}
+    for ev in ("vertex", "fragment"):
+        cell = B.Cell("teapot", "sphere", ev, B.TEAPOT_SEGMENTS, 64, "linear", 1)
+        _, frame, _, tris = B.render_cell(cell, 96, 96, warmup=0, runs=1)
+        errs[ev] = B.error_stats(frame, R.render(cell.scene(96, 96), "linear"))
+    assert errs["fragment"]["rms"] < 1.5, errs
+    assert errs["vertex"]["rms"] > 3 * errs["fragment"]["rms"], errs
 
 
 @needs_gl
@@ -201,5 +234,5 @@ def test_pareto_front_and_table():
     assert [r["ms"] for r in B.pareto(rows)] == [1.0, 2.0, 4.0]
     cells = B.cells_of(B.QUICK_GRID)
     assert len(cells) == 6 and len({c.id for c in cells}) == 6
-    assert len(B.cells_of(B.GRID)) == 288
+    assert len(B.cells_of(B.GRID)) == 288 + 72  # the teapot has one tessellation
     assert "×Mesa" in B.format_table([])
