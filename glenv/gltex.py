@@ -195,30 +195,38 @@ def _check_format_type(function, fmt, gl_type):
     return fmt, gl_type
 
 
-def decode_pixels(pixels, width, height, fmt, gl_type, store):
-    """Client pixels under the unpack state → (height, width, 4) float64 RGBA, clamped to [0,1]."""
+def decode_pixels(pixels, width, height, fmt, gl_type, store, depth=None):
+    """Client pixels under the unpack state → (height, width, 4) float64 RGBA, clamped to [0,1]
+    ((depth, height, width, 4) when `depth` is given: IMAGE_HEIGHT and SKIP_IMAGES apply)."""
     count, mapping = _FORMATS[fmt]
     dtype, one, low = _TYPES[gl_type]
     size = np.dtype(dtype).itemsize
     group = count * size
     stride = _row_stride(width, group, size, store)
     start = store["skip_rows"] * stride + store["skip_pixels"] * group
+    images = 1 if depth is None else depth
+    image_stride = (store["image_height"] or height) * stride
+    if depth is not None:
+        start += store["skip_images"] * image_stride
     data = _source_bytes(pixels, dtype)
-    needed = start + (height - 1) * stride + width * group if height and width else 0
+    needed = (start + (images - 1) * image_stride + (height - 1) * stride + width * group
+              if height and width and images else 0)
     if len(data) < needed:
         # GL would read past the client's buffer (a common slip: rows not padded to
         # GL_UNPACK_ALIGNMENT); glenv reads zeros there instead of foreign memory
         data = data + bytes(needed - len(data))
     buffer = np.frombuffer(data, np.uint8)
-    rows = [buffer[start + y * stride: start + y * stride + width * group] for y in range(height)]
+    rows = [buffer[start + z * image_stride + y * stride: start + z * image_stride + y * stride + width * group]
+            for z in range(images) for y in range(height)]
     raw = np.concatenate(rows) if rows else np.zeros(0, np.uint8)
     values = raw.view(np.dtype(dtype).newbyteorder("S") if store["swap_bytes"] and size > 1 else dtype)
-    values = values.astype(np.float64).reshape(height, width, count)
+    shape = (height, width) if depth is None else (depth, height, width)
+    values = values.astype(np.float64).reshape(shape + (count,))
     if one != 1.0:
         values = values / one
     if low is not None and low < 0:
         values = np.maximum(values, -1.0)
-    rgba = np.empty((height, width, 4), np.float64)
+    rgba = np.empty(shape + (4,), np.float64)
     for channel, source in enumerate(mapping):
         rgba[..., channel] = values[..., source] if isinstance(source, int) else source
     return np.clip(rgba, 0.0, 1.0)
@@ -252,21 +260,25 @@ def _check_size(function, level, border, *sizes):
     return border
 
 
-def _define(ctx, function, target, level, internal_format, width, height, border, rgba):
+def _define(ctx, function, target, level, internal_format, width, height, border, rgba, depth=1):
     """The shared tail of glTexImage*/glCopyTexImage*: the level image from RGBA pixels (or None)."""
     internal_format, base = _internal_format(function, internal_format)
     obj = _bound(ctx, target)
     if border:  # Mesa strips the border texels and keeps the inner image
         width, height = width - 2, (height - 2 if target != E.GL_TEXTURE_1D else 1)
-        if rgba is not None:
+        if target == E.GL_TEXTURE_3D:
+            depth -= 2
+            if rgba is not None:
+                rgba = rgba[1:-1, 1:-1, 1:-1]
+        elif rgba is not None:
             rgba = rgba[1:-1, 1:-1] if target != E.GL_TEXTURE_1D else rgba[:, 1:-1]
     pixels = None if rgba is None else expand(rgba, base)
-    obj.upload(target, level, width, height, pixels, internal_format, base)
+    obj.upload(target, level, width, height, pixels, internal_format, base, depth=depth)
 
 
 @_recorded
-def _tex_image(ctx, function, target, level, internal_format, width, height, border, rgba):
-    _define(ctx, function, target, level, internal_format, width, height, border, rgba)
+def _tex_image(ctx, function, target, level, internal_format, width, height, border, rgba, depth=1):
+    _define(ctx, function, target, level, internal_format, width, height, border, rgba, depth)
 
 
 @_recorded
@@ -295,7 +307,8 @@ def _validate_image(ctx, function, target, targets, level, internal_format, widt
     return target, level, border
 
 
-_PROXIES = (E.GL_PROXY_TEXTURE_1D, E.GL_PROXY_TEXTURE_2D, E.GL_PROXY_TEXTURE_CUBE_MAP)
+_PROXIES = (E.GL_PROXY_TEXTURE_1D, E.GL_PROXY_TEXTURE_2D, E.GL_PROXY_TEXTURE_CUBE_MAP, E.GL_PROXY_TEXTURE_3D)
+MAX_3D_LEVELS = 12  # 2048³, as llvmpipe
 
 
 def _proxy_image(ctx, function, target, level, internal_format, sizes, border, fmt, gl_type):
@@ -309,12 +322,14 @@ def _proxy_image(ctx, function, target, level, internal_format, sizes, border, f
         _fail(E.GL_INVALID_VALUE, function, "negative width or height")
     internal_format, base = _internal_format(function, internal_format)
     _check_format_type(function, fmt, gl_type)
-    fits = all(2 * border <= int(size) and int(size) - 2 * border <= (MAX_SIZE >> level) for size in sizes)
+    limit = (1 << (MAX_3D_LEVELS - 1)) if target == E.GL_PROXY_TEXTURE_3D else MAX_SIZE
+    fits = all(2 * border <= int(size) and int(size) - 2 * border <= (limit >> level) for size in sizes)
     if target == E.GL_PROXY_TEXTURE_CUBE_MAP and len(set(int(v) for v in sizes)) != 1:
         fits = False
     width, height = (int(sizes[0]) - 2 * border, (int(sizes[1]) - 2 * border) if len(sizes) > 1 else 1)
+    depth = int(sizes[2]) - 2 * border if len(sizes) > 2 else 1
     ctx.textures.proxies[(target, level)] = (
-        LevelImage(width, height, internal_format, base, border) if fits else None)
+        LevelImage(width, height, internal_format, base, border, depth) if fits else None)
 
 
 @_entry
@@ -378,6 +393,57 @@ def glTexSubImage1D(target, level, xoffset, width, format, type, pixels):
         _fail(E.GL_INVALID_OPERATION, "glTexSubImage1D", f"level {level} has no image to update")
     rgba = decode_pixels(pixels, int(width), 1, fmt, gl_type, ctx.textures.unpack)
     _tex_sub_image("glTexSubImage1D", target, level, int(xoffset), 0, int(width), 1, rgba)
+
+
+@_entry
+def glTexImage3D(target, level, internalformat, width, height, depth, border, format, type, pixels=None):
+    ctx = current()
+    _outside_begin(ctx, "glTexImage3D")
+    if int(target) == E.GL_PROXY_TEXTURE_3D:
+        return _proxy_image(ctx, "glTexImage3D", int(target), level, internalformat, (width, height, depth),
+                            border, format, type)
+    target = _enum(target, (E.GL_TEXTURE_3D,), "glTexImage3D", "texture target")
+    level = int(level)
+    if not 0 <= level < MAX_3D_LEVELS:
+        _fail(E.GL_INVALID_VALUE, "glTexImage3D", f"level {level} outside [0, {MAX_3D_LEVELS - 1}]")
+    border = int(border)
+    if border not in (0, 1):
+        _fail(E.GL_INVALID_VALUE, "glTexImage3D", f"border must be 0 or 1, got {border}")
+    for size in (width, height, depth):
+        if int(size) < 2 * border or int(size) - 2 * border > ((1 << (MAX_3D_LEVELS - 1)) >> level):
+            _fail(E.GL_INVALID_VALUE, "glTexImage3D", f"size {int(size)} is out of range for level {level}")
+    _internal_format("glTexImage3D", internalformat)
+    fmt, gl_type = _check_format_type("glTexImage3D", format, type)
+    width, height, depth = int(width), int(height), int(depth)
+    rgba = None if pixels is None else decode_pixels(pixels, width, height, fmt, gl_type, ctx.textures.unpack,
+                                                     depth=depth)
+    _tex_image("glTexImage3D", target, level, internalformat, width, height, border, rgba, depth)
+
+
+@_recorded
+def _tex_sub_image_3d(ctx, level, x, y, z, width, height, depth, rgba):
+    obj = _bound(ctx, E.GL_TEXTURE_3D)
+    image = obj.level(level)
+    if image is None:
+        _fail(E.GL_INVALID_OPERATION, "glTexSubImage3D", f"level {level} has no image to update")
+    if (min(x, y, z) < 0 or x + width > image.width or y + height > image.height
+            or z + depth > image.depth):
+        _fail(E.GL_INVALID_VALUE, "glTexSubImage3D", "the region lies outside the level image")
+    if width and height and depth:
+        obj.upload_sub(E.GL_TEXTURE_3D, level, x, y, width, height, expand(rgba, image.base_format), z, depth)
+
+
+@_entry
+def glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels):
+    ctx = current()
+    target, level = _validate_sub(ctx, "glTexSubImage3D", target, (E.GL_TEXTURE_3D,), level, width, height)
+    if int(depth) < 0:
+        _fail(E.GL_INVALID_VALUE, "glTexSubImage3D", "negative depth")
+    fmt, gl_type = _check_format_type("glTexSubImage3D", format, type)
+    if _bound(ctx, target).level(level) is None:
+        _fail(E.GL_INVALID_OPERATION, "glTexSubImage3D", f"level {level} has no image to update")
+    rgba = decode_pixels(pixels, int(width), int(height), fmt, gl_type, ctx.textures.unpack, depth=int(depth))
+    _tex_sub_image_3d(level, int(xoffset), int(yoffset), int(zoffset), int(width), int(height), int(depth), rgba)
 
 
 def _read_framebuffer(ctx, x, y, width, height):
@@ -554,7 +620,8 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     """As PyOpenGL: bytes for GL_UNSIGNED_BYTE, else an array shaped (width, height[, components])."""
     ctx = current()
     _outside_begin(ctx, "glGetTexImage")
-    target = _enum(target, (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D) + CUBE_FACES, "glGetTexImage", "texture target")
+    target = _enum(target, (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D) + CUBE_FACES, "glGetTexImage",
+                   "texture target")
     level = _check_level("glGetTexImage", level)
     fmt, gl_type = _check_format_type("glGetTexImage", format, type)
     obj = _bound(ctx, target)
@@ -568,14 +635,18 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
         pack.update(swap_bytes=False, lsb_first=False, alignment=1)
         if target == E.GL_TEXTURE_1D:
             pack.update(row_length=0, skip_rows=0)
-        else:
+        elif target != E.GL_TEXTURE_3D:
             pack.update(skip_images=0, image_height=0)
-    rgba = _texel_to_rgba(obj.read(target, level), image.base_format)
+    texels = obj.read(target, level)
+    if target == E.GL_TEXTURE_3D:  # the slices one after another, as rows of one tall image
+        texels = texels.reshape(image.depth * image.height, image.width, 4)
+    rgba = _texel_to_rgba(texels, image.base_format)
     data, values = _pack(rgba, fmt, gl_type, pack)
     if gl_type == E.GL_UNSIGNED_BYTE and outputType is bytes:
         return data
     # PyOpenGL allocates (width, height[, components]) and lets GL fill it row by row
     shape = (image.width,) + ((image.height,) if target != E.GL_TEXTURE_1D else ())
+    shape += (image.depth,) if target == E.GL_TEXTURE_3D else ()
     shape += (values.shape[-1],) if values.shape[-1] > 1 else ()
     return values.reshape(shape)
 
@@ -610,7 +681,7 @@ def _level_parameter(function, target, level, pname):
     if pname == E.GL_TEXTURE_HEIGHT:
         return image.height
     if pname == E.GL_TEXTURE_DEPTH:
-        return 1
+        return image.depth
     if pname == E.GL_TEXTURE_INTERNAL_FORMAT:
         return image.internal_format
     if pname in (E.GL_TEXTURE_BORDER, E.GL_TEXTURE_COMPRESSED):

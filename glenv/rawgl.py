@@ -63,6 +63,8 @@ _SIGNATURES = {
     "glTexSubImage1D": (None, [_u, _i, _i, _i, _u, _u, _p]),
     "glTexSubImage2D": (None, [_u, _i, _i, _i, _i, _i, _u, _u, _p]),
     "glGetTexImage": (None, [_u, _i, _u, _u, _p]),
+    "glTexImage3D": (None, [_u, _i, _i, _i, _i, _i, _i, _u, _u, _p]),
+    "glTexSubImage3D": (None, [_u, _i, _i, _i, _i, _i, _i, _i, _u, _u, _p]),
 }
 
 

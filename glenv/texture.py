@@ -78,10 +78,10 @@ def to_unorm8(values):
 
 
 class LevelImage:
-    __slots__ = ("width", "height", "internal_format", "base_format", "border")
+    __slots__ = ("width", "height", "internal_format", "base_format", "border", "depth")
 
-    def __init__(self, width, height, internal_format, base_format, border=0):
-        self.width, self.height = width, height
+    def __init__(self, width, height, internal_format, base_format, border=0, depth=1):
+        self.width, self.height, self.depth = width, height, depth
         self.internal_format, self.base_format, self.border = internal_format, base_format, border
 
 
@@ -132,7 +132,7 @@ class TextureObject:
                              (E.GL_PACK_SKIP_ROWS, 0), (E.GL_PACK_SKIP_PIXELS, 0)):
             raw.glPixelStorei(pname, value)
 
-    def upload(self, face_target, level, width, height, pixels, internal_format, base_format, border=0):
+    def upload(self, face_target, level, width, height, pixels, internal_format, base_format, border=0, depth=1):
         """Define one level image from RGBA float/uint8 pixels (rows bottom first) already expanded."""
         self.bind_for_update()
         data = None
@@ -141,20 +141,26 @@ class TextureObject:
             data = pixels.ctypes.data_as(ctypes.c_void_p)
         if self.target == E.GL_TEXTURE_1D:
             self.raw.glTexImage1D(face_target, level, E.GL_RGBA8, width, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE, data)
+        elif self.target == E.GL_TEXTURE_3D:
+            self.raw.glTexImage3D(face_target, level, E.GL_RGBA8, width, height, depth, 0, E.GL_RGBA,
+                                  E.GL_UNSIGNED_BYTE, data)
         else:
             self.raw.glTexImage2D(face_target, level, E.GL_RGBA8, width, height, 0, E.GL_RGBA,
                                   E.GL_UNSIGNED_BYTE, data)
         face = face_target - E.GL_TEXTURE_CUBE_MAP_POSITIVE_X if self.target == E.GL_TEXTURE_CUBE_MAP else 0
-        self.images[(face, level)] = LevelImage(width, height, internal_format, base_format, border)
+        self.images[(face, level)] = LevelImage(width, height, internal_format, base_format, border, depth)
         self._dirty = True
         self.after_change(level)
 
-    def upload_sub(self, face_target, level, x, y, width, height, pixels):
+    def upload_sub(self, face_target, level, x, y, width, height, pixels, z=0, depth=1):
         self.bind_for_update()
         pixels = np.ascontiguousarray(pixels if pixels.dtype == np.uint8 else to_unorm8(pixels))
         data = pixels.ctypes.data_as(ctypes.c_void_p)
         if self.target == E.GL_TEXTURE_1D:
             self.raw.glTexSubImage1D(face_target, level, x, width, E.GL_RGBA, E.GL_UNSIGNED_BYTE, data)
+        elif self.target == E.GL_TEXTURE_3D:
+            self.raw.glTexSubImage3D(face_target, level, x, y, z, width, height, depth, E.GL_RGBA,
+                                     E.GL_UNSIGNED_BYTE, data)
         else:
             self.raw.glTexSubImage2D(face_target, level, x, y, width, height, E.GL_RGBA, E.GL_UNSIGNED_BYTE, data)
         self.after_change(level)
@@ -167,22 +173,22 @@ class TextureObject:
         self.bind_for_update()
         self._apply_parameters()  # glGenerateMipmap honours BASE/MAX_LEVEL
         self.raw.glGenerateMipmap(self.target)
-        width, height = base.width, base.height
+        width, height, depth = base.width, base.height, base.depth
         level = self.base_level
         for face in range(self.faces):
-            w, h, lv = width, height, level
-            while (w > 1 or h > 1) and lv < self.max_level:
-                w, h, lv = max(1, w // 2), max(1, h // 2), lv + 1
+            w, h, d, lv = width, height, depth, level
+            while (w > 1 or h > 1 or d > 1) and lv < self.max_level:
+                w, h, d, lv = max(1, w // 2), max(1, h // 2), max(1, d // 2), lv + 1
                 self.images[(face, lv)] = LevelImage(w, h if self.target != E.GL_TEXTURE_1D else 1,
-                                                     base.internal_format, base.base_format)
+                                                     base.internal_format, base.base_format, 0, d)
 
     def read(self, face_target, level):
         """The stored level as an (H, W, 4) uint8 array (rows bottom first)."""
         image = self.level(level, face_target)
-        out = np.zeros((image.height, image.width, 4), np.uint8)
+        out = np.zeros((image.depth, image.height, image.width, 4), np.uint8)
         self.bind_for_update()
         self.raw.glGetTexImage(face_target, level, E.GL_RGBA, E.GL_UNSIGNED_BYTE, out.ctypes.data_as(ctypes.c_void_p))
-        return out
+        return out if self.target == E.GL_TEXTURE_3D else out[0]
 
     # -- description -----------------------------------------------------------------------
     @property
@@ -202,7 +208,7 @@ class TextureObject:
 
     def base_complete(self):
         first = self.images.get((0, self.base_level))
-        if first is None or first.width == 0 or first.height == 0:
+        if first is None or first.width == 0 or first.height == 0 or first.depth == 0:
             return False
         for face in range(1, self.faces):
             other = self.images.get((face, self.base_level))
@@ -221,16 +227,16 @@ class TextureObject:
         if self.min_filter not in MIPMAP_FILTERS:
             return True
         first = self.images[(0, self.base_level)]
-        width, height = first.width, first.height
-        levels = max(width, height).bit_length() - 1  # log2 of the largest dimension
+        width, height, depth = first.width, first.height, first.depth
+        levels = max(width, height, depth).bit_length() - 1  # log2 of the largest dimension
         last = min(self.base_level + levels, self.max_level)
         for face in range(self.faces):
-            w, h = width, height
+            w, h, d = width, height, depth
             for level in range(self.base_level + 1, last + 1):
-                w, h = max(1, w // 2), max(1, h // 2)
+                w, h, d = max(1, w // 2), max(1, h // 2), max(1, d // 2)
                 image = self.images.get((face, level))
                 if (image is None or image.width != w or (self.target != E.GL_TEXTURE_1D and image.height != h)
-                        or image.base_format != first.base_format):
+                        or image.depth != d or image.base_format != first.base_format):
                     return False
         return True
 

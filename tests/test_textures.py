@@ -728,3 +728,45 @@ def test_push_pop_texture_bit():
     comparison.assert_close(name="textures-push-pop")
     records = _records_equal(comparison)
     assert records["active"] == 0x84C0 and records["binding"] == 1
+
+
+THREE_D = program("""
+    tex = glGenTextures(1)
+    glBindTexture(GL_TEXTURE_3D, tex)
+    z, y, x = np.mgrid[0:4, 0:4, 0:4]
+    vol = np.stack([x * 80, y * 80, z * 80, np.full_like(x, 255)], -1).astype(np.uint8)
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1)
+    glTexParameteri(GL_TEXTURE_3D, GL_GENERATE_MIPMAP, GL_TRUE)
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 4, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, vol)
+    glTexSubImage3D(GL_TEXTURE_3D, 0, 1, 1, 2, 2, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                    np.full((1, 2, 2, 4), 255, np.uint8))
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, MINF)
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, WRAPR)
+    glTexParameterfv(GL_TEXTURE_3D, GL_TEXTURE_BORDER_COLOR, (1.0, 0.0, 0.5, 1.0))
+    record("depth", glGetTexLevelParameteriv(GL_TEXTURE_3D, 0, GL_TEXTURE_DEPTH))
+    record("depth1", glGetTexLevelParameteriv(GL_TEXTURE_3D, 1, GL_TEXTURE_DEPTH))
+    record("image", glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE))
+    glEnable(GL_TEXTURE_3D)
+    t2 = glGenTextures(1)   # a complete 2D texture on the same unit: 3D has priority
+    glBindTexture(GL_TEXTURE_2D, t2)
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 1, 1, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, bytes((90,)))
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST)
+    glEnable(GL_TEXTURE_2D)
+    glMatrixMode(GL_PROJECTION); glFrustum(-0.1, 0.1, -0.08, 0.08, 0.1, 10); glMatrixMode(GL_MODELVIEW)
+    glTranslatef(0, 0, -2.5); glRotatef(-50, 1, 0, 0)
+    glBegin(GL_QUADS)
+    glTexCoord3f(-0.2, -0.2, -0.4); glVertex2f(-1, -1); glTexCoord3f(1.2, -0.2, 0.3); glVertex2f(1, -1)
+    glTexCoord3f(1.2, 1.2, 1.4); glVertex2f(1, 1); glTexCoord3f(-0.2, 1.2, 0.6); glVertex2f(-1, 1)
+    glEnd()
+""")
+
+
+@pytest.mark.parametrize("minf,wrapr", [("GL_LINEAR", "GL_CLAMP"), ("GL_NEAREST", "GL_REPEAT"),
+                                        ("GL_LINEAR_MIPMAP_LINEAR", "GL_CLAMP_TO_BORDER"),
+                                        ("GL_LINEAR", "GL_MIRRORED_REPEAT")])
+def test_3d_textures(minf, wrapr):
+    comparison = O.compare_programs(THREE_D.replace("MINF", minf).replace("WRAPR", wrapr), W, H)
+    comparison.assert_close(name=f"textures-3d-{minf}-{wrapr}")
+    records = _records_equal(comparison)
+    assert records["depth"] == 4 and records["depth1"] == 2
+    assert not (comparison.glenv.frame[..., :3] == 90).all(-1).any()  # never the 2D texture
