@@ -55,6 +55,7 @@ class ShaderKey:
     alpha_func: int = 0
     fog: int = 0
     point_snap: bool = False  # drawing points: centre them as legacy (non-sprite) GL points
+    shininess_zero: bool = False  # Mesa's material_shininess_is_zero: the degenerate specular term
 
     @property
     def fragment_eval(self):
@@ -115,6 +116,7 @@ def key_of(state, textures, default_texgen="vertex"):
     local_viewer = two_side = False
     color_material = color_material_sides = 0
     flat_lit = False
+    shininess_zero = False
     if state.enables.get(E.GL_LIGHTING):
         lights = []
         for i, light in enumerate(state.lights):
@@ -129,6 +131,9 @@ def key_of(state, textures, default_texgen="vertex"):
             color_material = state.color_material_mode
             color_material_sides = {E.GL_FRONT: 1, E.GL_BACK: 2, E.GL_FRONT_AND_BACK: 3}[state.color_material_face]
         flat_lit = state.shade_model == E.GL_FLAT
+        # as Mesa's make_state_key: the front shininess, or with two-sided lighting the back one too
+        shininess_zero = state.front_material.shininess == 0.0 and not (
+            two_side and state.back_material.shininess != 0.0)
     normal_mode = 0
     if state.enables.get(E.GL_NORMALIZE):
         normal_mode = E.GL_NORMALIZE
@@ -141,7 +146,8 @@ def key_of(state, textures, default_texgen="vertex"):
         lights=lights, local_viewer=local_viewer, two_side=two_side, color_material=color_material,
         color_material_sides=color_material_sides, normal_mode=normal_mode, flat_lit=flat_lit,
         fragment_lighting=lights is not None and per_fragment and state.shade_model != E.GL_FLAT,
-        units=units, alpha_func=alpha_func, fog=state.fog_mode if state.enables.get(E.GL_FOG) else 0)
+        units=units, alpha_func=alpha_func, fog=state.fog_mode if state.enables.get(E.GL_FOG) else 0,
+        shininess_zero=shininess_zero)
 
 
 def _glsl_bools(values):
@@ -162,6 +168,7 @@ def preamble(key):
         "ALPHA_FUNC": key.alpha_func,
         "FOG": key.fog,
         "POINT_SNAP": int(key.point_snap),
+        "SHININESS_ZERO": int(key.shininess_zero),
         "LIGHTING": int(key.lights is not None),
         "ANY_OBJECT_LINEAR": int(any(1 in u.texgen for u in key.units)),
         "ANY_EYE_LINEAR": int(any(2 in u.texgen for u in key.units)),

@@ -134,8 +134,16 @@ vec4 light(vec3 eye, vec3 n, vec4 vertex_color, int side) {
         vec3 term = u_light_ambient[i].rgb * ambient.rgb
                   + max(n_dot_l, 0.0) * u_light_diffuse[i].rgb * diffuse.rgb;
         if (n_dot_l > 0.0) {
-            // pow(0, 0) is undefined in GLSL; GL's limit is 1
-            float highlight = shininess == 0.0 ? 1.0 : (n_dot_h > 0.0 ? pow(n_dot_h, shininess) : 0.0);
+            // Mesa's LIT (ffvertex_prog.c build_lighting): when the front shininess is 0 (and,
+            // with two-sided lighting, the back one too) it skips the half vector; then the
+            // factor is 1, except for spot / distance-attenuated lights, where Mesa's dots
+            // vector holds n.L in every lane, so the factor is n.L^n.L. Otherwise it is
+            // pow(max(n.H, 0), clamp(shininess)), pow(0, 0) included, as llvmpipe computes it.
+#if SHININESS_ZERO
+            float highlight = (LIGHT_SPOT[i] || LIGHT_ATTENUATED[i]) ? pow(n_dot_l, clamp(n_dot_l, -128.0, 128.0)) : 1.0;
+#else
+            float highlight = pow(max(n_dot_h, 0.0), clamp(shininess, -128.0, 128.0));
+#endif
             term += highlight * u_light_specular[i].rgb * specular.rgb;
         }
         color += attenuation * term;

@@ -238,6 +238,49 @@ LIGHTING = {
         glMaterialf(GL_FRONT, GL_SHININESS, 5.0)
         sphere(1.4)
     """,
+    "spot-local-two-side-colormaterial-front": """
+        perspective()
+        glEnable(GL_DEPTH_TEST)
+        glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE)
+        glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE)
+        light_on(0, (0.5, 1.0, 2.5, 1.0))
+        glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, (-0.2, -0.4, -1.0))
+        glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 40.0); glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 2.0)
+        glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.1)
+        light_on(3, (-2.0, -1.0, -3.0, 1.0), diffuse=(0.3, 0.9, 0.3, 1))
+        glMaterialfv(GL_BACK, GL_DIFFUSE, (0.6, 0.1, 0.8, 1))
+        glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, (0.9, 0.9, 0.9, 1)); glMaterialf(GL_BACK, GL_SHININESS, 5.0)
+        glColorMaterial(GL_FRONT, GL_DIFFUSE); glEnable(GL_COLOR_MATERIAL)
+        glRotatef(-50, 1, 0.2, 0)
+        glBegin(GL_QUAD_STRIP)              # a half cylinder: outside front, inside back
+        for i in range(25):
+            a = math.pi * i / 24
+            glColor3f(i / 24, 0.5, 1 - i / 24)
+            glNormal3f(math.cos(a), 0, -math.sin(a))
+            glVertex3f(1.4 * math.cos(a), -1.2, -1.4 * math.sin(a)); glVertex3f(1.4 * math.cos(a), 1.2, -1.4 * math.sin(a))
+        glEnd()
+    """,
+    "rescale-normal-nonuniform": """
+        perspective()
+        light_on(0, (1.0, 1.0, 1.0, 0.0))
+        glEnable(GL_RESCALE_NORMAL)        # Mesa rescales by the third row of MV^-1: not NORMALIZE
+        glMaterialfv(GL_FRONT, GL_SPECULAR, (0.6, 0.6, 0.6, 1)); glMaterialf(GL_FRONT, GL_SHININESS, 20.0)
+        glTranslatef(-1.1, 0, 0); glScalef(0.5, 0.9, 0.7)
+        sphere(1.2)
+        glLoadIdentity(); glTranslatef(1.1, 0, -5); glRotatef(30, 0, 0, 1); glScalef(1.0, 0.5, 2.0)
+        sphere(0.9)
+    """,
+    "zero-shininess-attenuated-and-plain": """
+        perspective()
+        glMaterialfv(GL_FRONT, GL_SPECULAR, (0.8, 0.8, 0.8, 1))   # shininess stays 0
+        glMaterialfv(GL_FRONT, GL_DIFFUSE, (0.3, 0.3, 0.6, 1))
+        light_on(0, (-1.0, 1.0, 2.0, 1.0), specular=(1, 0.6, 0.2, 1))
+        glLightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.2)   # Mesa: specular factor (n.L)^(n.L)
+        glPushMatrix(); glTranslatef(-1.1, 0, 0); sphere(0.9); glPopMatrix()
+        glDisable(GL_LIGHT0)
+        light_on(1, (1.0, 1.0, 2.0, 0.0), specular=(0.2, 0.6, 1, 1))   # plain: factor 1 where n.L > 0
+        glPushMatrix(); glTranslatef(1.1, 0, 0); sphere(0.9); glPopMatrix()
+    """,
     "lit-flat-shading": """
         perspective()
         glShadeModel(GL_FLAT)
@@ -412,6 +455,18 @@ RASTER = {
             glStencilFunc(func, ref, 0xFF)
             glColor3f(*colour)
             glBegin(GL_TRIANGLES); glVertex2f(-1.2, -1); glVertex2f(1.2, -1); glVertex2f(0, 1.5); glEnd()
+    """,
+    "rect-w-and-depth-range": """
+        flat2d()
+        glEnable(GL_DEPTH_TEST)
+        glDepthRange(0.2, 0.6)
+        glColor3f(0.9, 0.2, 0.1); glRectf(-1.0, -0.9, 0.2, 0.5)
+        glColor3f(0.1, 0.8, 0.3); glRecti(0, 0, 1, 1)
+        glDepthRange(0.0, 1.0)
+        glBegin(GL_TRIANGLES)                  # homogeneous vertices: w = 2 and w = 0.5
+        glColor3f(1, 1, 1); glVertex4f(-2.0, 2.0, 0.0, 2.0); glVertex4f(0.5, 0.9, 0.0, 1.0)
+        glColor3f(0, 0, 1); glVertex4f(-0.45, -0.2, -0.1, 0.5)
+        glEnd()
     """,
     "line-width-point-size": """
         flat2d()
