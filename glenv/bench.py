@@ -692,7 +692,8 @@ def run(args):
             print("error: " + e, file=out)
     if args.budget_rms is not None:
         pick = cheapest(rows, args.budget_rms)
-        text = (f"cheapest cell within RMS {args.budget_rms:g}: {pick['id']} ({pick['ms']:.2f} ms, RMS {pick['rms']:.3f})"
+        text = (f"cheapest cell within RMS {args.budget_rms:g}: {pick['id']} "
+                f"({pick['ms']:.2f} ms, RMS {pick['rms']:.3f})"
                 if pick else f"no cell meets RMS {args.budget_rms:g}")
         print(text, file=sys.stderr if args.json == "-" else out)
         result["budget"] = {"rms": args.budget_rms, "pick": pick and pick["id"]}

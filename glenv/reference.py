@@ -39,7 +39,8 @@ import numpy as np
 from . import matrix as M
 from .envmap.params import CubeMap, LatLong, SphereMap, cube_face_st, sphere_map_st
 
-__all__ = ["Camera", "Scene", "ReferenceImage", "OBJECTS", "MAPPINGS", "FILTERS", "environment", "teapot_mesh", "cast_mesh",
+__all__ = ["Camera", "Scene", "ReferenceImage", "OBJECTS", "MAPPINGS", "FILTERS", "environment",
+           "teapot_mesh", "cast_mesh", "float32_study", "coordinates", "shade", "quad_lod",
            "texture_levels", "quantize", "reflection", "render", "sample", "intersect",
            "TORUS_MAJOR", "TORUS_MINOR"]
 
