@@ -36,7 +36,7 @@ def get_context(ctx=None):
 
 
 class Converter:
-    """Compiled programs for one moderngl context, keyed by (source, target, wrap, filter)."""
+    """Compiled programs (one per #define set) and kept textures for one moderngl context."""
 
     _per_context = {}
 
