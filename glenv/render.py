@@ -38,6 +38,7 @@ TOML scene keys (all optional; the CLI options override them):
     reflectivity = 0.6           # decal's blend factor
     color = [1, 1, 1]
     tessellation = 0             # sphere/torus slices (0: a default per object)
+    engine = "glsl"              # glsl | gl (glenv.gl fixed function: sphere and cube mappings)
     output = "out.png"           # .png or .exr
     [camera]
     eye = [0, 1.0, 3.4]
@@ -65,6 +66,7 @@ INTERMEDIATES = {"cylinder": 1, "cube": 2, "sphere": 3}
 OMAPS = {"reflected": 1, "normal": 2, "centroid": 3}
 TEXENVS = {"replace": 1, "modulate": 2, "decal": 3, "add": 4, "blend": 5}
 OUTPUT_EXTS = (".png", ".exr")
+ENGINES = ("glsl", "gl")
 DEFAULT_OUTPUT = "glenv-render.png"
 DATA_DIR = Path(__file__).resolve().parent / "data"
 BUILTIN_ENV = DATA_DIR / "studio_latlong.png"
@@ -396,6 +398,7 @@ class Scene:
     tessellation: int = 0
     output: str = DEFAULT_OUTPUT
     camera: Camera = field(default_factory=Camera)
+    engine: str = "glsl"       # glsl: shaders/render programs; gl: glenv.gl's fixed function
     env_size: int = 0          # resolution of converted maps (0: chosen from the output size)
     source: str | None = None  # the scene file, for messages
 
@@ -415,6 +418,10 @@ class Scene:
         s.omap = choose("omap", s.omap, OMAPS)
         s.evaluation = choose("evaluation", s.evaluation, ("vertex", "fragment"))
         s.texenv = choose("texenv", s.texenv, TEXENVS)
+        s.engine = choose("engine", s.engine, ENGINES)
+        if s.engine == "gl" and s.mapping not in ("sphere", "cube"):
+            raise RenderError(f"{where}engine gl: GL 1.x texgen has sphere and cube mappings only, not "
+                              f"{s.mapping} (use engine glsl)")
         if s.object.lower() in OBJECTS:
             s.object = s.object.lower()
         elif not s.object.lower().endswith(".obj"):
@@ -883,6 +890,179 @@ class SceneRenderer:
             self.ctx.close()
 
 
+class FixedFunctionRenderer(SceneRenderer):
+    """engine = "gl": the same scene through glenv.gl, as a GL 1.x program draws it.
+
+    Sphere mapping: glTexGeni(GL_S/GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP) with a sphere map
+    built for the camera. Cube mapping: GL_REFLECTION_MAP on S, T, R with the inverse view
+    rotation in the texture matrix (camera compensation). Skybox: a cube around the eye with
+    glTexCoord3f corners. Base texture on unit 0 (GL_MODULATE), the environment on unit 0 or 1
+    with the texenv mode (DECAL through an RGBA map whose alpha is the reflectivity, BLEND with
+    a white GL_TEXTURE_ENV_COLOR). Evaluation: glHint(GLENV_TEXGEN_HINT, GL_FASTEST / GL_NICEST).
+    The frame is the context's RGBA8 colour buffer: 8 bits per channel, also in an EXR.
+    """
+
+    _TEXENV = {"replace": "GL_REPLACE", "modulate": "GL_MODULATE", "decal": "GL_DECAL", "add": "GL_ADD",
+               "blend": "GL_BLEND"}
+
+    def _setup(self):
+        from . import gl
+
+        self.gl = gl
+        scene = self.scene
+        size = self.map_size()
+        self.cube_name = self.sphere_name = self.base_name = None
+        if scene.mapping == "cube" or scene.background == "skybox":
+            faces = self._env_as("cube", size).data  # also the sky: no smaller than the frame needs
+            self.cube_name = self._gl_texture(gl.GL_TEXTURE_CUBE_MAP, list(faces), cube=True)
+        if self.base_image is not None:
+            self.base_name = self._gl_texture(gl.GL_TEXTURE_2D, [self.base_image], repeat=True)
+        self.programs = {}
+
+    def _u8(self, image, alpha=None):
+        rgb = np.round(np.clip(np.asarray(image, np.float64)[..., :3], 0, 1) * 255).astype(np.uint8)
+        if alpha is None:
+            return np.ascontiguousarray(rgb)
+        a = np.full(rgb.shape[:2] + (1,), int(round(255 * min(max(alpha, 0.0), 1.0))), np.uint8)
+        return np.ascontiguousarray(np.concatenate([rgb, a], -1))
+
+    def _gl_texture(self, target, images, cube=False, repeat=False, name=None):
+        gl = self.gl
+        if name is None:
+            name = int(gl.glGenTextures(1))
+        gl.glBindTexture(target, name)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glTexParameteri(target, gl.GL_GENERATE_MIPMAP, gl.GL_TRUE)
+        env_alpha = self.scene.reflectivity if (self.scene.texenv == "decal" and not repeat) else None
+        for i, image in enumerate(images):
+            pixels = self._u8(image, env_alpha)
+            fmt = gl.GL_RGBA if env_alpha is not None else gl.GL_RGB
+            face = gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X + i if cube else target
+            gl.glTexImage2D(face, 0, fmt, pixels.shape[1], pixels.shape[0], 0, fmt, gl.GL_UNSIGNED_BYTE, pixels)
+        wrap = gl.GL_REPEAT if repeat else gl.GL_CLAMP_TO_EDGE
+        for pname, value in ((gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR),
+                             (gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR),
+                             (gl.GL_TEXTURE_WRAP_S, wrap), (gl.GL_TEXTURE_WRAP_T, wrap)):
+            gl.glTexParameteri(target, pname, value)
+        return name
+
+    def _skybox(self, eye, half):
+        gl = self.gl
+        gl.glBegin(gl.GL_QUADS)
+        for axis in range(3):
+            for sign in (-1.0, 1.0):
+                corners = [(-1, -1), (1, -1), (1, 1), (-1, 1)]
+                for a, b in corners if sign > 0 else corners[::-1]:
+                    p = [0.0, 0.0, 0.0]
+                    p[axis], p[(axis + 1) % 3], p[(axis + 2) % 3] = sign, float(a), float(b)
+                    gl.glTexCoord3f(*p)
+                    gl.glVertex3f(eye[0] + half * p[0], eye[1] + half * p[1], eye[2] + half * p[2])
+        gl.glEnd()
+
+    def render(self, angle=0.0):
+        gl, scene = self.gl, self.scene
+        cam = scene.camera
+        self.ctx.make_current()
+        eye = self.camera_eye(angle)
+        view = look_at(eye, cam.target, cam.up)
+        distance = np.linalg.norm(eye - np.asarray(cam.target))
+        near, far = max(1e-3, (distance - 1.5) * 0.5), distance + 2.0
+        eye_to_world = view[:3, :3].T
+        gl.glViewport(0, 0, self.width, self.height)
+        background = scene.background
+        gl.glClearColor(*(background if isinstance(background, tuple) else (0.0, 0.0, 0.0)),
+                        0.0 if background == "transparent" else 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadMatrixf(np.asarray(perspective(cam.fov, self.width / self.height, near, far).T, np.float32).ravel())
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadMatrixf(np.asarray(view.T, np.float32).ravel())
+        gl.glHint(gl.GLENV_TEXGEN_HINT, gl.GL_NICEST if scene.evaluation == "fragment" else gl.GL_FASTEST)
+        gl.glDisable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        if background == "skybox":
+            gl.glActiveTexture(gl.GL_TEXTURE0)
+            gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, self.cube_name)
+            gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+            gl.glDepthMask(gl.GL_FALSE)
+            self._skybox(eye, far / 2)  # corners at far * sqrt(3) / 2: inside the frustum's far plane
+            gl.glDepthMask(gl.GL_TRUE)
+            gl.glDisable(gl.GL_TEXTURE_CUBE_MAP)
+        unit = 0
+        if self.base_name is not None:
+            gl.glActiveTexture(gl.GL_TEXTURE0)
+            gl.glBindTexture(gl.GL_TEXTURE_2D, self.base_name)
+            gl.glEnable(gl.GL_TEXTURE_2D)
+            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+            unit = 1
+        gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+        if scene.mapping == "sphere":
+            from .envmap import SphereMap
+
+            sphere = self._env_as(SphereMap(rotation=view[:3, :3]), self.map_size(), "supersampled", 2)
+            self.sphere_name = self._gl_texture(gl.GL_TEXTURE_2D, [sphere.gl_image()], name=self.sphere_name)
+            gl.glEnable(gl.GL_TEXTURE_2D)
+            coords = (gl.GL_S, gl.GL_T)
+            mode = gl.GL_SPHERE_MAP
+        else:
+            gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, self.cube_name)
+            gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+            coords = (gl.GL_S, gl.GL_T, gl.GL_R)
+            mode = gl.GL_REFLECTION_MAP
+            m = np.identity(4)
+            m[:3, :3] = eye_to_world  # camera compensation: eye-space reflections to world space
+            gl.glMatrixMode(gl.GL_TEXTURE)
+            gl.glLoadMatrixf(np.asarray(m.T, np.float32).ravel())
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+        for coord in coords:
+            gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, mode)
+        for cap in (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R)[:len(coords)]:
+            gl.glEnable(cap)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, getattr(gl, self._TEXENV[scene.texenv]))
+        gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (1.0, 1.0, 1.0, 1.0))
+        gl.glColor4f(*scene.color, 1.0)
+        m = self.mesh
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, m.positions)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, m.normals)
+        if self.base_name is not None:
+            gl.glClientActiveTexture(gl.GL_TEXTURE0)
+            gl.glEnableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+            gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, m.texcoords)
+        gl.glDrawElements(gl.GL_TRIANGLES, m.indices.size, gl.GL_UNSIGNED_INT, m.indices)
+        for cap in (gl.GL_VERTEX_ARRAY, gl.GL_NORMAL_ARRAY, gl.GL_TEXTURE_COORD_ARRAY):
+            gl.glDisableClientState(cap)
+        for cap in (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R, gl.GL_TEXTURE_2D,
+                    gl.GL_TEXTURE_CUBE_MAP):
+            gl.glDisable(cap)
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glLoadIdentity()
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        if self.base_name is not None:
+            gl.glActiveTexture(gl.GL_TEXTURE0)
+            gl.glDisable(gl.GL_TEXTURE_2D)
+        image = self.ctx.read_pixels().astype(np.float32) / 255
+        ss = scene.supersampling
+        if ss > 1:
+            image = image.reshape(self.height // ss, ss, self.width // ss, ss, 4).mean(axis=(1, 3))
+        return np.ascontiguousarray(image, np.float32)
+
+    def descriptions(self):
+        return []
+
+    def release(self):
+        if self.own_ctx:
+            self.ctx.close()
+
+
+def make_renderer(scene, ctx=None):
+    """The renderer of `scene.engine`: SceneRenderer (glsl) or FixedFunctionRenderer (gl)."""
+    engine = str(getattr(scene, "engine", "glsl")).lower()
+    return (FixedFunctionRenderer if engine == "gl" else SceneRenderer)(scene, ctx)
+
+
 def _one_line(exc):
     text = str(exc).strip().splitlines()
     return text[0] if text else type(exc).__name__
@@ -891,7 +1071,7 @@ def _one_line(exc):
 def render_scene(scene, angle=0.0, inspect=False):
     """Render one frame of `scene`; returns a RenderReport (image + the programs it used)."""
     start = time.perf_counter()
-    renderer = SceneRenderer(scene)
+    renderer = make_renderer(scene)
     try:
         image = renderer.render(angle)
         report = RenderReport(image=image, render_programs=renderer.descriptions())
@@ -963,6 +1143,9 @@ def add_parser(subparsers):
     p.add_argument("--intermediate", choices=tuple(INTERMEDIATES), help="two-part mapping: intermediate surface")
     p.add_argument("--omap", choices=tuple(OMAPS), help="two-part mapping: O-mapping")
     p.add_argument("--evaluation", choices=("vertex", "fragment"), help="per-vertex (GL) or per-fragment")
+    p.add_argument("--engine", choices=ENGINES,
+                   help="glsl: glenv's render shaders (all mappings, float output; default); "
+                        "gl: glenv.gl's fixed-function texgen (sphere and cube mappings)")
     p.add_argument("--background", help="skybox | transparent | #rrggbb | r,g,b")
     p.add_argument("--eye", help="camera position x,y,z")
     p.add_argument("--target", help="camera target x,y,z")
@@ -997,7 +1180,7 @@ def scenes_from_args(args):
     overrides = {k: getattr(args, k) for k in ("object", "environment", "environment_layout", "mapping",
                                                 "intermediate", "omap", "evaluation", "background",
                                                 "supersampling", "base_texture", "texenv", "reflectivity",
-                                                "tessellation")
+                                                "tessellation", "engine")
                  if getattr(args, k) is not None}
     if args.size:
         try:
@@ -1049,7 +1232,7 @@ def main(args):
     progress = _Progress(len(scenes) * args.frames)
     written = []
     for scene in scenes:
-        renderer = SceneRenderer(scene)
+        renderer = make_renderer(scene)
         try:
             images = []
             for i in range(args.frames):

@@ -260,3 +260,31 @@ def test_builtin_environment_file_matches_its_function():
     got = env.lookup(d)[..., :3]
     want = render.studio_environment(d)
     assert np.median(np.abs(got - want)) < 2 / 255
+
+
+@pytest.mark.parametrize("mapping, evaluation, texenv", [("sphere", "vertex", "modulate"),
+                                                         ("cube", "vertex", "modulate"),
+                                                         ("cube", "fragment", "decal")])
+def test_fixed_function_engine_matches_the_glsl_engine(mapping, evaluation, texenv):
+    """engine = "gl" draws the scene through glenv.gl (GL_SPHERE_MAP / GL_REFLECTION_MAP
+    texgen, texture-matrix camera compensation, two texture units): the same picture as
+    glenv's own render shaders, which are checked against the analytic reflection above."""
+    base = np.zeros((8, 8, 3), np.float32)
+    base[:, :4] = (1.0, 0.5, 0.2)
+    base[:, 4:] = (0.2, 0.6, 1.0)
+    frames = {engine: render.render_scene(render.Scene(
+        object="teapot", mapping=mapping, evaluation=evaluation, engine=engine, size=(W, H),
+        supersampling=1, background="black", texenv=texenv, reflectivity=0.5,
+        base_texture=base if texenv == "decal" else None, output="x.png")).image
+        for engine in ("glsl", "gl")}
+    stats = compare(frames["gl"], frames["glsl"])
+    assert stats.bad_fraction < 0.01, stats
+    assert frames["gl"][..., :3].std() > 0.1  # a teapot, not an empty frame
+
+
+def test_info_shaders_of_a_fixed_function_scene(tmp_path, capsys):
+    (tmp_path / "s.toml").write_text('object = "sphere"\nsize = [16, 12]\nmapping = "cube"\nengine = "gl"\n'
+                                     'background = "black"\n')
+    assert cli.main(["info", "--shaders", str(tmp_path / "s.toml")]) == 0
+    out = capsys.readouterr().out
+    assert "1 fixed-function program(s)" in out and "texgen=RRR" in out
