@@ -216,11 +216,21 @@ def decode_pixels(pixels, width, height, fmt, gl_type, store, depth=None):
         # GL_UNPACK_ALIGNMENT); glenv reads zeros there instead of foreign memory
         data = data + bytes(needed - len(data))
     buffer = np.frombuffer(data, np.uint8)
-    rows = [buffer[start + z * image_stride + y * stride: start + z * image_stride + y * stride + width * group]
-            for z in range(images) for y in range(height)]
-    raw = np.concatenate(rows) if rows else np.zeros(0, np.uint8)
+    row_bytes = width * group
+    if stride == row_bytes and image_stride == height * stride:  # tight: one slice of the buffer
+        raw = buffer[start:start + images * height * row_bytes]
+    else:
+        rows = [buffer[start + z * image_stride + y * stride: start + z * image_stride + y * stride + row_bytes]
+                for z in range(images) for y in range(height)]
+        raw = np.concatenate(rows) if rows else np.zeros(0, np.uint8)
     values = raw.view(np.dtype(dtype).newbyteorder("S") if store["swap_bytes"] and size > 1 else dtype)
     shape = (height, width) if depth is None else (depth, height, width)
+    if gl_type == E.GL_UNSIGNED_BYTE:  # the common case stays in bytes: no float copy of a big image
+        values = values.reshape(shape + (count,))
+        rgba = np.empty(shape + (4,), np.uint8)
+        for channel, source in enumerate(mapping):
+            rgba[..., channel] = values[..., source] if isinstance(source, int) else int(source * 255)
+        return rgba
     values = values.astype(np.float64).reshape(shape + (count,))
     if one != 1.0:
         values = values / one
@@ -447,14 +457,14 @@ def glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, dep
 
 
 def _read_framebuffer(ctx, x, y, width, height):
-    """Framebuffer pixels (bottom row first) as float RGBA; outside the buffer reads 0."""
-    out = np.zeros((height, width, 4), np.float64)
+    """Framebuffer pixels (bottom row first) as RGBA bytes; outside the buffer reads 0."""
+    out = np.zeros((height, width, 4), np.uint8)
     x0, y0 = max(x, 0), max(y, 0)
     x1, y1 = min(x + width, ctx.width), min(y + height, ctx.height)
     if x1 > x0 and y1 > y0:
         ctx.raw.glBindFramebuffer(E.GL_FRAMEBUFFER, ctx.framebuffer)
         pixels = ctx.renderer.read_pixels(x0, y0, x1 - x0, y1 - y0)
-        out[y0 - y:y1 - y, x0 - x:x1 - x] = pixels / 255.0
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = pixels
     return out
 
 

@@ -48,27 +48,29 @@ BASE_FORMATS = {
 
 
 def expand(rgba, base_format):
-    """Float RGBA pixels (after GL's conversion to RGBA) → the base format's texel, as RGBA.
+    """RGBA pixels (after GL's conversion to RGBA; floats in [0,1] or bytes) → the base
+    format's texel, as RGBA of the same type.
 
     Table 3.15: LUMINANCE and INTENSITY take R; ALPHA keeps A; RGB drops A (reads 1)."""
+    if base_format == E.GL_RGBA:
+        return rgba
+    one = 255 if rgba.dtype == np.uint8 else 1.0
     out = np.empty_like(rgba)
     r, a = rgba[..., 0], rgba[..., 3]
     if base_format == E.GL_ALPHA:
-        out[..., :3] = 0.0
+        out[..., :3] = 0
         out[..., 3] = a
     elif base_format == E.GL_LUMINANCE:
         out[..., :3] = r[..., None]
-        out[..., 3] = 1.0
+        out[..., 3] = one
     elif base_format == E.GL_LUMINANCE_ALPHA:
         out[..., :3] = r[..., None]
         out[..., 3] = a
     elif base_format == E.GL_INTENSITY:
         out[...] = r[..., None]
-    elif base_format == E.GL_RGB:
+    else:  # RGB
         out[..., :3] = rgba[..., :3]
-        out[..., 3] = 1.0
-    else:
-        out[...] = rgba
+        out[..., 3] = one
     return out
 
 

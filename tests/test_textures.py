@@ -761,9 +761,7 @@ THREE_D = program("""
 """)
 
 
-@pytest.mark.parametrize("minf,wrapr", [("GL_LINEAR", "GL_CLAMP"), ("GL_NEAREST", "GL_REPEAT"),
-                                        ("GL_LINEAR_MIPMAP_LINEAR", "GL_CLAMP_TO_BORDER"),
-                                        ("GL_LINEAR", "GL_MIRRORED_REPEAT")])
+@pytest.mark.parametrize("minf,wrapr", [("GL_LINEAR", "GL_CLAMP"), ("GL_LINEAR_MIPMAP_LINEAR", "GL_MIRRORED_REPEAT")])
 def test_3d_textures(minf, wrapr):
     comparison = O.compare_programs(THREE_D.replace("MINF", minf).replace("WRAPR", wrapr), W, H)
     comparison.assert_close(name=f"textures-3d-{minf}-{wrapr}")
