@@ -159,6 +159,18 @@ glPixelStoref = glPixelStorei
 glPixelStore = glPixelStorei
 
 
+def texture_query(ctx, pname):
+    """glGet* values this module owns, as a tuple, or None: the pixel-store state and the
+    texture size limits (for glenv.gl's query table to consult)."""
+    which = _PIXEL_STORE.get(int(pname))
+    if which is not None:
+        group, field = which
+        return (int(getattr(ctx.textures, group)[field]),)
+    limits = {E.GL_MAX_3D_TEXTURE_SIZE: 1 << (MAX_3D_LEVELS - 1), E.GL_MAX_TEXTURE_LOD_BIAS: 16.0}
+    value = limits.get(int(pname))
+    return None if value is None else (value,)
+
+
 def _row_stride(width, group_bytes, element_bytes, store):
     row_pixels = store["row_length"] or width
     row_bytes = row_pixels * group_bytes
