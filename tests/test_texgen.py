@@ -512,7 +512,12 @@ def test_per_fragment_error_stays_flat_while_per_vertex_grows():
     table = _markdown(rows)
     print("\n" + table)
     doc = ROOT / "docs" / "texgen_trade.md"
-    doc.write_text(DOC_HEAD + table + "\n" + DOC_TAIL)
+    text = DOC_HEAD + table + "\n" + DOC_TAIL
+    try:
+        if not doc.exists() or doc.read_text() != text:
+            doc.write_text(text)
+    except OSError as error:  # a read-only checkout still runs the assertions below
+        print(f"docs/texgen_trade.md not written: {error}")
     for kind in ("sphere", "cube"):
         vertex = [rows[(kind, n, False)][0] for n in TESSELLATIONS]
         fragment = [rows[(kind, n, True)][0] for n in TESSELLATIONS]
