@@ -638,10 +638,11 @@ class SceneRenderer:
             return scene.environment
         try:
             return load(scene.environment, layout=scene.environment_layout)
-        except (EnvMapError, ValueError, OSError) as exc:
-            raise RenderError(f"environment {scene.environment}: {_one_line(exc)}") from None
-        except ImportError as exc:
-            raise RenderError(f"environment {scene.environment}: {_one_line(exc)}") from None
+        except (EnvMapError, ValueError, OSError, ImportError) as exc:
+            text = _one_line(exc)
+            if not text.startswith(str(scene.environment)):
+                text = f"{scene.environment}: {text}"
+            raise RenderError(f"environment {text}") from None
 
     def _load_base(self):
         from .envmap import read_image

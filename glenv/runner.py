@@ -105,6 +105,7 @@ def _program_environment(path, argv):
     """cwd = the program's folder, sys.path[0] = it, sys.argv = [path, *argv]; restored after."""
     folder = os.path.dirname(path)
     saved_cwd, saved_argv, saved_path = os.getcwd(), sys.argv, list(sys.path)
+    saved_modules = set(sys.modules)
     os.chdir(folder)
     sys.argv = [path, *argv]
     sys.path.insert(0, folder)
@@ -114,6 +115,10 @@ def _program_environment(path, argv):
         os.chdir(saved_cwd)
         sys.argv = saved_argv
         sys.path[:] = saved_path
+        # the program's own helper modules go too: another program may have one of that name
+        for name in set(sys.modules) - saved_modules:
+            if (getattr(sys.modules[name], "__file__", None) or "").startswith(folder + os.sep):
+                del sys.modules[name]
 
 
 @contextlib.contextmanager

@@ -308,3 +308,22 @@ def test_convert_dispatches_to_envmap(tmp_path, capsys):
     assert cli.main(["convert", str(tmp_path / "missing.png"), str(out), "--to", "cube"]) != 0
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "missing.png" in err[0]
+
+
+def test_programs_import_their_own_helpers(tmp_path, capsys):
+    """A program's folder is on sys.path for its run only, and its modules are dropped after:
+    two programs with a helper module of the same name each get their own."""
+    for name, colour in (("a", "1.0, 0.0, 0.0"), ("b", "0.0, 0.0, 1.0")):
+        folder = tmp_path / name
+        folder.mkdir()
+        (folder / "helper.py").write_text(f"COLOUR = ({colour}, 1.0)\n")
+        write_program(folder, """
+            import helper
+            def display():
+                glClearColor(*helper.COLOUR)
+                glClear(GL_COLOR_BUFFER_BIT)
+        """)
+        assert run_cli("run", folder / "prog.py", "-o", folder / "o.png") == 0
+    assert tuple(load_png(tmp_path / "a" / "o.png")[0, 0]) == (255, 0, 0, 255)
+    assert tuple(load_png(tmp_path / "b" / "o.png")[0, 0]) == (0, 0, 255, 255)
+    assert "helper" not in sys.modules
