@@ -587,7 +587,7 @@ def glEnd():
     normal = ctx.state.normal
     ctx.state.normal = (float(normal[0]), float(normal[1]), float(normal[2]))  # glNormal3f stored it raw
     if immediate.vertices:
-        _submit(ctx, immediate.to_batch(MAX_TEXTURE_UNITS))
+        _submit(ctx, immediate.to_batch(MAX_TEXTURE_UNITS), immediate.mode)
         if ctx.compiler is not None:
             state = ctx.state
             _record_current(ctx, state.color, state.normal, state.texcoords)
@@ -611,8 +611,13 @@ def _set_current(ctx, color, normal, texcoords):
 _set_current.apply.sets_current = True  # lists.DisplayList merges these ops
 
 
-def _submit(ctx, batch):
-    """Draw a batch now, or compile it into the list being built (and draw it if executing)."""
+def _submit(ctx, batch, mode=None):
+    """Draw a batch now, or compile it into the list being built (and draw it if executing).
+
+    `mode`: the GL primitive when it came from glBegin or glDrawArrays. Mesa's display lists
+    replay GL_QUADS as indexed triangles, split (v0,v1,v3),(v1,v2,v3) like glDrawElements,
+    while GL_COMPILE_AND_EXECUTE draws them now as immediate mode does, (v0,v1,v2),(v0,v2,v3).
+    """
     if batch.empty:
         return
     compiler = ctx.compiler
@@ -620,13 +625,20 @@ def _submit(ctx, batch):
         ctx.renderer.draw(ctx.state, batch)
         batch.release()
         return
-    op = DrawOp(batch)
+    recorded = batch
+    if mode == E.GL_QUADS:
+        recorded = Batch.from_primitive(mode, batch.positions, batch.normals, batch.colors, batch.texcoords,
+                                        indexed=True)
+    op = DrawOp(recorded)
     if compiler.executes:
+        now = op if recorded is batch else DrawOp(batch)
         compiler.swap_current(ctx.state)
         try:
-            ctx.renderer.draw(ctx.state, op.batch_for(ctx.state))
+            ctx.renderer.draw(ctx.state, now.batch_for(ctx.state))
         finally:
             compiler.swap_current(ctx.state)
+            if now is not op:
+                now.release()
     compiler.list.add(op)
 
 
@@ -1250,7 +1262,7 @@ def glDrawArrays(mode, first, count):
     if "vertex" not in ctx.client_enables or int(count) == 0:
         return
     order = np.arange(int(first), int(first) + int(count))
-    _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order)))
+    _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order)), mode)
 
 
 @_entry

@@ -118,21 +118,24 @@ void main() {
     color.rgb = mix(u_fog_color.rgb, color.rgb, clamp(fog_factor, 0.0, 1.0));
 #endif
 #if ALPHA_FUNC
-    float a = color.a;
+    // llvmpipe (lp_build_alpha_test) compares alpha and reference in the colour buffer's
+    // precision, 8 bits for RGBA8: an alpha within half a level of the reference is equal.
+    float a = floor(clamp(color.a, 0.0, 1.0) * 255.0 + 0.5);
+    float alpha_ref = floor(clamp(u_alpha_ref, 0.0, 1.0) * 255.0 + 0.5);
 #if ALPHA_FUNC == 0x0200
     discard;
 #elif ALPHA_FUNC == 0x0201
-    if (!(a < u_alpha_ref)) discard;
+    if (!(a < alpha_ref)) discard;
 #elif ALPHA_FUNC == 0x0202
-    if (!(a == u_alpha_ref)) discard;
+    if (!(a == alpha_ref)) discard;
 #elif ALPHA_FUNC == 0x0203
-    if (!(a <= u_alpha_ref)) discard;
+    if (!(a <= alpha_ref)) discard;
 #elif ALPHA_FUNC == 0x0204
-    if (!(a > u_alpha_ref)) discard;
+    if (!(a > alpha_ref)) discard;
 #elif ALPHA_FUNC == 0x0205
-    if (!(a != u_alpha_ref)) discard;
+    if (!(a != alpha_ref)) discard;
 #elif ALPHA_FUNC == 0x0206
-    if (!(a >= u_alpha_ref)) discard;
+    if (!(a >= alpha_ref)) discard;
 #endif
 #endif
     out_color = color;

@@ -468,6 +468,68 @@ RASTER = {
         glColor3f(0, 0, 1); glVertex4f(-0.45, -0.2, -0.1, 0.5)
         glEnd()
     """,
+    "depth-funcs-all": """
+        flat2d()
+        glEnable(GL_DEPTH_TEST)
+        glClearDepth(0.5); glClear(GL_DEPTH_BUFFER_BIT)
+        funcs = [GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS]
+        for i, func in enumerate(funcs):
+            glDepthFunc(func)
+            x0 = -1.2 + 0.3 * i
+            for z, colour in ((0.5, (1, 0, 0)), (0.0, (0, 1, 0)), (-0.5, (0, 0, 1))):  # depth 0.375, 0.5, 0.625
+                glColor3f(*colour)
+                y0 = {0.5: -1.0, 0.0: -0.33, -0.5: 0.33}[z]
+                glRectf(x0, y0, x0 + 0.28, y0 + 0.6)
+                glBegin(GL_TRIANGLES); glVertex3f(x0, y0, z); glVertex3f(x0 + 0.28, y0, z); glVertex3f(x0, y0 + 0.6, z); glEnd()
+    """,
+    "alpha-funcs-all": """
+        flat2d()
+        funcs = [GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS]
+        glEnable(GL_ALPHA_TEST)
+        for i, func in enumerate(funcs):
+            glAlphaFunc(func, 0.5)
+            x0 = -1.2 + 0.3 * i
+            glBegin(GL_QUADS)
+            glColor4f(1, 0.2, 0.2, 0.0); glVertex2f(x0, -1); glVertex2f(x0 + 0.28, -1)
+            glColor4f(0.2, 1, 0.2, 1.0); glVertex2f(x0 + 0.28, 1); glVertex2f(x0, 1)
+            glEnd()
+            glColor4f(0.2, 0.2, 1, 0.5)         # exactly the reference: EQUAL / LEQUAL / GEQUAL keep it
+            glRectf(x0 + 0.05, -0.1, x0 + 0.23, 0.1)
+    """,
+    "blend-more": """
+        flat2d()
+        glClearColor(0.3, 0.6, 0.2, 0.4); glClear(GL_COLOR_BUFFER_BIT)
+        glEnable(GL_BLEND)
+        pairs = [(GL_ONE_MINUS_DST_ALPHA, GL_DST_ALPHA), (GL_SRC_ALPHA_SATURATE, GL_ONE), (GL_ZERO, GL_SRC_COLOR),
+                 (GL_ONE_MINUS_DST_COLOR, GL_ONE_MINUS_SRC_COLOR), (GL_DST_ALPHA, GL_ONE_MINUS_SRC_ALPHA)]
+        for i, (src, dst) in enumerate(pairs):
+            glBlendFunc(src, dst)
+            x0 = -1.2 + 0.48 * i
+            rgb_quad(x0, -1, x0 + 0.46, 1, alpha=0.3 + 0.1 * i)
+    """,
+    "viewport-scissor-clear-masks": """
+        glViewport(20, 10, 120, 90)
+        flat2d()
+        rgb_quad(-1.2, -1, 1.2, 1)
+        glEnable(GL_SCISSOR_TEST); glScissor(40, 30, 100, 100)
+        glColorMask(GL_FALSE, GL_TRUE, GL_TRUE, GL_TRUE)
+        glClearColor(0.9, 0.1, 0.9, 1); glClear(GL_COLOR_BUFFER_BIT)   # clears obey scissor and masks
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE); glDisable(GL_SCISSOR_TEST)
+        glViewport(100, 60, 80, 90)
+        glColor3f(1, 1, 1); glBegin(GL_TRIANGLES); glVertex2f(-1.2, -1); glVertex2f(1.2, -1); glVertex2f(0, 1); glEnd()
+        record("vp", glGetIntegerv(GL_VIEWPORT))
+    """,
+    "frontface-cw-two-side": """
+        perspective()
+        glFrontFace(GL_CW)
+        glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE)
+        light_on(0, (1.0, 1.0, 2.0, 0.0))
+        glMaterialfv(GL_FRONT, GL_DIFFUSE, (1, 0.3, 0.2, 1)); glMaterialfv(GL_BACK, GL_DIFFUSE, (0.2, 0.4, 1, 1))
+        glColorMaterial(GL_BACK, GL_AMBIENT); glEnable(GL_COLOR_MATERIAL); glColor3f(0.2, 0.9, 0.2)
+        glPushMatrix(); glTranslatef(-1.1, 0, 0); sphere(0.9); glPopMatrix()     # CCW outside = back now
+        glFrontFace(GL_CCW)
+        glPushMatrix(); glTranslatef(1.1, 0, 0); sphere(0.9); glPopMatrix()
+    """,
     "line-width-point-size": """
         flat2d()
         glLineWidth(1.0)
@@ -646,6 +708,28 @@ LISTS = {
         glPushMatrix(); glScalef(1, 0.5, 1); glTranslatef(0, -1.0, 0); glCallList(lst); glPopMatrix()
         record("after-second", glGetFloatv(GL_CURRENT_COLOR))
         record("normal", glGetFloatv(GL_CURRENT_NORMAL))
+    """,
+    "arrays-and-attrib-in-lists": """
+        perspective()
+        light_on(0, (1.0, 1.0, 2.0, 0.0))
+        verts = np.float32([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]])
+        normals = np.float32([[0, 0, 1], [0.5, 0, 1], [0, 0.5, 1], [-0.5, -0.5, 1]])
+        glEnableClientState(GL_VERTEX_ARRAY); glVertexPointer(3, GL_FLOAT, 0, verts)
+        glEnableClientState(GL_NORMAL_ARRAY); glNormalPointer(GL_FLOAT, 0, normals)
+        lst = glGenLists(2)
+        glNewList(lst, GL_COMPILE)            # the arrays' contents are captured now
+        glPushAttrib(GL_LIGHTING_BIT)
+        glMaterialfv(GL_FRONT, GL_DIFFUSE, (0.9, 0.8, 0.1, 1))
+        glDrawArrays(GL_QUADS, 0, 4)
+        glPopAttrib()
+        glEndList()
+        verts[:] = 0                          # changing them afterwards changes nothing
+        glDisableClientState(GL_VERTEX_ARRAY); glDisableClientState(GL_NORMAL_ARRAY)
+        glNewList(lst + 1, GL_COMPILE_AND_EXECUTE)
+        glPushMatrix(); glTranslatef(-1.2, 0.3, -1); glScalef(0.6, 0.6, 1); glCallList(lst); glPopMatrix()
+        glEndList()
+        glTranslatef(1.0, -0.3, 0); glScalef(0.7, 0.7, 1); glCallList(lst)
+        record("diffuse", glGetMaterialfv(GL_FRONT, GL_DIFFUSE))
     """,
     "attributes-inherited-flat": """
         flat2d()
