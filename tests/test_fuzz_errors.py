@@ -273,8 +273,13 @@ def stack_abuse(draw):
 @st.composite
 def call_sequences(draw):
     pieces = draw(st.lists(st.one_of(ANY_CALL.map(lambda c: [c]), ANY_CALL.map(lambda c: [c]),
-                                     primitive_block(), stack_abuse()), min_size=1, max_size=14))
-    return [call for piece in pieces for call in piece]
+                                     primitive_block(), stack_abuse()), min_size=2, max_size=24))
+    calls = [call for piece in pieces for call in piece]
+    # glCallList between glBegin and glEnd is left out: GL allows it (the list's vertices join the
+    # primitive), glenv does not (GL_INVALID_OPERATION, docs/reliability.md), and while a list is
+    # being compiled Mesa (llvmpipe here) crashes on it (SIGSEGV in the oracle worker).
+    inside = _inside_begin(calls)
+    return [call for index, call in enumerate(calls) if not (call[0] == "glCallList" and inside[index])]
 
 
 # -- the program -------------------------------------------------------------------------
@@ -348,18 +353,13 @@ PROGRAM_TAIL = f"""
 """
 
 
-def _recorded_calls(calls):
-    """The indices after which the program reads glGetError.
-
-    Not between an executing glBegin and glEnd: there glGetError is itself an error (Mesa flags
-    GL_INVALID_OPERATION and returns 0), which would mask what the calls inside do; their
-    first error shows at the next read after glEnd instead. A static model of begin/list
-    state decides; where it is wrong both sides still run the same program.
-    """
+def _begin_states(calls):
+    """For each call, (executing_begin, compiled_begin) in force after it, by a static model of
+    glBegin/glEnd and glNewList/glEndList (a compiled glBegin under GL_COMPILE does not execute)."""
     executing_begin = compiled_begin = False
     list_mode = None
-    indices = set()
-    for index, (name, args) in enumerate(calls):
+    states = []
+    for name, args in calls:
         if name == "glNewList":
             if list_mode is None and not executing_begin and args[0] != 0 and args[1] in LIST_MODES:
                 list_mode = args[1]
@@ -367,18 +367,33 @@ def _recorded_calls(calls):
             if list_mode is not None and not executing_begin:
                 list_mode, compiled_begin = None, False
         elif name == "glBegin" and args[0] in PRIMITIVES:
-            if list_mode == E.GL_COMPILE:
+            if list_mode is not None:
                 compiled_begin = True
-            elif not executing_begin:
+            if list_mode != E.GL_COMPILE:
                 executing_begin = True
         elif name == "glEnd":
-            if list_mode == E.GL_COMPILE:
-                compiled_begin = False
-            else:
+            compiled_begin = False
+            if list_mode != E.GL_COMPILE:
                 executing_begin = False
-        if not executing_begin:
-            indices.add(index)
-    return indices
+        states.append((executing_begin, compiled_begin))
+    return states
+
+
+def _inside_begin(calls):
+    """For each call: was a glBegin (executing or being compiled) open when it was made?"""
+    before = [(False, False)] + _begin_states(calls)[:-1]
+    return [executing or compiled for executing, compiled in before]
+
+
+def _recorded_calls(calls):
+    """The indices after which the program reads glGetError.
+
+    Not between an executing glBegin and glEnd: there glGetError is itself an error (Mesa flags
+    GL_INVALID_OPERATION and returns 0), which would mask what the calls inside do; their
+    first error shows at the next read after glEnd instead. A static model of begin/list
+    state decides (_begin_states); where it is wrong both sides still run the same program.
+    """
+    return {index for index, (executing, _) in enumerate(_begin_states(calls)) if not executing}
 
 
 def program(calls):
@@ -481,6 +496,26 @@ KNOWN_ERRORS = [
     ([("glEndList", ())], 0, E.GL_INVALID_OPERATION),
     ([("glActiveTexture", (E.GL_TEXTURE0 + 192,))], 0, E.GL_INVALID_ENUM),
     ([("glClear", (0x1,))], 0, E.GL_INVALID_VALUE),
+    # regressions: disagreements the fuzzer found, fixed in gl.py
+    ([("glNewList", (1, E.GL_COMPILE)), ("glFrustum", (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)), ("glEndList", ()),
+      ("glCallList", (1,))], 3, E.GL_INVALID_VALUE),  # validated when the list runs, not when compiled
+    ([("glCallList", (0,))], 0, E.GL_INVALID_VALUE),
+    ([("glNewList", (1, E.GL_COMPILE)), ("glNewList", (2, 0x1E02))], 1, E.GL_INVALID_OPERATION),
+    ([("glNewList", (1, E.GL_COMPILE)), ("glEnd", ()), ("glEndList", ()), ("glCallList", (1,))], 3,
+     E.GL_INVALID_OPERATION),  # a compiled stray glEnd fails where the list runs
+    ([("glNewList", (1, E.GL_COMPILE)), ("glBegin", (E.GL_POINTS,)), ("glFinish", ()), ("glEnd", ()),
+      ("glEndList", ())], 2, E.GL_NO_ERROR),  # a compiled glBegin is not an executing one
+    ([("glBegin", (E.GL_TRIANGLES,)), ("glClientActiveTexture", (E.GL_TEXTURE0,)), ("glEnd", ())], 2,
+     E.GL_INVALID_OPERATION),
+    ([("glBegin", (E.GL_TRIANGLES,)), ("glMaterialfv", (E.GL_FRONT, E.GL_DIFFUSE, (1.0, 0.0, 0.0, 1.0))),
+      ("glEnd", ())], 2, E.GL_NO_ERROR),
+    ([("glEnable", (E.GL_VERTEX_ARRAY,)), ("glIsEnabled", (E.GL_VERTEX_ARRAY,))], 1, E.GL_NO_ERROR),
+    ([("glIsEnabled", (0x1234,))], 0, E.GL_INVALID_ENUM),
+    ([("glMultiTexCoord2f", (E.GL_TEXTURE_2D, 0.5, 0.25))], 0, E.GL_NO_ERROR),  # Mesa: unit = target & 7
+    ([("glViewport", (100000, -100000, 8, 8)), ("glStencilFunc", (E.GL_LESS, 300, 0xFFFFFFFF)),
+      ("glStencilMask", (0xFFFFFFFF,))], 2, E.GL_NO_ERROR),
+    ([("glEnable", (E.GL_COLOR_MATERIAL,)), ("glColor4f", (0.1, 0.2, 0.3, 0.4)),
+      ("glDisable", (E.GL_COLOR_MATERIAL,))], 2, E.GL_NO_ERROR),  # the material keeps the tracked colour
 ]
 
 
