@@ -206,7 +206,9 @@ class Renderer:
         textures = self.context.textures
         key = key_of(state, textures, self.context.texgen)
         if batch.kind == POINTS:
-            key = self._point_keys.get(key) or self._point_keys.setdefault(key, replace(key, point_snap=True))
+            # a point is its own provoking vertex: GL_FLAT lighting needs no provoking attributes
+            key = self._point_keys.get(key) or self._point_keys.setdefault(
+                key, replace(key, point_snap=True, flat_lit=False))
         program = self.programs.get(key)
         self.apply_draw_state(state)
         self._set_uniforms(state, key, program)

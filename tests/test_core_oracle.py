@@ -281,6 +281,27 @@ LIGHTING = {
         light_on(1, (1.0, 1.0, 2.0, 0.0), specular=(0.2, 0.6, 1, 1))   # plain: factor 1 where n.L > 0
         glPushMatrix(); glTranslatef(1.1, 0, 0); sphere(0.9); glPopMatrix()
     """,
+    "lit-flat-lines-points-polygon": """
+        perspective()
+        light_on(0, (1.0, 1.0, 2.0, 0.0))
+        glShadeModel(GL_FLAT)
+        glLineWidth(3.0); glPointSize(4.0)
+        glBegin(GL_LINE_STRIP)
+        for i in range(20):
+            a = i / 19 * 6.28
+            glNormal3f(math.cos(a), math.sin(a), 0.3); glVertex3f(1.5 * math.cos(a), 0.8 * math.sin(a), 0)
+        glEnd()
+        glBegin(GL_POINTS)                  # each point lit with its own normal
+        for i in range(20):
+            a = i / 19 * 6.28
+            glNormal3f(-math.cos(a), math.sin(a), 0.5); glVertex3f(0.7 * math.cos(a), 0.4 * math.sin(a), 0)
+        glEnd()
+        glBegin(GL_POLYGON)                 # flat: lit at its first vertex
+        for i in range(7):
+            a = i / 7 * 6.28
+            glNormal3f(math.cos(a), math.sin(a), 1); glVertex3f(0.3 * math.cos(a) - 1.2, 0.3 * math.sin(a) + 0.8, 0)
+        glEnd()
+    """,
     "lit-flat-shading": """
         perspective()
         glShadeModel(GL_FLAT)
