@@ -1206,10 +1206,10 @@ def scenes_from_args(args):
 
 
 def _frame_path(output, index, frames):
-    if frames == 1:
-        return output
     if "%" in output:
         return output % index
+    if frames == 1:
+        return output
     stem, ext = os.path.splitext(output)
     return f"{stem}_{index:04d}{ext}"
 
@@ -1219,17 +1219,14 @@ def main(args):
         raise RenderError(f"--frames must be at least 1, got {args.frames}")
     scenes = scenes_from_args(args)
     for scene in scenes:
-        if args.frames > 1 and "%" in scene.output:
+        if "%" in scene.output:
             try:
                 scene.output % 0
             except (TypeError, ValueError):
                 raise RenderError(f"output {scene.output}: a frame pattern needs one integer field such as %04d") from None
         folder = os.path.dirname(os.path.abspath(_frame_path(scene.output, 0, args.frames)))
-        if not os.path.isdir(folder):
-            if args.frames > 1 and "%" in scene.output:
-                os.makedirs(folder, exist_ok=True)
-            else:
-                raise RenderError(f"output {scene.output}: folder {folder} does not exist")
+        if not os.path.isdir(folder) and "%" not in scene.output:  # a frame pattern's folder is made
+            raise RenderError(f"output {scene.output}: folder {folder} does not exist")
     progress = _Progress(len(scenes) * args.frames)
     written = []
     for scene in scenes:
@@ -1238,11 +1235,14 @@ def main(args):
             images = []
             for i in range(args.frames):
                 images.append(renderer.render(360.0 * i / args.frames))
-                progress.step(os.path.basename(scene.source or scene.output))
+                progress.step(os.path.basename(scene.source or _frame_path(scene.output, i, args.frames)))
         finally:
             renderer.release()
         for i, image in enumerate(images):  # written after the whole scene rendered
-            written.append(save_image(_frame_path(scene.output, i, args.frames), image))
+            path = _frame_path(scene.output, i, args.frames)
+            if "%" in scene.output:
+                os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+            written.append(save_image(path, image))
     for scene in scenes:
         w, h = scene.size
         what = (f"{scene.object}, {scene.mapping} mapping ({scene.evaluation}), {w}x{h}"

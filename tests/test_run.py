@@ -245,9 +245,11 @@ def test_console_script(tmp_path):
     """The installed `glenv` command end to end (one subprocess: the rest runs in-process)."""
     out = tmp_path / "s.png"
     exe = [sys.executable, "-m", "glenv.cli"]
-    done = subprocess.run(exe + ["run", str(PROGRAMS / "solids_keys_timer.py"), "--size", "32x24", "-o", str(out)],
+    # -o is relative to the caller's folder, though the program runs in its own
+    done = subprocess.run(exe + ["run", str(PROGRAMS / "solids_keys_timer.py"), "--size", "32x24", "-o", "s.png"],
                           capture_output=True, text=True, timeout=60, cwd=tmp_path)
     assert done.returncode == 0, done.stderr
+    assert not (PROGRAMS / "s.png").exists()
     assert "wrote" in done.stderr and load_png(out).shape == (24, 32, 4)
     bad = subprocess.run(exe + ["run", "nothere.py"], capture_output=True, text=True, timeout=60, cwd=tmp_path)
     assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1
