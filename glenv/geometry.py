@@ -193,8 +193,10 @@ class Batch:
                 kind, indices = LINES, pairs[keep]
                 prov = np.broadcast_to(provoking[:, None], keep.shape)[keep]
             else:
-                kind, indices = POINTS, tris.reshape(-1, 1)
-                prov = indices[:, 0]
+                # Mesa's unfilled stage draws vertex j where edge j (v_j -> v_j+1) is a real edge
+                keep = edges[chosen]
+                kind, indices = POINTS, tris[keep][:, None]
+                prov = np.broadcast_to(provoking[:, None], keep.shape)[keep]
             out.append(Batch(kind, self.positions, self.normals, self.colors, self.texcoords, indices, prov))
         return out
 

@@ -206,16 +206,16 @@ class Renderer:
         textures = self.context.textures
         key = key_of(state, textures, self.context.texgen)
         if batch.kind == POINTS:
-            # a point is its own provoking vertex: GL_FLAT lighting needs no provoking attributes
-            key = self._point_keys.get(key) or self._point_keys.setdefault(
-                key, replace(key, point_snap=True, flat_lit=False))
+            key = self._point_keys.get(key) or self._point_keys.setdefault(key, replace(key, point_snap=True))
         program = self.programs.get(key)
         self.apply_draw_state(state)
         self._set_uniforms(state, key, program)
         for index, unit in enumerate(key.units):
             if unit.target:
                 textures.resolve(unit.target, state.units[index].bindings[unit.target]).bind(index)
-        flat = state.shade_model == E.GL_FLAT and batch.kind != POINTS
+        # GL_POINTS are their own provoking vertices; points from glPolygonMode(GL_POINT) take
+        # their polygon's (Mesa's unfilled stage runs after flat shading)
+        flat = state.shade_model == E.GL_FLAT
         gpu = batch.gpu.get(flat)
         if gpu is None:
             gpu = batch.gpu[flat] = GpuBatch(self.mgl, batch, flat)

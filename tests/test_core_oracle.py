@@ -456,6 +456,15 @@ RASTER = {
         glPopMatrix()
         record("modes", glGetIntegerv(GL_POLYGON_MODE))
     """,
+    "polygon-mode-points-flat-lit": """
+        perspective()
+        glShadeModel(GL_FLAT)
+        glPolygonMode(GL_FRONT_AND_BACK, GL_POINT)   # points where edges start, provoking colour
+        glPointSize(4.0)
+        glPushMatrix(); glTranslatef(-1.1, 0, 0); sphere(0.9, 10, 6, colored=True); glPopMatrix()
+        light_on(0, (1.0, 1.0, 2.0, 0.0))
+        glPushMatrix(); glTranslatef(1.1, 0, 0); sphere(0.9, 10, 6); glPopMatrix()
+    """,
     "stencil-ops": """
         flat2d()
         glClearStencil(0x80)
