@@ -876,9 +876,9 @@ def _set_combine(unit, function, pname, value):
         field, allowed = _COMBINE_PNAMES[pname]
         value = int(value)
         if field.startswith("src") and E.GL_TEXTURE0 <= value < E.GL_TEXTURE0 + MAX_TEXTURE_UNITS:
-            _fail(E.GL_INVALID_ENUM, function, "GL_TEXTUREn sources (texture_env_crossbar) are not implemented "
-                                               "by glenv")
-        combine[field] = _enum(value, allowed, function, "combine parameter")
+            combine[field] = value  # ARB_texture_env_crossbar: another unit's texture
+        else:
+            combine[field] = _enum(value, allowed, function, "combine parameter")
     unit.combine = combine
 
 

@@ -183,6 +183,9 @@ def preamble(key):
         "COLOR_MATERIAL": key.color_material,
         "COLOR_MATERIAL_SIDES": key.color_material_sides,
     })
+    # ARB_texture_env_crossbar: some GL_COMBINE source reads another unit's texture
+    d["CROSSBAR"] = int(any(E.GL_TEXTURE0 <= source < E.GL_TEXTURE0 + MAX_TEXTURE_UNITS
+                            for unit in key.units for source in unit.combine[2:8]))
     for i in range(MAX_TEXTURE_UNITS):
         unit = key.units[i] if i < len(key.units) else None
         target = unit.target if unit else 0

@@ -52,7 +52,9 @@ out vec4 out_color;
 #endif
 #define APPLY_COMBINE(unit, sampler, tc, fragment_modes, fragment_here, clamp_mask, args) \
     color = texenv_combine(color, primary_color, lookup(sampler, FRAGMENT_TEXCOORD(unit, tc, fragment_modes, \
-                           fragment_here), clamp_mask), u_env_color[unit], args)
+                           fragment_here), clamp_mask), u_env_color[unit], crossbar, args)
+#define CROSSBAR_SAMPLE(unit, sampler, tc, fragment_modes, fragment_here, clamp_mask) \
+    crossbar[unit] = lookup(sampler, FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here), clamp_mask)
 #define APPLY_UNIT(unit, sampler, tc, fragment_modes, fragment_here, mode, format, clamp_mask) \
     color = texenv(color, lookup(sampler, FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here), \
                                  clamp_mask), u_env_color[unit], mode, format)
@@ -78,6 +80,19 @@ void main() {
     vec4 color = v_color;
 #endif
     vec4 primary_color = color;  // GL_PRIMARY_COLOR for GL_COMBINE
+    mat4 crossbar = mat4(0.0);  // each unit's texture sample, for GL_TEXTUREn combine sources
+#if CROSSBAR && UNIT0_TARGET
+    CROSSBAR_SAMPLE(0, u_sampler0, v_texcoord0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_CLAMP);
+#endif
+#if CROSSBAR && UNIT1_TARGET
+    CROSSBAR_SAMPLE(1, u_sampler1, v_texcoord1, UNIT1_FRAGMENT_TEXGEN, UNIT1_FRAGMENT, UNIT1_CLAMP);
+#endif
+#if CROSSBAR && UNIT2_TARGET
+    CROSSBAR_SAMPLE(2, u_sampler2, v_texcoord2, UNIT2_FRAGMENT_TEXGEN, UNIT2_FRAGMENT, UNIT2_CLAMP);
+#endif
+#if CROSSBAR && UNIT3_TARGET
+    CROSSBAR_SAMPLE(3, u_sampler3, v_texcoord3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_CLAMP);
+#endif
 #if UNIT0_TARGET && UNIT0_COMBINE
     APPLY_COMBINE(0, u_sampler0, v_texcoord0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_CLAMP,
                   UNIT0_COMBINE_ARGS);

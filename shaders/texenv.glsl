@@ -56,10 +56,13 @@ vec4 texenv(vec4 cp, vec4 cs, vec4 cc, int mode, int format) {
 #define COMBINE_DOT3_RGB 0x86AE
 #define COMBINE_DOT3_RGBA 0x86AF
 
-vec4 combine_source(int source, vec4 previous, vec4 primary, vec4 cs, vec4 cc) {
+#define SRC_TEXTURE0 0x84C0
+// `crossbar` holds every unit's texture sample (ARB_texture_env_crossbar: GL_TEXTUREn sources)
+vec4 combine_source(int source, vec4 previous, vec4 primary, vec4 cs, vec4 cc, mat4 crossbar) {
     if (source == SRC_TEXTURE) return cs;
     if (source == SRC_CONSTANT) return cc;
     if (source == SRC_PRIMARY_COLOR) return primary;
+    if (source >= SRC_TEXTURE0 && source < SRC_TEXTURE0 + 4) return crossbar[source - SRC_TEXTURE0];
     return previous;
 }
 
@@ -72,14 +75,14 @@ vec3 combine_rgb_operand(vec4 v, int op) {
 
 float combine_alpha_operand(vec4 v, int op) { return op == OP_SRC_ALPHA ? v.a : 1.0 - v.a; }
 
-vec4 texenv_combine(vec4 previous, vec4 primary, vec4 cs, vec4 cc, int mode_rgb, int mode_alpha,
+vec4 texenv_combine(vec4 previous, vec4 primary, vec4 cs, vec4 cc, mat4 crossbar, int mode_rgb, int mode_alpha,
                     ivec3 src_rgb, ivec3 src_alpha, ivec3 op_rgb, ivec3 op_alpha, float scale_rgb, float scale_alpha) {
-    vec3 a0 = combine_rgb_operand(combine_source(src_rgb.x, previous, primary, cs, cc), op_rgb.x);
-    vec3 a1 = combine_rgb_operand(combine_source(src_rgb.y, previous, primary, cs, cc), op_rgb.y);
-    vec3 a2 = combine_rgb_operand(combine_source(src_rgb.z, previous, primary, cs, cc), op_rgb.z);
-    float b0 = combine_alpha_operand(combine_source(src_alpha.x, previous, primary, cs, cc), op_alpha.x);
-    float b1 = combine_alpha_operand(combine_source(src_alpha.y, previous, primary, cs, cc), op_alpha.y);
-    float b2 = combine_alpha_operand(combine_source(src_alpha.z, previous, primary, cs, cc), op_alpha.z);
+    vec3 a0 = combine_rgb_operand(combine_source(src_rgb.x, previous, primary, cs, cc, crossbar), op_rgb.x);
+    vec3 a1 = combine_rgb_operand(combine_source(src_rgb.y, previous, primary, cs, cc, crossbar), op_rgb.y);
+    vec3 a2 = combine_rgb_operand(combine_source(src_rgb.z, previous, primary, cs, cc, crossbar), op_rgb.z);
+    float b0 = combine_alpha_operand(combine_source(src_alpha.x, previous, primary, cs, cc, crossbar), op_alpha.x);
+    float b1 = combine_alpha_operand(combine_source(src_alpha.y, previous, primary, cs, cc, crossbar), op_alpha.y);
+    float b2 = combine_alpha_operand(combine_source(src_alpha.z, previous, primary, cs, cc, crossbar), op_alpha.z);
     vec3 rgb;
     if (mode_rgb == ENV_REPLACE) rgb = a0;
     else if (mode_rgb == ENV_MODULATE) rgb = a0 * a1;

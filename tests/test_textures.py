@@ -768,3 +768,46 @@ def test_3d_textures(minf, wrapr):
     records = _records_equal(comparison)
     assert records["depth"] == 4 and records["depth1"] == 2
     assert not (comparison.glenv.frame[..., :3] == 90).all(-1).any()  # never the 2D texture
+
+
+CROSSBAR = program("""
+    y, x = np.mgrid[0:8, 0:8]
+    def make(unit, data, env=GL_MODULATE):
+        glActiveTexture(GL_TEXTURE0 + unit)
+        tex = glGenTextures(1)
+        glBindTexture(GL_TEXTURE_2D, tex)
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, data)
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR)
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env)
+        glEnable(GL_TEXTURE_2D)
+    a = np.stack([x * 32, y * 32, (x ^ y) * 30, (x + y) * 16], -1).astype(np.uint8)
+    b = np.stack([255 - y * 32, x * 20, np.full_like(x, 200), np.full_like(x, 255)], -1).astype(np.uint8)
+    make(0, a, GL_REPLACE)
+    make(1, b, GL_COMBINE)
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE)
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE1)
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_TEXTURE0)
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE2_RGB, GL_TEXTURE0)
+    glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, GL_SRC_ALPHA)
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_REPLACE)
+    glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_TEXTURE0)
+    if LATER:  # a unit reading a later unit's texture
+        make(2, a[::-1].copy(), GL_COMBINE)
+        glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_MODULATE)
+        glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE3)
+        glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PREVIOUS)
+        make(3, b[:, ::-1].copy(), GL_ADD)
+    glColor4f(0.6, 0.7, 0.8, 1.0)
+    glBegin(GL_QUADS)
+    for s, t, vx, vy in ((0, 0, -0.9, -0.9), (1, 0, 0.9, -0.8), (1, 1, 0.9, 0.9), (0, 1, -0.8, 0.9)):
+        for unit in range(4):
+            glMultiTexCoord2f(GL_TEXTURE0 + unit, s * (unit + 1), t)
+        glVertex2f(vx, vy)
+    glEnd()
+""")
+
+
+@pytest.mark.parametrize("later", [False, True])
+def test_combine_crossbar_sources(later):
+    comparison = O.compare_programs(CROSSBAR.replace("LATER", str(later)), W, H)
+    comparison.assert_close(name=f"textures-crossbar-{later}")
