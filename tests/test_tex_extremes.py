@@ -95,15 +95,9 @@ def sphere_st(u, n):
     return r[0] / m + 0.5, r[1] / m + 0.5
 
 
-# A point at window pixel (px, py) under ortho(): x = (px + .5)/W*2 - 1 ...
-def ndc(px, py):
-    return ((px + 0.5) / W * 2 - 1, (py + 0.5) / H * 2 - 1)
-
-
 def test_sphere_map_at_the_pole_is_half_half_never_nan():
     """r = (0,0,-1) exactly: Mesa's rsq gives NaN there; glenv gives TNL's (0.5, 0.5)."""
     # eye straight down -z at the point, normal perpendicular to it: r = u = (0,0,-1)
-    x, y = ndc(10, 10)
     body = f"""
 ortho(); st_texture(); sphere_gen()
 glMatrixMode(GL_PROJECTION); glLoadIdentity(); glFrustum(-1, 1, -1, 1, 1, 10); glMatrixMode(GL_MODELVIEW)
