@@ -188,6 +188,8 @@ class EnvMap:
         'faces' into six files (`path` a '{face}' pattern or a folder, `face_names` posx|px|right).
         bits: 8 or 16 for png/tif; tonemap: None, 'clip', 'reinhard' or 'aces' (integer files only)."""
         layout = L.layout_name(layout) if layout else None
+        if self.param.name == "cube" and layout is None and ("{face}" in os.fspath(path) or os.path.isdir(path)):
+            layout = "faces"
         if self.param.name == "cube" and layout == "faces":
             paths = L.face_file_names(path, face_names)
             faces = [L._orient(f, flip_x, flip_y) for f in self.data]

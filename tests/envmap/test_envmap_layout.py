@@ -105,3 +105,13 @@ def test_cube_image_layouts_load_back(tmp_path):
         back = load(path)
         assert back.info["layout"] == layout
         np.testing.assert_allclose(back.data, env.data, atol=1 / 65535)
+
+
+def test_face_pattern_or_folder_means_six_files(tmp_path):
+    env = EnvMap.from_function(lambda d: 0.5 + 0.4 * d, "cube", 4)
+    paths = env.save(str(tmp_path / "s_{face}.png"))
+    assert len(paths) == 6 and all(os.path.isfile(p) for p in paths)
+    (tmp_path / "dir").mkdir()
+    assert len(env.save(tmp_path / "dir")) == 6
+    with pytest.raises(EnvMapError, match="cannot be saved as layout"):
+        EnvMap.from_function(lambda d: 0.5 + 0.4 * d, "latlong", 4).save(tmp_path / "x.png", layout="cross-h")
