@@ -710,7 +710,12 @@ class SceneRenderer:
                 data = _halve(data)
             if data is not env.data[0]:
                 env = EnvMap(data.astype(np.float32), "latlong")
-        return env.convert(param, size=size, device="cpu", filter=filter, samples=samples)
+        try:  # glenv.envmap's GPU converter on this context: ~10x less CPU than the float64 path
+            converted = env.convert(param, size=size, device="gpu", ctx=self.mgl, filter=filter, samples=samples)
+        except Exception:  # noqa: BLE001 - any GPU failure: the CPU path computes the same map
+            converted = env.convert(param, size=size, device="cpu", filter=filter, samples=samples)
+        self.ctx.make_current()  # the converter bound its own framebuffer and program
+        return converted
 
     def _rgb(self, env):
         if env is builtin_environment():
@@ -878,7 +883,18 @@ class SceneRenderer:
     def descriptions(self):
         return [label for _, label in self.programs.values()]
 
+    def _forget_converter(self):
+        """Drop what glenv.envmap's GPU converter keeps for this context (it is closing)."""
+        try:
+            from .envmap import gpu
+
+            gpu.release(self.mgl)
+            gpu.Converter._per_context.pop(id(self.mgl), None)
+        except Exception:  # noqa: BLE001 - nothing kept, or an older converter: nothing to free
+            pass
+
     def release(self):
+        self._forget_converter()
         for tex in self.textures:
             tex.release()
         self.textures = []
@@ -1054,6 +1070,7 @@ class FixedFunctionRenderer(SceneRenderer):
         return []
 
     def release(self):
+        self._forget_converter()
         if self.own_ctx:
             self.ctx.close()
 
