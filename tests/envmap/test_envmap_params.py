@@ -229,3 +229,20 @@ def test_round_trip_property(v, name):
     d /= np.linalg.norm(d)
     back = round_trip(P.get(name), d)
     assert np.linalg.norm(back - d) < 1e-12
+
+
+def test_importable_and_usable_without_moderngl():
+    import os
+    import subprocess
+    import sys
+
+    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    code = ("import sys; sys.modules['moderngl'] = None\n"
+            "import numpy as np, glenv.envmap as E\n"
+            "env = E.EnvMap.from_function(lambda d: d * 0 + 0.5, 'latlong', 4)\n"
+            "out = env.convert('cube', size=2, device='cpu')\n"
+            "assert out.data.shape == (6, 2, 2, 3) and 'moderngl' not in [m for m in sys.modules if sys.modules[m]]\n"
+            "print('ok')")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60,
+                          env=dict(os.environ, PYTHONPATH=repo))
+    assert proc.returncode == 0 and proc.stdout.strip() == "ok", proc.stderr
