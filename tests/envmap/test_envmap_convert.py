@@ -270,3 +270,16 @@ def test_glenv_context_keeps_working_around_conversions(mgl):
         assert tuple(gctx.read_pixels()[3, 3]) == (255, 0, 0, 255)
     finally:
         gctx.close()
+
+
+@pytest.mark.parametrize("filter", ["nearest", "bilinear", "area"])
+def test_one_texel_maps(filter, mgl):
+    """REFERENCE §6: tiny textures. A 1x1 cube face / 1x2 lat-long in and out stays finite and
+    holds the mean-ish value of a constant environment exactly."""
+    for src in ("cube", "octahedral"):
+        data = evaluate(lambda d: np.full(d.shape[:-1] + (3,), 0.25), src, 1)
+        for dst in ("latlong", "sphere"):
+            gpu = convert_gpu(data, src, dst, 1, filter, ctx=mgl)
+            cpu = S.convert_cpu(data, src, dst, 1, filter)
+            np.testing.assert_allclose(gpu, 0.25, atol=1e-6)
+            np.testing.assert_allclose(cpu, 0.25, atol=1e-12)
