@@ -288,3 +288,16 @@ def test_info_shaders_of_a_fixed_function_scene(tmp_path, capsys):
     assert cli.main(["info", "--shaders", str(tmp_path / "s.toml")]) == 0
     out = capsys.readouterr().out
     assert "1 fixed-function program(s)" in out and "texgen=RRR" in out
+
+
+SCENES = sorted((Path(__file__).resolve().parent.parent / "demos" / "scenes").glob("*.toml"))
+
+
+@pytest.mark.parametrize("path", SCENES, ids=[p.stem for p in SCENES])
+def test_example_scenes(path, tmp_path):
+    """The example scenes load and validate; each renders (small) to its own output name."""
+    scene = render.load_scene(path).validated()
+    assert scene.output.endswith(f"{path.stem}.png")
+    scene.size, scene.supersampling = (32, 24), 1
+    image = render.render_scene(scene).image
+    assert image.shape == (24, 32, 4) and image[..., :3].std() > 0.02
