@@ -125,7 +125,9 @@ def run(args):
         src_layout = L.layout_name(args.src) if args.src else None
         if src_layout and src_layout not in LAYOUTS:
             raise EnvMapError(f"unknown --from {args.src!r}; choose one of {', '.join(LAYOUTS)}")
-        env = load(args.input, src_layout, args.flip_x, args.flip_y)
+        quiet = args.quiet
+        env = load(args.input, src_layout, args.flip_x, args.flip_y,
+                   progress=Progress(f"reading {os.path.basename(args.input.rstrip(os.sep))}", not quiet))
         to, out_layout = _target(args.dst, args.output)
         if args.view:
             to = _with_view(to, args.view)
@@ -133,14 +135,15 @@ def run(args):
         h, w = to.face_shape(size)
         label = f"{os.path.basename(args.input)} -> {os.path.basename(args.output)}"
         big = max(to.faces * h * w, env.data[..., 0].size) >= PROGRESS_MIN_TEXELS
-        progress = Progress(label, big and not args.quiet)
+        progress = Progress(label, big and not quiet)
         out = env.convert(to, size=size, filter=args.filter, samples=args.samples, jitter=args.jitter,
                           device=args.device, progress=progress)
         bits = args.bits
         ext = os.path.splitext(args.output)[1].lower() or ".png"  # a folder gets .png faces
         if bits is None and env.info.get("bits") == 16 and ext in (".png", ".tif", ".tiff"):
             bits = 16  # keep a 16-bit input's depth where the output format can hold it
-        out.save(args.output, layout=out_layout, bits=bits, tonemap=args.tonemap, face_names=args.face_names)
+        out.save(args.output, layout=out_layout, bits=bits, tonemap=args.tonemap, face_names=args.face_names,
+                 progress=Progress(f"writing {os.path.basename(args.output)}", not quiet))
         return 0
     except (ValueError, MissingExtraError, OSError, ContextError) as e:  # EnvMapError is a ValueError
         print(f"glenv convert: error: {e}", file=sys.stderr)

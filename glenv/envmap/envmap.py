@@ -183,7 +183,7 @@ class EnvMap:
         return self.data[0]
 
     def save(self, path, layout=None, bits=None, tonemap=None, face_names="posx", flip_x=False,
-             flip_y=False):
+             flip_y=False, progress=None):
         """Write to `path`. Cube layouts: cross-h/cross-v/strip-h/strip-v into one file, or
         'faces' into six files (`path` a '{face}' pattern or a folder, `face_names` posx|px|right).
         bits: 8 or 16 for png/tif; tonemap: None, 'clip', 'reinhard' or 'aces' (integer files only)."""
@@ -193,7 +193,7 @@ class EnvMap:
         if self.param.name == "cube" and layout == "faces":
             paths = L.face_file_names(path, face_names)
             faces = [L._orient(f, flip_x, flip_y) for f in self.data]
-            write_all(paths, faces, bits, tonemap)
+            write_all(paths, faces, bits, tonemap, progress)
             return paths
         if layout and self.param.name != "cube" and layout not in (self.param.name, "image"):
             raise EnvMapError(f"a {self.param.name} map cannot be saved as layout {layout!r}: convert it first")
@@ -201,16 +201,18 @@ class EnvMap:
         return [os.fspath(path)]
 
 
-def write_all(paths, images, bits=None, tonemap=None):
+def write_all(paths, images, bits=None, tonemap=None, progress=None):
     """Write several files so that either all of them are replaced or none is."""
     contexts = [atomic_output(p) for p in paths]
     tmps = []
     try:
         for ctx in contexts:
             tmps.append(ctx.__enter__())
-        for tmp, p, img in zip(tmps, paths, images):
+        for n, (tmp, p, img) in enumerate(zip(tmps, paths, images)):
             check_finite(np.asarray(img), f"{p} (data to write)")
             write_image_to(tmp, ext_of(p), np.asarray(img, np.float32), bits, tonemap, p)
+            if progress:
+                progress(n + 1, len(paths))
     except BaseException as e:
         for ctx in reversed(contexts[:len(tmps)]):
             ctx.__exit__(type(e), e, e.__traceback__)  # removes the temporary files
@@ -231,7 +233,7 @@ def default_size(env, to):
     return max(1, int(round(quarter * per_target)))
 
 
-def load(path, layout=None, flip_x=False, flip_y=False):
+def load(path, layout=None, flip_x=False, flip_y=False, progress=None):
     """Read an environment map from `path`.
 
     layout: a parameterization (latlong, sphere, mirrorball, angular, octahedral, cylindrical,
@@ -239,14 +241,19 @@ def load(path, layout=None, flip_x=False, flip_y=False):
     those, by shape), or None: six files or a folder -> faces; 4:3, 3:4, 6:1, 1:6 -> cube;
     2:1 -> latlong; a file named like a cube face (sky_posx.png) with its five siblings ->
     faces; anything else must be named. flip_x/flip_y mirror every cube face (for tools
-    that store them mirrored).
+    that store them mirrored). progress(done, total) is called per file of a six-file cube.
     """
     path = os.fspath(path)
     layout = L.layout_name(layout) if layout else None
     if layout == "faces" or (layout in (None, "cube") and (os.path.isdir(path) or "{face}" in path
                                                           or L.is_face_file(path))):
         files = L.find_face_files(path)
-        arrays, infos = zip(*(read_image(f) for f in files))
+        loaded = []
+        for f in files:
+            loaded.append(read_image(f))
+            if progress:
+                progress(len(loaded), len(files))
+        arrays, infos = zip(*loaded)
         env = EnvMap.from_faces(arrays, flip_x, flip_y, name=path)
         env.info.update(infos[0], path=path, layout="faces", files=list(files))
         return env

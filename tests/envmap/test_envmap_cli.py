@@ -128,3 +128,11 @@ def test_glenv_main_dispatches_convert(latlong_png, capsys):
 
     assert main(["convert", "--info", str(latlong_png)]) == 0
     assert "latlong" in capsys.readouterr().out
+
+
+def test_progress_for_six_files(tmp_path, latlong_png, capsys):
+    assert run(latlong_png, tmp_path / "{face}.png", "--to", "faces", "--size", "4", "--device", "cpu") == 0
+    assert "writing {face}.png" in capsys.readouterr().err
+    assert run(tmp_path, tmp_path / "back.png", "--to", "latlong", "--size", "4", "--device", "cpu") == 0
+    err = capsys.readouterr().err
+    assert "reading" in err and "6/6" in err
