@@ -1,7 +1,7 @@
 """Regenerate docs/gallery/*.png, the images the README shows, from the nine demos.
 
-    python demos/make_gallery.py            # all of them
-    python demos/make_gallery.py 3 7        # only demos 3 and 7
+    python demos/make_gallery.py            # all of them, and glenv-render.png (`glenv render`)
+    python demos/make_gallery.py 3 7        # only demos 3 and 7 (0 is the default render)
 
 Demo 7 needs scikit-image (the `demos` extra: pip install 'glenv[demos]'); without it that
 image is skipped with a message and the others are still written. Each image is written
@@ -15,6 +15,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 DEMOS = {
+    0: "make_gallery",  # the README's first command, `glenv render`: render_default() below
     1: "demo1_texture_vs_envmap",
     2: "demo2_two_part_mapping",
     3: "demo3_latlong",
@@ -27,22 +28,38 @@ DEMOS = {
 }
 
 
+def render_default():
+    """docs/gallery/glenv-render.png: what `glenv render` with no arguments writes."""
+    import os
+
+    from common import GALLERY
+    from glenv import cli
+
+    folder = Path(os.environ.get("GLENV_GALLERY", GALLERY))
+    folder.mkdir(parents=True, exist_ok=True)
+    if cli.main(["render", "-o", str(folder / "glenv-render.png")]) != 0:
+        raise RuntimeError("glenv render failed")
+
+
 def main(argv):
     try:
         wanted = [int(a) for a in argv] or sorted(DEMOS)
     except ValueError:
-        print(f"make_gallery: arguments are demo numbers 1-9, got {' '.join(argv)}", file=sys.stderr)
+        print(f"make_gallery: arguments are demo numbers 0-9 (0: glenv render), got {' '.join(argv)}",
+              file=sys.stderr)
         return 2
     unknown = [n for n in wanted if n not in DEMOS]
     if unknown:
-        print(f"make_gallery: no demo {unknown[0]} (1-9)", file=sys.stderr)
+        print(f"make_gallery: no demo {unknown[0]} (0-9)", file=sys.stderr)
         return 2
     failed = 0
     for number in wanted:
         start = time.perf_counter()
-        module = importlib.import_module(DEMOS[number])
         try:
-            module.main()
+            if number == 0:
+                render_default()
+            else:
+                importlib.import_module(DEMOS[number]).main()
         except ImportError as exc:
             print(f"demo {number}: skipped ({exc}; pip install 'glenv[demos]')", file=sys.stderr)
             continue
