@@ -759,8 +759,38 @@ def glNormal(*args):
     glNormal3f(v[0], v[1], v[2])
 
 
-glNormal3d = glNormal3i = glNormal3s = glNormal3b = glNormal3f
-glNormal3dv = glNormal3iv = glNormal3sv = glNormal3bv = glNormal3fv
+glNormal3d = glNormal3f
+glNormal3dv = glNormal3fv
+
+
+# Integer attributes are normalized as Mesa's vbo does it: signed (2c + 1) / (2^n - 1)
+# (BYTE_TO_FLOAT, SHORT_TO_FLOAT, INT_TO_FLOAT), unsigned c / (2^n - 1).
+def _signed(bits):
+    scale = 1.0 / (2.0 ** bits - 1.0)
+    return lambda c: (2.0 * c + 1.0) * scale
+
+
+def _unsigned(bits):
+    scale = 1.0 / (2.0 ** bits - 1.0)
+    return lambda c: c * scale
+
+
+_BYTE, _SHORT, _INT = _signed(8), _signed(16), _signed(32)
+_UBYTE, _USHORT, _UINT = _unsigned(8), _unsigned(16), _unsigned(32)
+
+
+def _integer_normal(convert):
+    def normal(x, y, z):
+        glNormal3f(convert(x), convert(y), convert(z))
+
+    def normal_v(v):
+        glNormal3f(convert(v[0]), convert(v[1]), convert(v[2]))
+    return normal, normal_v
+
+
+glNormal3b, glNormal3bv = _integer_normal(_BYTE)
+glNormal3s, glNormal3sv = _integer_normal(_SHORT)
+glNormal3i, glNormal3iv = _integer_normal(_INT)
 
 
 def glColor4f(r, g, b, a):
@@ -807,6 +837,28 @@ glColor3d = glColor3f
 glColor4d = glColor4f
 glColor3dv = glColor3fv
 glColor4dv = glColor4fv
+
+
+def _integer_color(convert):
+    def color3(r, g, b):
+        glColor4f(convert(r), convert(g), convert(b), 1.0)
+
+    def color4(r, g, b, a):
+        glColor4f(convert(r), convert(g), convert(b), convert(a))
+
+    def color3v(v):
+        glColor4f(convert(v[0]), convert(v[1]), convert(v[2]), 1.0)
+
+    def color4v(v):
+        glColor4f(convert(v[0]), convert(v[1]), convert(v[2]), convert(v[3]))
+    return color3, color4, color3v, color4v
+
+
+glColor3b, glColor4b, glColor3bv, glColor4bv = _integer_color(_BYTE)
+glColor3s, glColor4s, glColor3sv, glColor4sv = _integer_color(_SHORT)
+glColor3i, glColor4i, glColor3iv, glColor4iv = _integer_color(_INT)
+glColor3us, glColor4us, glColor3usv, glColor4usv = _integer_color(_USHORT)
+glColor3ui, glColor4ui, glColor3uiv, glColor4uiv = _integer_color(_UINT)
 
 
 def _texcoord(unit, s, t, r, q):

@@ -302,6 +302,21 @@ LIGHTING = {
             glNormal3f(math.cos(a), math.sin(a), 1); glVertex3f(0.3 * math.cos(a) - 1.2, 0.3 * math.sin(a) + 0.8, 0)
         glEnd()
     """,
+    "argument-types": """
+        perspective()
+        light_on(0, (1.0, 1.0, 2.0, 0.0))
+        glEnable(GL_COLOR_MATERIAL)
+        pts = np.float32([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]])
+        nrm = np.float64([[0, 0, 1], [0.3, 0, 1], [0, 0.3, 1], [-0.3, -0.3, 1]])
+        glBegin(GL_QUADS)                   # numpy rows and scalars, ubyte colours
+        for i in range(4):
+            glColor4ubv(np.uint8([255, 60 * i, 0, 255])); glNormal3dv(nrm[i]); glVertex3fv(pts[i])
+        glEnd()
+        glBegin(GL_TRIANGLES)               # integer normals are normalized: (0, 0, 1) is nearly zero
+        glColor3d(0.2, 0.9, 0.4); glNormal3i(0, 0, 1); glVertex2i(-2, 1); glVertex2d(-1.2, 1.0); glVertex3s(-2, 2, 0)
+        glColor3b(100, 50, 127); glNormal3b(10, 20, 127); glVertex2f(1.2, 1.0); glVertex2f(2, 1); glVertex4d(1.5, 2, 0, 1)
+        glEnd()
+    """,
     "lit-flat-shading": """
         perspective()
         glShadeModel(GL_FLAT)

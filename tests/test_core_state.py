@@ -229,3 +229,18 @@ def test_display_list_state_queries():
         record("deleted", [glIsList(base), glIsList(base + 1)])
         glListBase(7); record("listbase", glGetIntegerv(GL_LIST_BASE))
     """)
+
+
+def test_integer_attributes_are_normalized_as_mesa():
+    # signed (2c + 1) / (2^n - 1), unsigned c / (2^n - 1): Mesa's vbo conversions
+    calls = [("glNormal3b", (0, 127, -128)), ("glNormal3bv", ((1, -1, 64),)), ("glNormal3s", (0, 32767, -32768)),
+             ("glNormal3sv", ((1, -1, 100),)), ("glNormal3i", (0, 2147483647, -2147483648)), ("glNormal3d", (1, 2, 3)),
+             ("glColor3b", (0, 127, -128)), ("glColor4bv", ((1, -1, 64, 127),)), ("glColor3s", (0, 32767, -32768)),
+             ("glColor3i", (0, 2147483647, 5)), ("glColor3ub", (0, 255, 128)), ("glColor3us", (0, 65535, 32768)),
+             ("glColor4usv", ((1, 2, 3, 65535),)), ("glColor3ui", (0, 4294967295, 5)), ("glColor4i", (1, 2, 3, 4)),
+             ("glColor4ui", (1, 2, 3, 4)), ("glColor4ubv", ((10, 20, 30, 40),)), ("glColor3d", (1.5, -0.5, 0.25))]
+    lines = []
+    for name, args in calls:
+        query = "GL_CURRENT_NORMAL" if "Normal" in name else "GL_CURRENT_COLOR"
+        lines.append(f"{name}(*{args!r}); record('{name}{args}', glGetDoublev({query}))")
+    records_of("\n".join(lines), rtol=1e-6, atol=1e-7)
