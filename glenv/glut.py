@@ -20,7 +20,9 @@ from .shapes import *  # noqa: F401,F403
 # reads the simulated clock, so animations are reproducible frame by frame.
 #
 # The loop talks to GL only through `session.gl` (glenv.gl by default), so the same module
-# drives a program on Mesa's real GL in the test oracle.
+# drives a program on Mesa's real GL in the test oracle. `glenv run` installs a session with
+# its options (glenv.runner); a script that imports glenv.glut itself gets the default one:
+# glutMainLoop draws one frame, and `glenv.glut.session.last_frame` holds it (H, W, 4).
 import sys as _sys
 import time as _time
 
