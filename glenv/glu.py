@@ -740,4 +740,5 @@ def gluSphere(quad, radius, slices, stacks):
 
 
 # ---------------------------------------------------------------------------------------
-# Mipmaps and image scaling
+# Mipmaps and image scaling: ported from libGLU's mipmap.c in glenv.mipmaps
+from .mipmaps import gluBuild1DMipmaps, gluBuild2DMipmaps, gluScaleImage  # noqa: E402,F401

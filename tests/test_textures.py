@@ -517,10 +517,7 @@ def test_shader_cache_counts_distinct_keys():
 
 
 GLU_MIPMAPS = program("""
-    try:
-        from OpenGL.GLU import gluBuild2DMipmaps, gluBuild1DMipmaps, gluScaleImage
-    except ImportError:  # glenv.glu re-exports them once the GLU side lands
-        from glenv.mipmaps import gluBuild2DMipmaps, gluBuild1DMipmaps, gluScaleImage
+    from OpenGL.GLU import gluBuild2DMipmaps, gluBuild1DMipmaps, gluScaleImage
     def image(w, h, n, seed):
         return ((np.arange(w * h * n).reshape(h, w, n) * (37 + seed) + seed * 11) % 251).astype(np.uint8)
     for name, (w, h, fmt, n, internal, align) in CASES.items():
@@ -569,10 +566,7 @@ def test_glu_mipmaps_match_libglu_levels():
 
 
 GLU_SCENE = program("""
-    try:
-        from OpenGL.GLU import gluBuild2DMipmaps
-    except ImportError:
-        from glenv.mipmaps import gluBuild2DMipmaps
+    from OpenGL.GLU import gluBuild2DMipmaps
     y, x = np.mgrid[0:40, 0:50]
     img = np.stack([(x * 5) % 256, (y * 6) % 256, ((x // 5 + y // 5) % 2) * 255], -1).astype(np.uint8)
     tex = glGenTextures(1)
