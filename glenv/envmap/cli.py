@@ -1,7 +1,7 @@
 """`glenv convert`: environment-map conversion from the command line.
 
-glenv/cli.py registers it with add_parser(subparsers) and calls run(args); until then, and for
-tests, `python -m glenv.envmap.cli IN OUT --to cube` works the same.
+glenv/cli.py registers it with add_parser(subparsers) and calls run(args);
+`python -m glenv.envmap.cli IN OUT --to cube` is the same command.
 """
 import argparse
 import os
