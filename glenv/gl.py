@@ -473,7 +473,17 @@ def glFogfv(pname, params):
     _fog(int(pname), _scalar_or_vector(params))
 
 
-glFogi, glFogiv, glFog, glFogv = glFogf, glFogfv, glFogfv, glFogfv
+glFogi, glFog, glFogv = glFogf, glFogfv, glFogfv
+
+
+def _int_to_float(values):
+    """Integer colour components as Mesa's INT_TO_FLOAT: (2c + 1) / (2^32 - 1)."""
+    return tuple((2.0 * v + 1.0) / 4294967295.0 for v in values)
+
+
+def glFogiv(pname, params):
+    values = _scalar_or_vector(params)
+    _fog(int(pname), _int_to_float(values) if int(pname) == E.GL_FOG_COLOR else values)
 
 
 _HINT_TARGETS = (E.GL_PERSPECTIVE_CORRECTION_HINT, E.GL_POINT_SMOOTH_HINT, E.GL_LINE_SMOOTH_HINT,
@@ -1034,7 +1044,7 @@ def glLightfv(light, pname, params):
 def glLightiv(light, pname, params):
     values = _scalar_or_vector(params)
     if int(pname) in (E.GL_AMBIENT, E.GL_DIFFUSE, E.GL_SPECULAR):
-        values = tuple(v / 2147483647.0 for v in values)  # integer colours map [-2^31, 2^31) to [-1, 1]
+        values = _int_to_float(values)  # integer colours map [-2^31, 2^31) to [-1, 1]
     _light(light, pname, values)
 
 
@@ -1091,7 +1101,14 @@ def glMaterialfv(face, pname, params):
     _material(face, pname, _scalar_or_vector(params))
 
 
-glMateriali, glMaterialiv = glMaterialf, glMaterialfv
+glMateriali = glMaterialf
+
+
+def glMaterialiv(face, pname, params):
+    values = _scalar_or_vector(params)
+    if int(pname) in (E.GL_AMBIENT, E.GL_DIFFUSE, E.GL_SPECULAR, E.GL_EMISSION, E.GL_AMBIENT_AND_DIFFUSE):
+        values = _int_to_float(values)
+    _material(face, pname, values)
 
 
 def glMaterial(face, pname, params):
@@ -1126,7 +1143,12 @@ def glLightModelfv(pname, params):
     _light_model(int(pname), _scalar_or_vector(params))
 
 
-glLightModeli, glLightModeliv = glLightModelf, glLightModelfv
+glLightModeli = glLightModelf
+
+
+def glLightModeliv(pname, params):
+    values = _scalar_or_vector(params)
+    _light_model(int(pname), _int_to_float(values) if int(pname) == E.GL_LIGHT_MODEL_AMBIENT else values)
 
 
 def glLightModel(pname, params):
@@ -1636,7 +1658,9 @@ def _query(ctx, pname):
     hint = state.hints.get(p) if p in _HINT_TARGETS else None
     if p in _HINT_TARGETS:
         return (hint or E.GL_DONT_CARE,)
-    return None
+    from .gltex import texture_query  # pixel store and texture limits live with the textures
+
+    return texture_query(ctx, p)
 
 
 def _get(pname, function, dtype, convert):
@@ -1723,8 +1747,25 @@ def glGetMaterialfv(face, pname):
     return value if value.ndim else np.float32(value)
 
 
-glGetLightiv = glGetLightfv
-glGetMaterialiv = glGetMaterialfv
+_COLOR_PNAMES = (E.GL_AMBIENT, E.GL_DIFFUSE, E.GL_SPECULAR, E.GL_EMISSION)
+
+
+def _as_integers(pname, value):
+    """glGet*iv: colours as Mesa's FLOAT_TO_INT (truncated), other values rounded."""
+    if value is None:
+        return None
+    v = np.asarray(value, dtype=np.float64)
+    v = np.trunc(v * 2147483647.0) if int(pname) in _COLOR_PNAMES else np.round(v)
+    v = v.clip(-2**31, 2**31 - 1).astype(np.int32)
+    return v if v.ndim else np.int32(v)
+
+
+def glGetLightiv(light, pname):
+    return _as_integers(pname, glGetLightfv(light, pname))
+
+
+def glGetMaterialiv(face, pname):
+    return _as_integers(pname, glGetMaterialfv(face, pname))
 
 
 # -- framebuffer readback -----------------------------------------------------------------
