@@ -136,6 +136,8 @@ def _read_pillow(path):
             return _pillow_to_float(im, path)
     except EnvMapError:
         raise
+    except Image.DecompressionBombError as e:
+        raise EnvMapError(f"{path}: {e}; raise PIL.Image.MAX_IMAGE_PIXELS if the file is trusted") from None
     except (OSError, SyntaxError, ValueError) as e:  # Pillow's errors for damaged files
         raise EnvMapError(f"{path}: corrupt or truncated image ({e})") from None
 

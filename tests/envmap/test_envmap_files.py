@@ -223,3 +223,12 @@ def test_layout_detection_and_aspect_errors(tmp_path):
         load(tmp_path / "sq.png", layout="latlong")
     with pytest.raises(EnvMapError, match="no cube layout"):
         load(tmp_path / "sq.png", layout="cube")
+
+
+def test_decompression_bomb_is_a_clear_error(tmp_path, monkeypatch):
+    from PIL import Image
+
+    write_image(tmp_path / "big.png", smooth(64, 64))
+    monkeypatch.setattr(Image, "MAX_IMAGE_PIXELS", 100)  # 4096 pixels > 2 x 100: Pillow refuses
+    with pytest.raises(EnvMapError, match="MAX_IMAGE_PIXELS"):
+        read_image(tmp_path / "big.png")
