@@ -244,3 +244,19 @@ def test_integer_attributes_are_normalized_as_mesa():
         query = "GL_CURRENT_NORMAL" if "Normal" in name else "GL_CURRENT_COLOR"
         lines.append(f"{name}(*{args!r}); record('{name}{args}', glGetDoublev({query}))")
     records_of("\n".join(lines), rtol=1e-6, atol=1e-7)
+
+
+def test_integer_light_material_fog_parameters_and_iv_queries():
+    records = records_of("""
+        big = 2147483647
+        glMaterialiv(GL_FRONT, GL_DIFFUSE, (big // 2, big, 0, big)); record("mat", glGetMaterialfv(GL_FRONT, GL_DIFFUSE))
+        glMateriali(GL_FRONT, GL_SHININESS, 7); record("shin", glGetMaterialfv(GL_FRONT, GL_SHININESS))
+        glLightiv(GL_LIGHT1, GL_DIFFUSE, (big // 4, big, 0, big)); record("light", glGetLightfv(GL_LIGHT1, GL_DIFFUSE))
+        glLightiv(GL_LIGHT1, GL_POSITION, (1, 2, 3, 1)); record("lpos", glGetLightfv(GL_LIGHT1, GL_POSITION))
+        glLightModeliv(GL_LIGHT_MODEL_AMBIENT, (big // 2, 0, big, big)); record("lm", glGetFloatv(GL_LIGHT_MODEL_AMBIENT))
+        glFogiv(GL_FOG_COLOR, (big // 2, 0, big, big)); record("fog", glGetFloatv(GL_FOG_COLOR))
+        record("getmativ", glGetMaterialiv(GL_FRONT, GL_DIFFUSE))
+        record("getlightiv", glGetLightiv(GL_LIGHT1, GL_DIFFUSE))
+        record("getlightiv-pos", glGetLightiv(GL_LIGHT1, GL_POSITION))
+    """, rtol=1e-6, atol=1e-9)
+    assert records["getmativ"].dtype == np.int32
