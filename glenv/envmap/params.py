@@ -154,7 +154,8 @@ def sphere_map_st(r):
     """
     r = _float(r)
     x, y, z = r[..., 0], r[..., 1], r[..., 2]
-    # The 3-term form; (z + 1) is exact enough in float32 because only its square adds to x, y.
+    # 3-term form: near r = (0,0,-1), x^2 + y^2 keeps the distance from the pole that z + 1
+    # loses in float32 (the 2-term 2(z+1) form does not, REFERENCE §2).
     m = 2 * np.sqrt(x * x + y * y + (z + 1) * (z + 1))
     zero = m == 0
     inv = 1 / np.where(zero, 1, m).astype(r.dtype)
