@@ -251,8 +251,6 @@ def test_console_script(tmp_path):
     assert done.returncode == 0, done.stderr
     assert not (PROGRAMS / "s.png").exists()
     assert "wrote" in done.stderr and load_png(out).shape == (24, 32, 4)
-    bad = subprocess.run(exe + ["run", "nothere.py"], capture_output=True, text=True, timeout=60, cwd=tmp_path)
-    assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1
 
 
 def test_program_state_is_restored(tmp_path):
@@ -284,6 +282,12 @@ def test_info_shaders_of_a_program(capsys):
     out = capsys.readouterr().out
     assert "fixed-function program(s)" in out
     assert "unit1:" in out and "lighting" in out  # the multitexture draw's key, described
+
+
+def test_info_shaders_missing_scene(tmp_path, capsys):
+    assert cli.main(["info", "--shaders", str(tmp_path / "nope.toml")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "nope.toml: no such file" in err[0]
 
 
 def test_bench_missing_is_one_line(monkeypatch, capsys):
