@@ -501,14 +501,18 @@ def glHint(ctx, target, mode):
 def glPushAttrib(ctx, mask):
     if len(ctx.state.attrib_stack) >= MAX_ATTRIB_DEPTH:
         _fail(E.GL_STACK_OVERFLOW, "glPushAttrib", f"the attribute stack is full ({MAX_ATTRIB_DEPTH})")
-    push_attrib(ctx.state, int(mask))
+    # GL_TEXTURE_BIT also saves the parameters of every bound texture object
+    textures = ctx.textures.bound_parameters(ctx.state) if int(mask) & E.GL_TEXTURE_BIT else None
+    push_attrib(ctx.state, int(mask), textures)
 
 
 @_recorded
 def glPopAttrib(ctx):
     if not ctx.state.attrib_stack:
         _fail(E.GL_STACK_UNDERFLOW, "glPopAttrib", "the attribute stack is empty")
-    pop_attrib(ctx.state)
+    textures = pop_attrib(ctx.state)
+    if textures is not None:
+        ctx.textures.restore_parameters(textures)
 
 
 @_entry

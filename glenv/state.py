@@ -175,7 +175,9 @@ ATTRIB_GROUPS = {
 }
 
 
-def push_attrib(state, mask):
+def push_attrib(state, mask, extra=None):
+    """Save the groups in `mask`; `extra` is kept alongside (state held outside State, such as
+    bound textures' parameters) and handed back by pop_attrib."""
     saved_fields, saved_caps = {}, {}
     for bit, (names, caps, unit_caps) in ATTRIB_GROUPS.items():
         if not mask & bit:
@@ -187,11 +189,11 @@ def push_attrib(state, mask):
         if unit_caps:
             saved_caps.update({k: v for k, v in state.enables.items() if isinstance(k, tuple)})
             saved_caps["units"] = True  # the unit keys absent now must be absent after pop
-    state.attrib_stack.append((saved_fields, saved_caps))
+    state.attrib_stack.append((saved_fields, saved_caps, extra))
 
 
 def pop_attrib(state):
-    saved_fields, saved_caps = state.attrib_stack.pop()
+    saved_fields, saved_caps, extra = state.attrib_stack.pop()
     for name, value in saved_fields.items():
         setattr(state, name, value)
     if saved_caps.pop("units", False):
@@ -202,3 +204,4 @@ def pop_attrib(state):
             state.enables.pop(cap, None)
         else:
             state.enables[cap] = value
+    return extra

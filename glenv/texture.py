@@ -12,6 +12,7 @@ GL_CLAMP (not core): under LINEAR filtering it is CLAMP_TO_BORDER plus a [0,1] c
 coordinate in the shader (`clamp_mask`, part of the ShaderKey); under NEAREST it samples as
 CLAMP_TO_EDGE, which is what llvmpipe does for PIPE_TEX_WRAP_CLAMP with nearest filtering.
 """
+import copy
 import ctypes
 
 import numpy as np
@@ -279,6 +280,18 @@ class TextureObject:
     def touch(self):
         self._dirty = True
 
+    # what glPushAttrib(GL_TEXTURE_BIT) saves of a texture object
+    SAVED_PARAMETERS = ("min_filter", "mag_filter", "wrap", "border_color", "min_lod", "max_lod",
+                        "base_level", "max_level", "lod_bias", "generate_mipmap", "priority")
+
+    def parameters(self):
+        return {name: copy.copy(getattr(self, name)) for name in self.SAVED_PARAMETERS}
+
+    def set_parameters(self, parameters):
+        for name, value in parameters.items():
+            setattr(self, name, copy.copy(value))
+        self.touch()
+
     def bind(self, unit):
         raw = self.raw
         raw.glActiveTexture(E.GL_TEXTURE0 + unit)
@@ -351,6 +364,22 @@ class TextureRegistry:
         if obj is not None:
             obj.release()
         return obj
+
+    def bound_parameters(self, state):
+        """(target, name, parameters) of every texture bound on any unit now."""
+        saved = []
+        for unit in state.units:
+            for target, name in unit.bindings.items():
+                texture = self.resolve(target, name)
+                if texture is not None:
+                    saved.append((target, name, texture.parameters()))
+        return saved
+
+    def restore_parameters(self, saved):
+        for target, name, parameters in saved:
+            texture = self.resolve(target, name)
+            if texture is not None:  # deleted since the push: nothing to restore
+                texture.set_parameters(parameters)
 
     def release(self):
         for obj in list(self.objects.values()) + list(self.defaults.values()):
