@@ -133,7 +133,9 @@ CALLS = {
     "glIsEnabled": (enum(*CAPS),),
     "glEnableClientState": (enum(*CLIENT_CAPS),),
     "glDisableClientState": (enum(*CLIENT_CAPS),),
-    "glMatrixMode": (enum(*MATRIX_MODES),),
+    # Mesa also takes GL_TEXTURE0..7 as a matrix mode (EXT_direct_state_access leaking into
+    # glMatrixMode); the spec and glenv say INVALID_ENUM (docs/reliability.md): not drawn.
+    "glMatrixMode": (enum(*MATRIX_MODES).filter(lambda mode: mode not in range(E.GL_TEXTURE0, E.GL_TEXTURE0 + 8)),),
     "glLoadIdentity": (),
     "glPushMatrix": (),
     "glPopMatrix": (),
