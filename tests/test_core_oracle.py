@@ -672,6 +672,39 @@ ARRAYS = {
         glDisableClientState(GL_VERTEX_ARRAY); glDisableClientState(GL_NORMAL_ARRAY)
         glDisableClientState(GL_COLOR_ARRAY)
     """,
+    "strided-bytes-first-arrayelement": """
+        perspective()
+        light_on(0, (1.0, 1.0, 2.0, 0.0)); glEnable(GL_COLOR_MATERIAL)
+        n = 16
+        data = np.zeros(2 * n, dtype=[("pos", np.float32, 3), ("pad", np.float32), ("col", np.uint8, 4), ("nrm", np.int8, 3), ("pad2", np.int8)])
+        a = np.linspace(0, np.pi, n)
+        data["pos"][0::2] = np.stack([1.5 * np.cos(a), -1 + 0 * a, -np.sin(a)], 1)
+        data["pos"][1::2] = np.stack([1.5 * np.cos(a), 1 + 0 * a, -np.sin(a)], 1)
+        data["col"][:, 0] = np.repeat(np.linspace(0, 255, n), 2); data["col"][:, 1] = 128; data["col"][:, 3] = 255
+        data["nrm"][0::2] = np.stack([127 * np.cos(a), 0 * a, 127 * np.sin(a)], 1).astype(np.int8)
+        data["nrm"][1::2] = data["nrm"][0::2]
+        stride = data.dtype.itemsize
+        raw = data.tobytes()
+        glEnableClientState(GL_VERTEX_ARRAY); glVertexPointer(3, GL_FLOAT, stride, raw)
+        glEnableClientState(GL_COLOR_ARRAY); glColorPointer(3, GL_UNSIGNED_BYTE, stride, raw[16:])
+        glEnableClientState(GL_NORMAL_ARRAY); glNormalPointer(GL_BYTE, stride, raw[20:])
+        glDrawArrays(GL_QUAD_STRIP, 2, 2 * n - 2)
+        glDisableClientState(GL_NORMAL_ARRAY); glDisableClientState(GL_COLOR_ARRAY)
+        glBegin(GL_POINTS); glArrayElement(0); glArrayElement(5); glEnd()
+        glDisableClientState(GL_VERTEX_ARRAY)
+    """,
+    "elements-ubyte-strip-ushort-polygon": """
+        flat2d()
+        verts = np.float32([[-1, -1], [-1, 1], [0, -1], [0, 1], [1, -1], [1, 1]])
+        cols = np.float32([[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [0, 1, 1], [1, 0, 1]])
+        glEnableClientState(GL_VERTEX_ARRAY); glVertexPointer(2, GL_FLOAT, 0, verts)
+        glEnableClientState(GL_COLOR_ARRAY); glColorPointer(3, GL_FLOAT, 0, cols)
+        glDrawElements(GL_TRIANGLE_STRIP, 6, GL_UNSIGNED_BYTE, np.uint8([0, 1, 2, 3, 4, 5]))
+        glShadeModel(GL_FLAT)
+        glTranslatef(0, 0, 0.5); glScalef(0.5, 0.5, 1)
+        glDrawElements(GL_POLYGON, 5, GL_UNSIGNED_SHORT, np.uint16([0, 2, 4, 5, 1]))
+        glDisableClientState(GL_COLOR_ARRAY); glDisableClientState(GL_VERTEX_ARRAY)
+    """,
 }
 
 
@@ -788,6 +821,22 @@ LISTS = {
         for i, c in enumerate([(1, 0, 0), (0, 1, 0), (0.3, 0.3, 1)]):
             glColor3f(*c)
             glPushMatrix(); glTranslatef(-0.7 + 0.7 * i, -0.2 * i, 0); glCallList(lst); glPopMatrix()
+    """,
+    "overwrite-delete-calllists-types": """
+        flat2d()
+        a = glGenLists(3)
+        glNewList(a, GL_COMPILE); glColor3f(1, 0, 0); glRectf(-1, -1, -0.5, -0.5); glEndList()
+        glNewList(a, GL_COMPILE); glColor3f(0, 1, 0); glRectf(-1, -1, -0.5, -0.5); glEndList()   # replaces
+        glNewList(a + 1, GL_COMPILE); glTranslatef(0.6, 0, 0); glCallList(a); glEndList()
+        glNewList(a + 2, GL_COMPILE); glPushAttrib(GL_ALL_ATTRIB_BITS); glColor3f(0, 0, 1); glShadeModel(GL_FLAT)
+        glEnable(GL_BLEND); glBlendFunc(GL_ONE, GL_ONE); glRectf(-0.2, 0, 0.4, 0.6); glPopAttrib(); glEndList()
+        glCallList(a + 1); glCallList(a + 2)
+        glDeleteLists(a, 1)
+        glCallList(a)          # deleted: nothing
+        glListBase(a)
+        glCallLists(2, GL_SHORT, np.int16([1, 2]))
+        glCallLists(2, GL_UNSIGNED_INT, np.uint32([2, 1]))
+        record("blend", glIsEnabled(GL_BLEND)); record("color", glGetFloatv(GL_CURRENT_COLOR))
     """,
 }
 
