@@ -36,7 +36,7 @@ from . import imagediff
 from . import reference as R
 
 __all__ = ["GRID", "QUICK_GRID", "Cell", "cells_of", "run_grid", "add_parser", "run", "main",
-           "cheapest", "pareto", "plot", "format_table"]
+           "cheapest", "cost", "pareto", "plot", "format_table"]
 
 TEAPOT_SEGMENTS = 8  # glenv.shapes' solid teapot: 8×8 per Bezier patch, whatever the grid says
 
@@ -501,16 +501,22 @@ def format_table(rows, markdown=False):
     return "\n".join(lines)
 
 
+def cost(row):
+    """The time a cell costs, in ms: its median process CPU time per frame where measured (steady
+    on a shared machine; equal to wall time on an idle one), else the median wall time."""
+    return row.get("cpu_ms", row["ms"])
+
+
 def cheapest(rows, budget_rms, **match):
-    """The fastest row with RMS ≤ budget (and the given axis values), or None."""
+    """The cheapest row (see `cost`) with RMS ≤ budget (and the given axis values), or None."""
     ok = [r for r in rows if not math.isnan(r.get("rms", math.nan)) and r["rms"] <= budget_rms
           and all(r.get(k) == v for k, v in match.items())]
-    return min(ok, key=lambda r: r["ms"]) if ok else None
+    return min(ok, key=cost) if ok else None
 
 
 def pareto(rows):
-    """Rows not beaten on both time and RMS by another row, fastest first."""
-    pts = sorted((r for r in rows if not math.isnan(r.get("rms", math.nan))), key=lambda r: (r["ms"], r["rms"]))
+    """Rows not beaten on both cost and RMS by another row, cheapest first."""
+    pts = sorted((r for r in rows if not math.isnan(r.get("rms", math.nan))), key=lambda r: (cost(r), r["rms"]))
     front, best = [], math.inf
     for r in pts:
         if r["rms"] < best:
@@ -534,12 +540,13 @@ def _log_ticks(lo, hi):
     return ticks
 
 
-def plot(rows, path, title="glenv bench: frame time vs error against glenv.reference"):
-    """The Pareto chart (log time × log RMS), one panel per object, one series per mapping ×
-    evaluation, each with its Pareto front; drawn with Pillow (no matplotlib)."""
+def plot(rows, path, title="glenv bench: time per frame vs error against glenv.reference"):
+    """The Pareto chart (log cost × log RMS; cost: median CPU ms per frame, see `cost`), one panel
+    per object, one series per mapping × evaluation, each with its Pareto front; drawn with
+    Pillow (no matplotlib)."""
     from PIL import Image, ImageDraw, ImageFont
 
-    pts = [r for r in rows if r.get("rms") is not None and not math.isnan(r["rms"]) and r["ms"] > 0]
+    pts = [r for r in rows if r.get("rms") is not None and not math.isnan(r["rms"]) and cost(r) > 0]
     objects = [o for o in GRID["object"] if any(r["object"] == o for r in pts)] or ["-"]
     pw, ph, left, gap, legend, top, bottom = 520, 520, 70, 40, 200, 60, 60
     W = left + len(objects) * pw + (len(objects) - 1) * gap + legend
@@ -553,7 +560,7 @@ def plot(rows, path, title="glenv bench: frame time vs error against glenv.refer
         img.save(path)
         return path
     ylog = [math.log10(max(r["rms"], 1e-2)) for r in pts]
-    xlog = [math.log10(r["ms"]) for r in pts]
+    xlog = [math.log10(cost(r)) for r in pts]
     x0, x1 = math.floor(min(xlog) * 4) / 4, math.ceil(max(xlog) * 4) / 4 + 1e-9
     y0, y1 = math.floor(min(ylog) * 4) / 4, math.ceil(max(ylog) * 4) / 4 + 1e-9
     x1, y1 = max(x1, x0 + 0.25), max(y1, y0 + 0.5)
@@ -578,16 +585,16 @@ def plot(rows, path, title="glenv bench: frame time vs error against glenv.refer
             d.text((ox + pw - 75, Y - 14), "RMS 1 level", fill=(90, 90, 90), font=font)
         d.rectangle([ox, top, ox + pw, top + ph], outline="black")
         d.text((ox + pw // 2 - 20, top - 16), f"{obj}", fill="black", font=font)
-        d.text((ox + pw // 2 - 80, top + ph + 24), "median frame time (ms, log)", fill="black", font=font)
+        d.text((ox + pw // 2 - 80, top + ph + 24), "CPU time per frame (ms, log)", fill="black", font=font)
         for (mapping, ev), color in SERIES_COLORS.items():
             series = [r for r in pts if r["object"] == obj and r["mapping"] == mapping and r["eval"] == ev]
             for r in series:
-                X, Y = px(math.log10(r["ms"]), math.log10(max(r["rms"], 1e-2)))
+                X, Y = px(math.log10(cost(r)), math.log10(max(r["rms"], 1e-2)))
                 if ev == "vertex":
                     d.ellipse([X - 3, Y - 3, X + 3, Y + 3], fill=color, outline=color)
                 else:
                     d.rectangle([X - 3, Y - 3, X + 3, Y + 3], outline=color, width=2)
-            front = [px(math.log10(r["ms"]), math.log10(max(r["rms"], 1e-2))) for r in pareto(series)]
+            front = [px(math.log10(cost(r)), math.log10(max(r["rms"], 1e-2))) for r in pareto(series)]
             stairs = []
             for a, b in zip(front, front[1:]):  # a staircase: the best error so far holds until the next cell
                 stairs += [a, (b[0], a[1])]
@@ -693,7 +700,7 @@ def run(args):
     if args.budget_rms is not None:
         pick = cheapest(rows, args.budget_rms)
         text = (f"cheapest cell within RMS {args.budget_rms:g}: {pick['id']} "
-                f"({pick['ms']:.2f} ms, RMS {pick['rms']:.3f})"
+                f"({cost(pick):.2f} ms CPU a frame, {pick['ms']:.2f} ms wall, RMS {pick['rms']:.3f})"
                 if pick else f"no cell meets RMS {args.budget_rms:g}")
         print(text, file=sys.stderr if args.json == "-" else out)
         result["budget"] = {"rms": args.budget_rms, "pick": pick and pick["id"]}

@@ -225,7 +225,7 @@ def test_bench_small_grid_json_plot_and_budget(tmp_path, capsys):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert md.read_text().startswith("| object")
     pick = B.cheapest(data["cells"], 1000)
-    assert pick["ms"] == min(r["ms"] for r in data["cells"])
+    assert B.cost(pick) == min(r["cpu_ms"] for r in data["cells"])
     assert B.cheapest(data["cells"], -1) is None
 
 
