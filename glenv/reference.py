@@ -266,24 +266,11 @@ def teapot_mesh(size=1.0):
     normals, float32), turned upright for the bench camera: the teapot's +y becomes +z
     ((x, y, z) -> (x, -z, y), a rotation). Returns positions (N, 3) float32, unit normals
     (N, 3) float32 and uint32 triangles (M, 3)."""
-    from . import shapes
+    from .shapes import teapot_mesh as freeglut_teapot
 
-    captured = {}
-
-    def grab(vertices, normals, texcs, idx, num_parts, num_per_part):
-        captured.update(v=np.array(vertices, np.float32), n=np.array(normals, np.float32),
-                        idx=np.array(idx, np.int64), parts=num_parts, per=num_per_part)
-
-    draw, shapes._draw_solid = shapes._draw_solid, grab
-    try:
-        shapes.glutSolidTeapot(size)
-    finally:
-        shapes._draw_solid = draw
-    if captured.get("parts") != 1:
-        raise RuntimeError("glenv.shapes' teapot no longer draws one triangle list: update teapot_mesh")
+    vertices, normals, _, tris = freeglut_teapot(size)
     turn = np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0]], np.float32)
-    tris = captured["idx"][: captured["per"]].reshape(-1, 3)
-    return (np.ascontiguousarray(captured["v"] @ turn.T), np.ascontiguousarray(captured["n"] @ turn.T),
+    return (np.ascontiguousarray(vertices @ turn.T), np.ascontiguousarray(normals @ turn.T),
             np.ascontiguousarray(tris, np.uint32))
 
 

@@ -732,6 +732,16 @@ class _Teaset:
         return cp.reshape(4, 4, 3)
 
     def draw(self, scale):
+        self.prepare(scale)
+        n = self.n
+        if self.wire:
+            n_patches = len(self.verts) // (n * n)
+            _draw_wire(self.verts, self.norms, self.idx, n_patches * n * 2, n, _GL_LINE_STRIP)
+        else:
+            _draw_solid(self.verts, self.norms, self.texcs, self.idx, 1, len(self.idx))
+
+    def prepare(self, scale):
+        """Evaluate the patches for `scale` (freeglut caches them, normals from the first call)."""
         scale = F(scale)
         n = self.n
         if not self.inited or scale != self.last_scale:
@@ -756,11 +766,6 @@ class _Teaset:
             if not self.inited:
                 self._build_indices()
                 self.inited = True
-        if self.wire:
-            n_patches = len(self.verts) // (n * n)
-            _draw_wire(self.verts, self.norms, self.idx, n_patches * n * 2, n, _GL_LINE_STRIP)
-        else:
-            _draw_solid(self.verts, self.norms, self.texcs, self.idx, 1, len(self.idx))
 
     def _build_indices(self):
         n = self.n
@@ -798,3 +803,12 @@ def glutSolidTeapot(size):
 
 def glutWireTeapot(size):
     _TEAPOT_WIRE.draw(size)
+
+
+def teapot_mesh(size):
+    """The triangles glutSolidTeapot(size) draws: positions (N, 3), normals (N, 3), texcoords
+    (N, 2) float32 and triangles (M, 3) uint32 (for models that ray-cast the same mesh)."""
+    _TEAPOT_SOLID.prepare(size)
+    teaset = _TEAPOT_SOLID
+    return (teaset.verts.copy(), teaset.norms.copy(), teaset.texcs.copy(),
+            np.asarray(teaset.idx, np.uint32).reshape(-1, 3))

@@ -452,6 +452,16 @@ def test_glut_teapot_sizes_and_texcoords(recorder):
     assert recorder.arrays["enabled"] == set()   # client state disabled again
 
 
+def test_teapot_mesh_is_what_glut_solid_teapot_draws(recorder):
+    shapes.glutSolidTeapot(2.0)
+    (mode, drawn), = recorder.prims
+    positions, normals, texcoords, triangles = shapes.teapot_mesh(2.0)
+    order = triangles.ravel()
+    assert np.array_equal(positions[order], np.array([v[0] for v in drawn], np.float32))
+    assert np.array_equal(normals[order], np.array([v[1] for v in drawn], np.float32))
+    assert np.array_equal(texcoords[order], np.array([v[2] for v in drawn], np.float32))
+
+
 def test_glut_cone_side_normals_are_unit_and_tilted(recorder):
     shapes.glutSolidCone(1.0, 2.0, 8, 3)
     side = [v for mode, vs in recorder.prims[1:] for v in vs]
