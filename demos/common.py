@@ -171,9 +171,8 @@ def save(image, name, folder=None):
 
     folder = Path(folder or os.environ.get("GLENV_GALLERY", GALLERY))
     folder.mkdir(parents=True, exist_ok=True)
-    from glenv.runner import default_mode
 
-    return default_mode(save_png(folder / f"{name}.png", to_uint8(image)))
+    return save_png(folder / f"{name}.png", to_uint8(image))
 
 
 def heat(error, vmax):

@@ -610,9 +610,10 @@ def plot(rows, path, title="glenv bench: time per frame vs error against glenv.r
     for line in ("lines: Pareto fronts", "dots: per vertex", "squares: per fragment"):
         ly += 16
         d.text((lx, ly), line, fill=(90, 90, 90), font=font)
-    tmp = str(path) + ".tmp.png"
-    img.save(tmp, format="PNG")
-    os.replace(tmp, path)
+    from .atomic import atomic_output
+
+    with atomic_output(path) as tmp:
+        img.save(tmp, format="PNG")
     return path
 
 

@@ -34,8 +34,9 @@ def _add_convert(subparsers):
     try:
         module = importlib.import_module("glenv.envmap.cli")
     except ImportError as exc:
+        reason = f"convert: unavailable ({exc})"  # `exc` is unbound once the except block ends
         p = subparsers.add_parser("convert", help="convert environment maps (unavailable)")
-        p.set_defaults(handler=lambda args: _fail(f"convert: unavailable ({exc})"))
+        p.set_defaults(handler=lambda args: _fail(reason))
         return
     module.add_parser(subparsers)
 

@@ -8,8 +8,6 @@ import ctypes.util
 import os
 import threading
 
-import numpy as np
-
 from . import enums as E
 from .errors import ContextError
 from .rawgl import RawGL

@@ -15,7 +15,6 @@ from __future__ import annotations
 import math
 import os
 import re
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -267,31 +266,32 @@ def _to_uint8(array, nonfinite_color=None):
 
 
 def _atomic_write(path, write):
-    """Call write(file) on a temp file beside `path`, then os.replace it into place."""
+    """Call write(file) on a temp file beside `path`, then move it into place (glenv.atomic)."""
+    from .atomic import atomic_output
+
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            write(f)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)  # leave no half-written temp file behind; the error still propagates
-        raise
+    with atomic_output(path) as tmp, open(tmp, "wb") as f:
+        write(f)
     return path
 
 
-def save_png(path, array, *, nonfinite_color=None):
+def save_png(path, array, *, nonfinite_color=None, atomic=True):
     """Write an (H, W[, C]) image as PNG atomically; returns the Path.
 
     uint8 is written as is, float as round(255·clip(x, 0, 1)). A float image holding NaN
     or Inf raises ValueError unless `nonfinite_color` (an RGB tuple) says how to paint them.
+    atomic=False writes `path` directly, for callers that hold a glenv.atomic temporary.
     """
     from PIL import Image
 
     data = _to_uint8(array, nonfinite_color)
     mode = _MODES[data.shape[2]]
     pil = Image.fromarray(data[:, :, 0] if mode == "L" else data, mode)
+    if not atomic:
+        with open(path, "wb") as f:
+            pil.save(f, format="PNG")
+        return Path(path)
     return _atomic_write(path, lambda f: pil.save(f, format="PNG"))
 
 

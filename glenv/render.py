@@ -1117,9 +1117,7 @@ def save_image(path, image):
         from .imagediff import save_png
 
         save_png(path, np.clip(image, 0.0, 1.0))
-    from .runner import default_mode
-
-    return default_mode(path)
+    return path
 
 
 # -- command line --------------------------------------------------------------------------

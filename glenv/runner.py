@@ -265,32 +265,26 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
     return result
 
 
-def default_mode(path):
-    """Give a file written through a temp file (mkstemp makes it 0600) the permissions a plain
-    open() would have: 0666 less the umask."""
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(path, 0o666 & ~umask)
-    return path
-
-
 def write_frames(output, frames, every):
-    """Write the kept frames, each atomically; returns the paths."""
+    """Write the kept frames, all of them or none (a folder made for them goes too); returns the paths."""
+    from .atomic import atomic_outputs
     from .imagediff import save_png
 
-    paths = []
     output = str(output)
     folder = os.path.dirname(os.path.abspath(output % 0 if every else output))
     if not every and not os.path.isdir(folder):
         raise RunError(f"-o {output}: folder {folder} does not exist", 2)
-    os.makedirs(folder, exist_ok=True)
-    for index, rgba in frames:
-        path = output % index if every else output
-        try:
-            default_mode(save_png(path, rgba))
-        except OSError as exc:
-            raise RunError(f"cannot write {path}: {exc.strerror or exc}", 1) from None
-        paths.append(path)
+    made_folder = not os.path.isdir(folder)
+    paths = [output % index if every else output for index, _ in frames]
+    try:
+        os.makedirs(folder, exist_ok=True)
+        with atomic_outputs(paths) as tmps:
+            for tmp, (_, rgba) in zip(tmps, frames):
+                save_png(tmp, rgba, atomic=False)
+    except OSError as exc:
+        if made_folder and os.path.isdir(folder) and not os.listdir(folder):
+            os.rmdir(folder)
+        raise RunError(f"cannot write {exc.filename or output}: {exc.strerror or exc}", 1) from None
     return paths
 
 

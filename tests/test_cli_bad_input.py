@@ -263,16 +263,12 @@ def _fail_on_call(number):
     return replace
 
 
-@pytest.mark.xfail(strict=True, reason="envmap/cli.py writes the six cube faces one by one: a failure on the "
-                                       "third leaves the first two behind (partial output)")
 def test_six_face_output_is_all_or_nothing(capsys, work, monkeypatch):
     (work / "faces").mkdir()
     monkeypatch.setattr(os, "replace", _fail_on_call(3))
     assert_fails_cleanly(capsys, work, ["convert", "good.png", "faces/{face}.png", "--to", "cube", "--quiet"])
 
 
-@pytest.mark.xfail(strict=True, reason="runner.write_frames writes frames one by one: a failure on frame 2 of "
-                                       "-o dir/%04d.png leaves frame 0 (and the folder it made) behind")
 def test_frame_sequence_output_is_all_or_nothing(capsys, work, monkeypatch):
     monkeypatch.setattr(os, "replace", _fail_on_call(2))
     assert_fails_cleanly(capsys, work, ["run", "prog.py", "-n", "3", "-o", "frames/%04d.png"])

@@ -6,7 +6,7 @@ import numpy as np
 from . import layout as L
 from . import params as P
 from . import sampling as S
-from .files import EnvMapError, atomic_output, check_finite, ext_of, read_image, write_image, write_image_to
+from .files import EnvMapError, check_finite, ext_of, read_image, write_image, write_image_to
 
 SINGLE_IMAGE = ("latlong", "sphere", "mirrorball", "angular", "octahedral", "cylindrical", "dualparaboloid")
 
@@ -203,22 +203,18 @@ class EnvMap:
 
 def write_all(paths, images, bits=None, tonemap=None, progress=None):
     """Write several files so that either all of them are replaced or none is."""
-    contexts = [atomic_output(p) for p in paths]
-    tmps = []
-    try:
-        for ctx in contexts:
-            tmps.append(ctx.__enter__())
+    from ..atomic import atomic_outputs
+
+    for p in paths:
+        folder = os.path.dirname(os.path.abspath(os.fspath(p)))
+        if not os.path.isdir(folder):
+            raise EnvMapError(f"{os.fspath(p)}: folder {folder} does not exist")
+    with atomic_outputs(paths) as tmps:
         for n, (tmp, p, img) in enumerate(zip(tmps, paths, images)):
             check_finite(np.asarray(img), f"{p} (data to write)")
             write_image_to(tmp, ext_of(p), np.asarray(img, np.float32), bits, tonemap, p)
             if progress:
                 progress(n + 1, len(paths))
-    except BaseException as e:
-        for ctx in reversed(contexts[:len(tmps)]):
-            ctx.__exit__(type(e), e, e.__traceback__)  # removes the temporary files
-        raise
-    for ctx in contexts:
-        ctx.__exit__(None, None, None)  # os.replace each one
 
 
 def default_size(env, to):

@@ -9,7 +9,6 @@ float files stay float. Writing never changes the destination until the whole fi
 import contextlib
 import os
 import struct
-import tempfile
 import zlib
 
 import numpy as np
@@ -275,20 +274,14 @@ def _quantize(data, bits, name, operator):
 
 @contextlib.contextmanager
 def atomic_output(path):
-    """Yields a temporary path in the destination folder; on success it replaces `path`."""
-    path = os.fspath(path)
-    folder = os.path.dirname(os.path.abspath(path))
+    """glenv.atomic's atomic_output, with a missing folder reported as an EnvMapError."""
+    from ..atomic import atomic_output as atomic
+
+    folder = os.path.dirname(os.path.abspath(os.fspath(path)))
     if not os.path.isdir(folder):
-        raise EnvMapError(f"{path}: folder {folder} does not exist")
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp" + ext_of(path),
-                               dir=folder)
-    os.close(fd)
-    try:
+        raise EnvMapError(f"{os.fspath(path)}: folder {folder} does not exist")
+    with atomic(path) as tmp:
         yield tmp
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
 
 
 def write_image(path, data, bits=None, tonemap_op=None):
