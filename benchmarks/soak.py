@@ -10,7 +10,9 @@ with, deleted), a display list every --list-every frames (compiled, called, dele
 whole second context every --context-every frames (drawn in, read back, closed).
 
 After --warmup frames it records the baseline; at the end it checks
-  * resident memory growth (from /proc/self/statm) < --max-growth-mb (10 MB),
+  * resident memory growth after warm-up < --max-growth-mb (10 MB): /proc/self/statm after
+    malloc_trim, read every 250 frames, the least-squares trend times the frames (one reading
+    swings by up to ~20 MiB, so two readings alone say little),
   * nothing glenv holds grew: display lists, texture objects, compiled programs,
   * no GL object leaked: the driver holds as many textures, buffers, vertex arrays,
     framebuffers, renderbuffers and programs as it did (glIs* over every name handed out),
@@ -206,6 +208,7 @@ def soak(frames, warmup, texture_every, list_every, context_every, progress=Fals
     first = last = None
     created = {"textures": 0, "display lists": 0, "contexts": 0}
     baseline = None
+    samples = []  # (frame, resident bytes after malloc_trim) every SAMPLE_EVERY frames after warm-up
     start = time.perf_counter()
     warm_start = None
     for frame in range(frames):
@@ -235,6 +238,8 @@ def soak(frames, warmup, texture_every, list_every, context_every, progress=Fals
                             gl_objects=live.counts(),
                             objects=moderngl_objects())
             warm_start = time.perf_counter()
+        if frame >= warmup - 1 and (frame - warmup + 1) % SAMPLE_EVERY == 0:
+            samples.append((frame + 1, trimmed_resident_bytes()))
         if progress and frame % 1000 == 999:
             print(f"  frame {frame + 1}: rss {resident_bytes() / 2**20:.1f} MiB", file=sys.stderr)
     last = ctx.read_pixels()
@@ -244,6 +249,17 @@ def soak(frames, warmup, texture_every, list_every, context_every, progress=Fals
                objects=moderngl_objects())
     ctx.close()
     steady_frames = frames - warmup
+    samples.append((frames, end["trimmed"]))
+    # One reading swings by up to ~20 MiB here (llvmpipe's and the allocator's transient memory),
+    # so two readings say little: the growth judged is the least-squares trend through all the
+    # readings after warm-up, times the frames after warm-up. The floors of the first and last
+    # few readings are reported too.
+    window = max(1, min(4, len(samples) // 3))
+    floor_first = min(b for _, b in samples[:window])
+    floor_last = min(b for _, b in samples[-window:])
+    xs = np.array([f for f, _ in samples], dtype=float)
+    ys = np.array([b for _, b in samples], dtype=float) / 2**20
+    slope = float(np.polyfit(xs, ys, 1)[0]) * 10000 if len(samples) > 2 else 0.0
     return {
         "frames": frames, "warmup_frames": warmup, "size": list(SIZE), "textures": HAVE_TEXTURES,
         "created_and_deleted": created, "seconds": round(elapsed, 2),
@@ -252,6 +268,11 @@ def soak(frames, warmup, texture_every, list_every, context_every, progress=Fals
         "rss_after_warmup_mib": round(baseline["rss"] / 2**20, 2), "rss_end_mib": round(end["rss"] / 2**20, 2),
         "rss_growth_mib": round((end["rss"] - baseline["rss"]) / 2**20, 3),
         "rss_growth_after_malloc_trim_mib": round((end["trimmed"] - baseline["trimmed"]) / 2**20, 3),
+        "rss_growth_fit_mib": round(slope * steady_frames / 10000, 3),
+        "rss_trend_mib_per_10k_frames": round(slope, 3),
+        "rss_floor_growth_mib": round((floor_last - floor_first) / 2**20, 3),
+        "rss_samples": len(samples),
+        "rss_samples_min_max_mib": [round(float(ys.min()), 2), round(float(ys.max()), 2)],
         "holdings_after_warmup": baseline["holdings"], "holdings_end": end["holdings"],
         "gl_objects_after_warmup": baseline["gl_objects"], "gl_objects_end": end["gl_objects"],
         "moderngl_objects_after_warmup": baseline["objects"], "moderngl_objects_end": end["objects"],
@@ -262,8 +283,9 @@ def soak(frames, warmup, texture_every, list_every, context_every, progress=Fals
 
 def verdict(result, max_growth_mb):
     problems = []
-    if result["rss_growth_mib"] >= max_growth_mb:
-        problems.append(f"resident memory grew {result['rss_growth_mib']} MiB after warm-up (limit {max_growth_mb})")
+    if result["rss_growth_fit_mib"] >= max_growth_mb:
+        problems.append(f"resident memory grew {result['rss_growth_fit_mib']} MiB after warm-up "
+                        f"({result['rss_trend_mib_per_10k_frames']} MiB per 10k frames; limit {max_growth_mb})")
     for what in ("holdings", "gl_objects", "moderngl_objects"):
         before, after = result[f"{what}_after_warmup"], result[f"{what}_end"]
         grown = {k: (before[k], after[k]) for k in before if after[k] > before[k]}
@@ -275,6 +297,7 @@ def verdict(result, max_growth_mb):
 
 
 SIZE = (64, 64)
+SAMPLE_EVERY = 250
 
 
 def main(argv=None):
