@@ -524,6 +524,17 @@ def load_scene(path):
     return scene_from_dict(data, os.path.dirname(os.path.abspath(path)), source=path)
 
 
+# what a TOML scene value must be, where the type is not checked with the value itself
+_SCENE_TYPES = {
+    **{key: (str, "a name (a string)") for key in ("object", "mapping", "intermediate", "omap", "evaluation",
+                                                  "texenv", "engine", "environment_layout")},
+    **{key: (str, "a path (a string)") for key in ("environment", "base_texture", "output")},
+    **{key: ((int, float), "a number") for key in ("reflectivity",)},
+    **{key: (int, "an integer") for key in ("supersampling", "tessellation", "env_size")},
+    **{key: (list, "a list of numbers") for key in ("size", "color")},
+}
+
+
 def scene_from_dict(data, base_dir=".", source=None):
     data = dict(data)
     where = f"{source}: " if source else ""
@@ -539,6 +550,10 @@ def scene_from_dict(data, base_dir=".", source=None):
                           + ", ".join(sorted(_SCENE_KEYS | {'camera'})))
     if not isinstance(camera, dict) or set(camera) - {"eye", "target", "up", "fov"}:
         raise RenderError(f"{where}[camera] takes eye, target, up and fov")
+    for key, value in data.items():
+        expected = _SCENE_TYPES.get(key)
+        if expected is not None and not isinstance(value, expected[0]):
+            raise RenderError(f"{where}{key} must be {expected[1]}, not {type(value).__name__} {value!r}")
     for key in ("environment", "base_texture", "output"):
         if isinstance(data.get(key), str):
             data[key] = os.path.join(base_dir, os.path.expanduser(data[key]))

@@ -155,9 +155,6 @@ def test_unreadable_or_truncated_inputs(capsys, work, argv):
     assert_fails_cleanly(capsys, work, argv)
 
 
-@pytest.mark.xfail(strict=True, reason="render.py: a scene value of the wrong type ([object] as a table where "
-                                       "a name is expected) crashes with AttributeError, exit 1, instead of "
-                                       "naming the bad key with exit 2")
 def test_scene_with_a_wrong_value_type_names_the_key(capsys, work):
     (work / "wrong.toml").write_text('[object]\nshape = "nonexistent"\n')
     line = assert_fails_cleanly(capsys, work, ["render", "wrong.toml", "-o", "out.png"], code=2)
