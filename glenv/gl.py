@@ -473,7 +473,7 @@ def glFogfv(pname, params):
     _fog(int(pname), _scalar_or_vector(params))
 
 
-glFogi, glFog, glFogv = glFogf, glFogfv, glFogfv
+glFogi, glFog, glFogv = glFogf, glFogfv, glFogfv  # Mesa's _mesa_Fogi goes through Fogfv: no colour conversion
 
 
 def _int_to_float(values):
@@ -1052,7 +1052,8 @@ def glLightiv(light, pname, params):
     _light(light, pname, values)
 
 
-glLighti = glLightf
+def glLighti(light, pname, param):
+    glLightiv(light, pname, (int(param), 0, 0, 0))  # Mesa's _mesa_Lighti: through Lightiv
 
 
 def glLight(light, pname, params):
@@ -1147,7 +1148,8 @@ def glLightModelfv(pname, params):
     _light_model(int(pname), _scalar_or_vector(params))
 
 
-glLightModeli = glLightModelf
+def glLightModeli(pname, param):
+    glLightModeliv(pname, (int(param), 0, 0, 0))  # Mesa's _mesa_LightModeli: through LightModeliv
 
 
 def glLightModeliv(pname, params):
