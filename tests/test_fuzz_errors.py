@@ -31,7 +31,7 @@ FUZZ_SETTINGS = settings(max_examples=EXAMPLES, deadline=None, derandomize=not R
                          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 
 
-@pytest.fixture(scope="module", autouse=True)
+@pytest.fixture(scope="module")
 def need_oracle():
     available, reason = O.oracle_available()
     if not available:
@@ -470,6 +470,7 @@ def run_sequence(calls):
 
 
 # -- the tests ---------------------------------------------------------------------------
+@pytest.mark.usefixtures("need_oracle")
 @FUZZ_SETTINGS
 @given(call_sequences())
 def test_random_call_sequences_agree_with_mesa(calls):
@@ -522,6 +523,7 @@ KNOWN_ERRORS = [
 ]
 
 
+@pytest.mark.usefixtures("need_oracle")
 @pytest.mark.parametrize("calls, index, code", KNOWN_ERRORS, ids=lambda v: render_call(*v[-1]) if isinstance(v, list) else None)
 def test_known_error_cases_agree_with_mesa(calls, index, code):
     source, comparison = run_sequence(calls)
@@ -594,7 +596,10 @@ def glenv_ctx_for_errors():
     import glenv
     import glenv.gl as gl
 
-    ctx = glenv.Context(8, 8)
+    try:
+        ctx = glenv.Context(8, 8)
+    except glenv.ContextError as error:
+        pytest.skip(f"no headless GL context here: {error}")
     saved = gl.error_checking
     gl.error_checking = True
     try:
@@ -625,6 +630,7 @@ def test_error_checking_raises_with_the_mesa_code_and_changes_nothing(glenv_ctx_
     assert gl.glGetError() == E.GL_NO_ERROR  # raising mode leaves nothing pending
 
 
+@pytest.mark.usefixtures("need_oracle")
 def test_raising_codes_are_mesas():
     """The codes RAISING_CASES expects are what Mesa's glGetError gives for the same call."""
     calls = [(name, args) for name, args, _ in RAISING_CASES]
