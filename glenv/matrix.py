@@ -125,6 +125,16 @@ class MatrixStack:
         self.stack[-1] = m
 
     @property
+    def is_identity(self):
+        """Whether the current matrix is the identity (cached per matrix object: matrices are
+        replaced, never changed in place)."""
+        top = self.stack[-1]
+        checked = getattr(self, "_identity_checked", None)
+        if checked is None or checked[0] is not top:
+            checked = self._identity_checked = (top, bool(np.array_equal(top, IDENTITY)))
+        return checked[1]
+
+    @property
     def depth(self):
         return len(self.stack)
 

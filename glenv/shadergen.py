@@ -32,6 +32,7 @@ class UnitKey:
     fragment: bool  # some coordinate is generated per fragment
     clamp: int = 0  # GL_CLAMP under linear filtering: bits s=1, t=2, r=4 clamped to [0,1] in the shader
     combine: tuple = ()  # GL_COMBINE settings in gltex.COMBINE_ORDER; () for the other env modes
+    texture_matrix: bool = True  # False when the unit's texture matrix is the identity (Mesa keys this too)
 
 
 @dataclass(frozen=True)
@@ -99,7 +100,8 @@ def _unit_key(state, index, textures, fragment_texgen):
                 settings = combine_state(unit)
                 combine = tuple(settings[name] for name in COMBINE_ORDER)
             return UnitKey(target, texture.base_format, unit.env_mode, codes, fragment,
-                           getattr(texture, "clamp_mask", 0), combine)
+                           getattr(texture, "clamp_mask", 0), combine,
+                           not state.texture_matrices[index].is_identity)
     return None
 
 
@@ -110,7 +112,7 @@ def key_of(state, textures, default_texgen="vertex"):
     units = [_unit_key(state, i, textures, per_fragment) for i in range(MAX_TEXTURE_UNITS)]
     while units and units[-1] is None:
         units.pop()
-    units = tuple(u or UnitKey(0, 0, 0, (0, 0, 0, 0), False) for u in units)
+    units = tuple(u or UnitKey(0, 0, 0, (0, 0, 0, 0), False, texture_matrix=False) for u in units)
 
     lights = None
     local_viewer = two_side = False
@@ -210,6 +212,7 @@ def preamble(key):
         if not target and i < len(key.units):
             d[f"UNIT{i}_FRAGMENT"] = "false"
             d[f"UNIT{i}_VERTEX_TEXGEN"] = "ivec4(0)"
+    d["UNIT_TEXTURE_MATRIX_INIT"] = _glsl_bools(u.texture_matrix for u in key.units)
     return "\n".join(f"#define {name} {value}" for name, value in d.items()) + "\n"
 
 

@@ -11,6 +11,11 @@
 
 #if NUM_UNITS > 0
 uniform mat4 u_texture_matrix[NUM_UNITS];
+// An identity texture matrix (the usual case) costs no multiply: the key says which are not.
+const bool UNIT_TEXTURE_MATRIX[NUM_UNITS] = UNIT_TEXTURE_MATRIX_INIT;
+vec4 texture_matrix_times(int unit, vec4 tc) {
+    return UNIT_TEXTURE_MATRIX[unit] ? u_texture_matrix[unit] * tc : tc;
+}
 #endif
 #if ANY_OBJECT_LINEAR
 uniform vec4 u_object_plane[4 * NUM_UNITS];

@@ -46,7 +46,8 @@ out vec4 out_color;
 // then the texture matrix; a per-vertex unit arrives complete.
 #if FRAGMENT_EVAL
 #define FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here) \
-    (fragment_here ? u_texture_matrix[unit] * texgen(tc, fragment_modes, unit, v_object, v_eye, fragment_normal) : tc)
+    (fragment_here ? texture_matrix_times(unit, texgen(tc, fragment_modes, unit, v_object, v_eye, fragment_normal)) \
+                   : tc)
 #else
 #define FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here) tc
 #endif

@@ -75,7 +75,8 @@ vec3 eye_normal(vec3 n_obj) {
 // Texgen for the per-vertex coordinates, then the texture matrix unless the fragment stage
 // still has coordinates to generate (it applies the matrix after them).
 #define UNIT_TEXCOORD(unit, attribute, vertex_modes, matrix_here) \
-    (matrix_here ? u_texture_matrix[unit] : mat4(1.0)) * texgen(attribute, vertex_modes, unit, a_position, eye, n)
+    (matrix_here ? texture_matrix_times(unit, texgen(attribute, vertex_modes, unit, a_position, eye, n)) \
+                 : texgen(attribute, vertex_modes, unit, a_position, eye, n))
 
 void main() {
     vec4 eye = u_modelview * a_position;
