@@ -248,14 +248,24 @@ class Renderer:
                 last["lighting"] = fingerprint
         if key.units:
             count = len(key.units)
-            u.set("u_texture_matrix", np.stack([
-                np.asarray(state.texture_matrices[i].top, _F32).T for i in range(count)]))
-            u.set("u_object_plane", [g.object_plane for unit in state.units[:count] for g in unit.texgen])
-            u.set("u_eye_plane", [g.eye_plane for unit in state.units[:count] for g in unit.texgen])
-            u.set("u_env_color", [unit.env_color for unit in state.units[:count]])
-            for index, unit in enumerate(key.units):
-                if unit.target:
-                    u.set(f"u_sampler{index}", index)
+            matrices = [state.texture_matrices[i].top for i in range(count)]
+            previous = last.get("texture_matrices")
+            if previous is None or any(a is not b for a, b in zip(previous, matrices)):
+                u.set("u_texture_matrix", np.stack([np.asarray(m, _F32).T for m in matrices]))
+                last["texture_matrices"] = matrices
+            units = state.units[:count]
+            texgen = tuple((g.object_plane, g.eye_plane) for unit in units for g in unit.texgen)
+            env_colors = tuple(unit.env_color for unit in units)
+            if last.get("texgen") != (texgen, env_colors):
+                u.set("u_object_plane", [planes[0] for planes in texgen])
+                u.set("u_eye_plane", [planes[1] for planes in texgen])
+                u.set("u_env_color", env_colors)
+                last["texgen"] = (texgen, env_colors)
+            if "samplers" not in last:  # sampler i reads unit i, for the program's whole life
+                for index, unit in enumerate(key.units):
+                    if unit.target:
+                        u.set(f"u_sampler{index}", index)
+                last["samplers"] = True
         if key.fog:
             scale = 1.0 if state.fog_end == state.fog_start else 1.0 / (state.fog_end - state.fog_start)
             u.set("u_fog_color", state.fog_color)
