@@ -157,6 +157,7 @@ def test_transparent_background_base_texture_and_texenv(tmp_path, monkeypatch):
 
 
 def test_toml_scene_relative_paths_obj_and_exr(tmp_path, monkeypatch):
+    pytest.importorskip("OpenEXR", reason="writing .exr needs the hdr extra (pip install 'glenv[hdr]')")
     folder = tmp_path / "scene"
     folder.mkdir()
     (folder / "tetra.obj").write_text(textwrap.dedent("""

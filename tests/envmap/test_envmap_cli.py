@@ -31,7 +31,7 @@ def test_convert_to_cube_cross_and_back(tmp_path, latlong_png, mgl):
     cube = load(out)
     assert cube.info["layout"] == "cross-h" and cube.info["bits"] == 16  # 16-bit input keeps 16 bits
     assert cube.size == 16
-    back = tmp_path / "back.exr"
+    back = tmp_path / "back.tif"  # float TIFF: float data without the hdr extra
     assert run(out, back, "--to", "latlong", "--filter", "supersampled", "--samples", "3", "--quiet") == 0
     env = load(back)
     assert env.param.name == "latlong" and env.data.dtype == np.float32
