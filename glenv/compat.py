@@ -8,19 +8,11 @@ _ALIASES = {"GL": "glenv.gl", "GLU": "glenv.glu", "GLUT": "glenv.glut"}
 
 
 @contextlib.contextmanager
-def pyopengl_modules():
-    """While active, `import OpenGL.GL` (and GLU, GLUT, `from OpenGL import GL`) give glenv's
-    modules; sys.modules is restored afterwards."""
-    names = ["OpenGL"] + [f"OpenGL.{name}" for name in _ALIASES]
-    saved = {name: sys.modules.get(name) for name in names}
-    package = types.ModuleType("OpenGL", "glenv standing in for PyOpenGL")
-    package.__path__ = []  # a package, so `import OpenGL.GL` resolves through sys.modules
+def mapped_modules(mapping):
+    """The sys.modules entries of `mapping` while active; the previous entries restored after."""
+    saved = {name: sys.modules.get(name) for name in mapping}
     try:
-        sys.modules["OpenGL"] = package
-        for name, target in _ALIASES.items():
-            module = importlib.import_module(target)
-            setattr(package, name, module)
-            sys.modules[f"OpenGL.{name}"] = module
+        sys.modules.update(mapping)
         yield
     finally:
         for name, module in saved.items():
@@ -28,3 +20,18 @@ def pyopengl_modules():
                 sys.modules.pop(name, None)
             else:
                 sys.modules[name] = module
+
+
+@contextlib.contextmanager
+def pyopengl_modules():
+    """While active, `import OpenGL.GL` (and GLU, GLUT, `from OpenGL import GL`) give glenv's
+    modules; sys.modules is restored afterwards."""
+    package = types.ModuleType("OpenGL", "glenv standing in for PyOpenGL")
+    package.__path__ = []  # a package, so `import OpenGL.GL` resolves through sys.modules
+    mapping = {"OpenGL": package}
+    for name, target in _ALIASES.items():
+        module = importlib.import_module(target)
+        setattr(package, name, module)
+        mapping[f"OpenGL.{name}"] = module
+    with mapped_modules(mapping):
+        yield

@@ -121,20 +121,6 @@ def _program_environment(path, argv):
                 del sys.modules[name]
 
 
-@contextlib.contextmanager
-def _mapped_modules(mapping):
-    saved = {name: sys.modules.get(name) for name in mapping}
-    try:
-        sys.modules.update(mapping)
-        yield
-    finally:
-        for name, module in saved.items():
-            if module is None:
-                sys.modules.pop(name, None)
-            else:
-                sys.modules[name] = module
-
-
 def execute_program(path, session, modules=None, argv=()):
     """Run the program file at `path` as __main__ with glenv.glut.session = `session`.
 
@@ -151,12 +137,9 @@ def execute_program(path, session, modules=None, argv=()):
     namespace = {"__name__": "__main__", "__file__": path, "__builtins__": __builtins__}
     previous = glut.session
     glut.session = session
-    if modules is None:
-        from .compat import pyopengl_modules
+    from .compat import mapped_modules, pyopengl_modules
 
-        mapping = pyopengl_modules()
-    else:
-        mapping = _mapped_modules(modules)
+    mapping = pyopengl_modules() if modules is None else mapped_modules(modules)
     try:
         with _program_environment(path, argv), mapping:
             exec(code, namespace)
