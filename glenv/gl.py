@@ -1219,13 +1219,14 @@ def _as_bytes(data, dtype):
 def _pointer(kind, size, type_, stride, data, function, sizes, types):
     ctx = current()
     _outside_begin(ctx, function)
-    if int(size) not in sizes:
-        _fail(E.GL_INVALID_VALUE, function, f"size {size} is not one of {sizes}")
+    # Mesa's order (validate_array, then validate_array_format): stride, type, size
     if int(stride) < 0:
         _fail(E.GL_INVALID_VALUE, function, "negative stride")
     dtype = _TYPES.get(int(type_))
     if dtype is None or int(type_) not in types:
         _fail(E.GL_INVALID_ENUM, function, f"{int(type_):#x} is not a valid type")
+    if int(size) not in sizes:
+        _fail(E.GL_INVALID_VALUE, function, f"size {size} is not one of {sizes}")
     key = kind if kind != "texcoord" else ("texcoord", ctx.state.client_active_texture)
     ctx.client_arrays[key] = ClientArray(int(size), dtype, int(stride), data)
 
@@ -1337,9 +1338,9 @@ def _check_draw(ctx, mode, count, function):
 def glDrawArrays(mode, first, count):
     ctx = current()
     mode = _check_draw(ctx, mode, count, "glDrawArrays")
-    if int(first) < 0:
-        _fail(E.GL_INVALID_VALUE, "glDrawArrays", "negative first")
-    if "vertex" not in ctx.client_enables or int(count) == 0:
+    # A negative first is no error in Mesa's compatibility profile (it reads before the array:
+    # undefined); glenv accepts it too and draws nothing, having nothing there to read.
+    if "vertex" not in ctx.client_enables or int(count) == 0 or int(first) < 0:
         return
     order = np.arange(int(first), int(first) + int(count))
     _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order)), mode)

@@ -234,11 +234,81 @@ if HAVE_TEXTURES:
                          st.just(None)),
     })
 
+# Client arrays. The data are module-level bytes in the program (DATA[type], INDICES[type]),
+# large enough that no size/stride/first/count drawn here reads past them (Mesa would read
+# memory that is not there); only types PyOpenGL knows are drawn (it raises KeyError otherwise).
+
+
+class Raw(str):
+    """An argument written into the program as is (a name defined there)."""
+
+
+ARRAY_TYPES = _e("GL_FLOAT", "GL_SHORT", "GL_INT", "GL_DOUBLE", "GL_UNSIGNED_BYTE", "GL_BYTE", "GL_UNSIGNED_INT",
+                 "GL_UNSIGNED_SHORT")
+INDEX_TYPES = _e("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT", "GL_FLOAT", "GL_INT")
+INTERLEAVED = _e("GL_V2F", "GL_V3F", "GL_C4UB_V2F", "GL_C3F_V3F", "GL_N3F_V3F", "GL_T2F_V3F", "GL_T2F_C4F_N3F_V3F")
+STRIDE = st.sampled_from((0, 0, 4, 12, 32, -1))
+
+
+def _array_data(kind):
+    return st.sampled_from(ARRAY_TYPES).map(lambda t: (t, Raw(f"{kind}[{t}]")))
+
+
+def _pointer(name, sizes):
+    def make(args):
+        size, (type_, data), stride = args
+        return (name, (size, type_, stride, data) if sizes else (type_, stride, data))
+    return st.tuples(st.sampled_from(sizes or (0,)), _array_data("DATA"), STRIDE).map(make)
+
+
+ARRAY_CALLS = {
+    "glVertexPointer": _pointer("glVertexPointer", (2, 3, 4, 1, 5)),
+    "glColorPointer": _pointer("glColorPointer", (3, 4, 2)),
+    "glNormalPointer": _pointer("glNormalPointer", None),
+    "glTexCoordPointer": _pointer("glTexCoordPointer", (1, 2, 4, 5)),
+    "glDrawArrays": st.tuples(st.just("glDrawArrays"), st.tuples(enum(*PRIMITIVES), st.sampled_from((0, 1, 3, -1)),
+                                                                st.sampled_from((0, 1, 3, 4, 6, 16, -1)))),
+    "glDrawElements": st.tuples(st.sampled_from(INDEX_TYPES), st.sampled_from((0, 3, 4, 6, 16, -1)),
+                                enum(*PRIMITIVES)).map(
+        lambda a: ("glDrawElements", (a[2], a[1], a[0], Raw(f"INDICES[{a[0]}]")))),
+    "glArrayElement": st.tuples(st.just("glArrayElement"), st.tuples(st.integers(0, 10))),
+    "glInterleavedArrays": st.tuples(st.just("glInterleavedArrays"),
+                                     st.tuples(enum(*INTERLEAVED), st.sampled_from((0, 0, 64, -1)),
+                                               st.just(Raw("DATA[GL_FLOAT]")))),
+}
+CALLS.update(ARRAY_CALLS)
+
+PROGRAM_HEAD = """import numpy as np
+from OpenGL.GL import *
+
+_VALUES = np.sin(np.arange(2048) * 0.7) * 0.9  # 2048 values in [-0.9, 0.9]
+DATA = {t: (_VALUES if t in (GL_FLOAT, GL_DOUBLE) else np.round(_VALUES * 2)).astype(d).tobytes() for t, d in (
+    (GL_FLOAT, np.float32), (GL_DOUBLE, np.float64), (GL_SHORT, np.int16), (GL_INT, np.int32),
+    (GL_UNSIGNED_BYTE, np.uint8), (GL_BYTE, np.int8), (GL_UNSIGNED_INT, np.uint32), (GL_UNSIGNED_SHORT, np.uint16))}
+INDICES = {t: (np.arange(32) % 12).astype(d).tobytes() for t, d in (
+    (GL_UNSIGNED_BYTE, np.uint8), (GL_UNSIGNED_SHORT, np.uint16), (GL_UNSIGNED_INT, np.uint32), (GL_FLOAT, np.float32),
+    (GL_INT, np.int32))}
+"""
+
+# Every client array starts pointing at real data: an enabled array without a pointer makes
+# Mesa read address 0 (glEnableClientState(GL_VERTEX_ARRAY); glArrayElement(0) segfaults it).
+PROGRAM_PROLOGUE = """\
+    for unit in range(4):
+        glClientActiveTexture(GL_TEXTURE0 + unit)
+        glTexCoordPointer(4, GL_FLOAT, 0, DATA[GL_FLOAT])
+    glClientActiveTexture(GL_TEXTURE0)
+    glVertexPointer(4, GL_FLOAT, 0, DATA[GL_FLOAT])
+    glColorPointer(4, GL_FLOAT, 0, DATA[GL_FLOAT])
+    glNormalPointer(GL_FLOAT, 0, DATA[GL_FLOAT])
+"""
+
 # A few calls return a value worth comparing too.
 RETURNS = {"glIsEnabled", "glIsList", "glGenLists", "glIsTexture"}
 
 
 def _call(name):
+    if name in ARRAY_CALLS:
+        return ARRAY_CALLS[name]  # a strategy for the whole (name, args) call
     args = CALLS[name]
     if isinstance(args, tuple):
         return st.tuples(st.just(name), st.tuples(*args))
@@ -286,6 +356,8 @@ def call_sequences(draw):
 
 # -- the program -------------------------------------------------------------------------
 def _literal(value):
+    if isinstance(value, Raw):
+        return str(value)
     if value is None:
         return "None"
     if isinstance(value, float):
@@ -399,7 +471,7 @@ def _recorded_calls(calls):
 
 
 def program(calls):
-    lines = ["from OpenGL.GL import *", "", "def draw():"]
+    lines = [PROGRAM_HEAD, "", "def draw():", PROGRAM_PROLOGUE]
     recorded = _recorded_calls(calls)
     for index, (name, args) in enumerate(calls):
         text = render_call(name, args)
