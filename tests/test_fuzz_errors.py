@@ -587,6 +587,8 @@ KNOWN_ERRORS = [
     ([("glEnable", (E.GL_VERTEX_ARRAY,)), ("glIsEnabled", (E.GL_VERTEX_ARRAY,))], 1, E.GL_NO_ERROR),
     ([("glIsEnabled", (0x1234,))], 0, E.GL_INVALID_ENUM),
     ([("glLightModeli", (E.GL_LIGHT_MODEL_AMBIENT, 33273))], 0, E.GL_NO_ERROR),  # an integer colour
+    ([("glVertexPointer", (1, E.GL_BYTE, 0, Raw("DATA[GL_BYTE]")))], 0, E.GL_INVALID_ENUM),  # type before size
+    ([("glEnableClientState", (E.GL_VERTEX_ARRAY,)), ("glDrawArrays", (E.GL_TRIANGLES, -1, 3))], 1, E.GL_NO_ERROR),
     ([("glMultiTexCoord2f", (E.GL_TEXTURE_2D, 0.5, 0.25))], 0, E.GL_NO_ERROR),  # Mesa: unit = target & 7
     ([("glViewport", (100000, -100000, 8, 8)), ("glStencilFunc", (E.GL_LESS, 300, 0xFFFFFFFF)),
       ("glStencilMask", (0xFFFFFFFF,))], 2, E.GL_NO_ERROR),
