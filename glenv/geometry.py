@@ -172,6 +172,23 @@ class Batch:
                    np.concatenate([b.provoking + o for b, o in zip(batches, offsets)]),
                    edges)
 
+    def welded(self):
+        """The same primitives with identical vertices stored once (a display list's meshes
+        arrive de-indexed; welding them saves the vertex stage up to 6x on a grid mesh)."""
+        n = len(self.positions)
+        if n == 0:
+            return self
+        rows = np.concatenate([self.positions, self.normals, self.colors,
+                               self.texcoords.transpose(1, 0, 2).reshape(n, -1)], axis=1)
+        rows = np.ascontiguousarray(rows, dtype=np.float32)
+        keys = rows.view(np.dtype((np.void, rows.itemsize * rows.shape[1]))).ravel()  # bytes: NaN == NaN
+        _, first, remap = np.unique(keys, return_index=True, return_inverse=True)
+        if len(first) == n:
+            return self
+        remap = remap.ravel().astype(np.int32)
+        return Batch(self.kind, self.positions[first], self.normals[first], self.colors[first],
+                     self.texcoords[:, first], remap[self.indices], remap[self.provoking], self.edges)
+
     def edge_mask(self):
         return self.edges if self.edges is not None else np.ones(self.indices.shape, dtype=bool)
 

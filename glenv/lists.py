@@ -38,7 +38,7 @@ class DrawOp:
     @property
     def batch(self):
         if self._batch is None:
-            self._batch = Batch.concatenate(self.parts)
+            self._batch = Batch.concatenate(self.parts).welded()  # compiled once: worth welding
             for part in self.parts:
                 part.release()
             self.parts = [self._batch]
