@@ -66,9 +66,10 @@ def _entry_zero(fn):
 
 
 def _outside_begin(ctx, function):
-    """Commands that are not compiled into lists fail inside an *executing* glBegin/glEnd only:
-    a glBegin compiled under GL_COMPILE is not executing (Mesa runs them as usual there)."""
-    if ctx.immediate is not None and (ctx.compiler is None or ctx.compiler.executes):
+    """Commands that are not compiled into lists fail between glBegin and glEnd only when no list
+    is being compiled: Mesa swaps in its begin/end dispatch table (every such call an error) only
+    outside list compilation; while compiling (either mode) they run as usual."""
+    if ctx.immediate is not None and ctx.compiler is None:
         _fail(E.GL_INVALID_OPERATION, function, "not allowed between glBegin and glEnd")
 
 
@@ -1328,10 +1329,13 @@ def _gather(ctx, order):
 
 def _check_draw(ctx, mode, count, function):
     _outside_begin(ctx, function)
-    mode = _enum(mode, _PRIMITIVES, function, "primitive mode")
+    # count before mode, as Mesa's validate_DrawArrays/Elements; while compiling these are
+    # compile errors (Mesa's save_DrawArrays): stored in the list, raised now unless GL_COMPILE
     if int(count) < 0:
-        _fail(E.GL_INVALID_VALUE, function, "negative count")
-    return mode
+        _compile_fail(ctx, E.GL_INVALID_VALUE, function, "negative count")
+    if int(mode) not in _PRIMITIVES:
+        _compile_fail(ctx, E.GL_INVALID_ENUM, function, f"{int(mode):#x} is not a valid primitive mode")
+    return int(mode)
 
 
 @_entry
@@ -1376,16 +1380,22 @@ glDrawElementsub = _draw_elements_typed(E.GL_UNSIGNED_BYTE, np.uint8)
 
 @_entry
 def glArrayElement(i):
+    # As Mesa's _mesa_ArrayElement: each enabled array's attribute call, then the vertex; outside
+    # glBegin/glEnd the attributes still become current (only the vertex does nothing).
     ctx = current()
-    if ctx.immediate is None or "vertex" not in ctx.client_enables:
+    if "vertex" not in ctx.client_arrays:
         return
+    enabled = ctx.client_enables
     positions, normals, colors, texcoords = _gather(ctx, np.array([int(i)]))
-    state = ctx.state
-    if "normal" in ctx.client_enables:
-        state.normal = tuple(normals[0])
-    if "color" in ctx.client_enables:
-        state.color = tuple(colors[0])
-    glVertex4f(*positions[0])
+    if "normal" in enabled:
+        glNormal3f(*normals[0])
+    if "color" in enabled:
+        glColor4f(*colors[0])
+    for unit in range(MAX_TEXTURE_UNITS):
+        if ("texcoord", unit) in enabled:
+            _texcoord(unit, *texcoords[unit][0])
+    if ctx.immediate is not None and "vertex" in enabled:
+        glVertex4f(*positions[0])
 
 
 # format: (texcoord size, color size, color is ubyte, normal, vertex size)
@@ -1404,11 +1414,11 @@ _INTERLEAVED = {
 def glInterleavedArrays(format, stride, pointer):
     ctx = current()
     _outside_begin(ctx, "glInterleavedArrays")
+    if int(stride) < 0:  # before the format, as Mesa's _mesa_InterleavedArrays
+        _fail(E.GL_INVALID_VALUE, "glInterleavedArrays", "negative stride")
     layout = _INTERLEAVED.get(int(format))
     if layout is None:
         _fail(E.GL_INVALID_ENUM, "glInterleavedArrays", f"{int(format):#x} is not an interleaved format")
-    if int(stride) < 0:
-        _fail(E.GL_INVALID_VALUE, "glInterleavedArrays", "negative stride")
     tex, col, col_ubyte, normal, vert = layout
     col_bytes = 4 if col_ubyte else col * 4
     size = tex * 4 + col_bytes + (12 if normal else 0) + vert * 4
@@ -1655,7 +1665,20 @@ def _query(ctx, pname):
         E.GL_ALIASED_LINE_WIDTH_RANGE: lambda: (1.0, 255.0),
         E.GL_RED_BITS: lambda: (8,), E.GL_GREEN_BITS: lambda: (8,), E.GL_BLUE_BITS: lambda: (8,),
         E.GL_ALPHA_BITS: lambda: (8,), E.GL_DEPTH_BITS: lambda: (24,), E.GL_STENCIL_BITS: lambda: (8,),
+        # found answering INVALID_ENUM where Mesa answers (tests/test_fuzz_errors.py's state read-back)
+        E.GL_POLYGON_OFFSET_FACTOR: lambda: (state.polygon_offset[0],),
+        E.GL_POLYGON_OFFSET_UNITS: lambda: (state.polygon_offset[1],),
+        E.GL_MAX_TEXTURE_COORDS: lambda: (MAX_TEXTURE_UNITS,),
+        E.GL_MAX_TEXTURE_IMAGE_UNITS: lambda: (MAX_TEXTURE_UNITS,),
+        E.GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: lambda: (MAX_TEXTURE_UNITS,),
+        E.GL_RGBA_MODE: lambda: (1,), E.GL_INDEX_MODE: lambda: (0,), E.GL_DOUBLEBUFFER: lambda: (0,),
+        E.GL_RENDER_MODE: lambda: (E.GL_RENDER,), E.GL_SAMPLE_BUFFERS: lambda: (0,), E.GL_AUX_BUFFERS: lambda: (0,),
     }
+    for kind, (size_pname, type_pname, stride_pname) in _ARRAY_QUERIES.items():
+        key = kind if kind != "texcoord" else ("texcoord", state.client_active_texture)
+        for pname, field in ((size_pname, 0), (type_pname, 1), (stride_pname, 2)):
+            if pname is not None:
+                table[pname] = functools.partial(_array_query, ctx, key, field)
     getter = table.get(p)
     if getter is not None:
         return getter()
@@ -1668,6 +1691,23 @@ def _query(ctx, pname):
     from .gltex import texture_query  # pixel store and texture limits live with the textures
 
     return texture_query(ctx, p)
+
+
+_ARRAY_QUERIES = {  # client array -> its glGet pnames for (size, type, stride)
+    "vertex": (E.GL_VERTEX_ARRAY_SIZE, E.GL_VERTEX_ARRAY_TYPE, E.GL_VERTEX_ARRAY_STRIDE),
+    "normal": (None, E.GL_NORMAL_ARRAY_TYPE, E.GL_NORMAL_ARRAY_STRIDE),
+    "color": (E.GL_COLOR_ARRAY_SIZE, E.GL_COLOR_ARRAY_TYPE, E.GL_COLOR_ARRAY_STRIDE),
+    "texcoord": (E.GL_TEXTURE_COORD_ARRAY_SIZE, E.GL_TEXTURE_COORD_ARRAY_TYPE, E.GL_TEXTURE_COORD_ARRAY_STRIDE),
+}
+
+
+def _array_query(ctx, key, field):
+    """(size, GL type, stride) of a client array as glGet reports it; GL's defaults when unset."""
+    array = ctx.client_arrays.get(key)
+    if array is None:
+        return ((3 if key == "normal" else 4, E.GL_FLOAT, 0)[field],)
+    gl_type = next(t for t, d in _TYPES.items() if np.dtype(d) == np.dtype(array.dtype))
+    return ((array.size, gl_type, array.stride)[field],)
 
 
 def _get(pname, function, dtype, convert):

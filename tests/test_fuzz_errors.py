@@ -383,7 +383,10 @@ STATE_QUERIES = _e(
     "GL_LIGHT_MODEL_LOCAL_VIEWER", "GL_LIGHT_MODEL_TWO_SIDE", "GL_COLOR_MATERIAL_FACE",
     "GL_COLOR_MATERIAL_PARAMETER", "GL_ACTIVE_TEXTURE", "GL_CLIENT_ACTIVE_TEXTURE", "GL_LIST_BASE",
     "GL_STENCIL_FUNC", "GL_STENCIL_REF", "GL_STENCIL_VALUE_MASK", "GL_STENCIL_FAIL", "GL_STENCIL_WRITEMASK",
-    "GL_PERSPECTIVE_CORRECTION_HINT", "GL_FOG_HINT")
+    "GL_PERSPECTIVE_CORRECTION_HINT", "GL_FOG_HINT", "GL_POLYGON_OFFSET_FACTOR", "GL_POLYGON_OFFSET_UNITS",
+    "GL_VERTEX_ARRAY_SIZE", "GL_VERTEX_ARRAY_TYPE", "GL_VERTEX_ARRAY_STRIDE", "GL_COLOR_ARRAY_SIZE",
+    "GL_COLOR_ARRAY_TYPE", "GL_COLOR_ARRAY_STRIDE", "GL_NORMAL_ARRAY_TYPE", "GL_NORMAL_ARRAY_STRIDE",
+    "GL_TEXTURE_COORD_ARRAY_SIZE", "GL_TEXTURE_COORD_ARRAY_TYPE", "GL_TEXTURE_COORD_ARRAY_STRIDE")
 LIGHT_QUERIES = LIGHT_VECTORS + LIGHT_SCALARS
 MATERIAL_QUERIES = MATERIAL_PARAMS[:5]
 
@@ -500,10 +503,31 @@ def _same(a, b):
     return np.allclose(a[finite], b[finite], rtol=1e-4, atol=1e-5)
 
 
+_ARRAY_PNAMES = {
+    "glVertexPointer": _e("GL_VERTEX_ARRAY_SIZE", "GL_VERTEX_ARRAY_TYPE", "GL_VERTEX_ARRAY_STRIDE"),
+    "glColorPointer": _e("GL_COLOR_ARRAY_SIZE", "GL_COLOR_ARRAY_TYPE", "GL_COLOR_ARRAY_STRIDE"),
+    "glNormalPointer": _e("GL_NORMAL_ARRAY_TYPE", "GL_NORMAL_ARRAY_STRIDE"),
+    "glTexCoordPointer": _e("GL_TEXTURE_COORD_ARRAY_SIZE", "GL_TEXTURE_COORD_ARRAY_TYPE",
+                            "GL_TEXTURE_COORD_ARRAY_STRIDE"),
+}
+
+
+def _mesa_bug_keys(calls):
+    """State Mesa gets wrong: a gl*Pointer with a negative stride raises GL_INVALID_VALUE on Mesa
+    and still stores its type and stride (the erroring call has a side effect; glenv's has none,
+    as GL says). That array's size/type/stride read-back is not compared after such a call."""
+    keys = set()
+    for name, args in calls:
+        if name in _ARRAY_PNAMES and args[-2] < 0:
+            keys.update(f"get:{pname}" for pname in _ARRAY_PNAMES[name])
+    return keys
+
+
 def disagreements(calls, comparison):
     """The differences between Mesa's records and glenv's, one line each (empty when they agree)."""
     mesa, ours = comparison.oracle, comparison.glenv
     problems = []
+    skipped = _mesa_bug_keys(calls)
     for side, result in (("Mesa", mesa), ("glenv", ours)):
         if result.error:
             problems.append(f"{side} raised: {result.error.strip().splitlines()[-1]}")
@@ -518,7 +542,7 @@ def disagreements(calls, comparison):
             if not _same(theirs, mine):
                 problems.append(f"call {index} {render_call(name, args)} returned {theirs!r} on Mesa, {mine!r} on glenv")
     for key in mesa.records:
-        if key.startswith(("err:", "ret:")):
+        if key.startswith(("err:", "ret:")) or key in skipped:
             continue
         if not _same(mesa.records[key], ours.records.get(key)):
             label = ":".join(_describe(int(part)) if part.isdigit() and int(part) > 8 else part
