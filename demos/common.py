@@ -100,6 +100,18 @@ def cube_faces(environment, size):
     return EnvMap.from_function(environment, "cube", size).data
 
 
+def start_view(width, height, clear_color=(0.1, 0.1, 0.12, 1.0), fovy=40.0):
+    """Clear colour and depth, depth test on, gluPerspective(fovy) and an identity modelview."""
+    glClearColor(*clear_color)
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    glEnable(GL_DEPTH_TEST)
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    gluPerspective(fovy, width / height, 1.0, 20.0)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+
+
 def look(eye, target=(0.0, 0.0, 0.0), up=(0.0, 1.0, 0.0)):
     """gluLookAt(eye, target, up) on the current matrix; returns the 3x3 eye -> world rotation."""
     gluLookAt(*eye, *target, *up)

@@ -51,14 +51,7 @@ def distant_sphere(image, size, slices=96, texgen="vertex"):
 
 def teapot(image, width, height):
     def draw():
-        glClearColor(0.1, 0.1, 0.12, 1.0)
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
-        glEnable(GL_DEPTH_TEST)
-        glMatrixMode(GL_PROJECTION)
-        glLoadIdentity()
-        gluPerspective(40.0, width / height, 1.0, 20.0)
-        glMatrixMode(GL_MODELVIEW)
-        glLoadIdentity()
+        start_view(width, height)
         look(EYE)
         apply_sphere_map(image)
         glutSolidTeapot(1.2)

@@ -49,14 +49,7 @@ def as_sphere_map(photo, width, height):
     image = resize(photo, 256, 256)[::-1]  # GL rows: t = 0 first
 
     def draw():
-        glClearColor(0.1, 0.1, 0.12, 1.0)
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
-        glEnable(GL_DEPTH_TEST)
-        glMatrixMode(GL_PROJECTION)
-        glLoadIdentity()
-        gluPerspective(40.0, width / height, 1.0, 20.0)
-        glMatrixMode(GL_MODELVIEW)
-        glLoadIdentity()
+        start_view(width, height)
         gluLookAt(0.0, 1.4, 4.6, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
         texture_2d(image, wrap=GL_CLAMP_TO_EDGE)
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE)
