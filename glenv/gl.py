@@ -1330,11 +1330,13 @@ def _gather(ctx, order):
 def _check_draw(ctx, mode, count, function):
     _outside_begin(ctx, function)
     # count before mode, as Mesa's validate_DrawArrays/Elements; while compiling these are
-    # compile errors (Mesa's save_DrawArrays): stored in the list, raised now unless GL_COMPILE
-    if int(count) < 0:
-        _compile_fail(ctx, E.GL_INVALID_VALUE, function, "negative count")
-    if int(mode) not in _PRIMITIVES:
-        _compile_fail(ctx, E.GL_INVALID_ENUM, function, f"{int(mode):#x} is not a valid primitive mode")
+    # compile errors (Mesa's save_DrawArrays, which checks the mode first): stored in the list,
+    # raised now unless GL_COMPILE
+    checks = [(int(count) < 0, E.GL_INVALID_VALUE, "negative count"),
+              (int(mode) not in _PRIMITIVES, E.GL_INVALID_ENUM, f"{int(mode):#x} is not a valid primitive mode")]
+    for failed, code, message in (checks[::-1] if ctx.compiler is not None else checks):
+        if failed:
+            _compile_fail(ctx, code, function, message)
     return int(mode)
 
 

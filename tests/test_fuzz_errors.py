@@ -517,9 +517,21 @@ def _mesa_bug_keys(calls):
     and still stores its type and stride (the erroring call has a side effect; glenv's has none,
     as GL says). That array's size/type/stride read-back is not compared after such a call."""
     keys = set()
+    pushed_current = False
     for name, args in calls:
         if name in _ARRAY_PNAMES and args[-2] < 0:
             keys.update(f"get:{pname}" for pname in _ARRAY_PNAMES[name])
+        if name == "glPushAttrib" and args[0] & E.GL_CURRENT_BIT:
+            pushed_current = True
+        if name == "glPopAttrib" and pushed_current:
+            # Mesa bug: glPopAttrib(GL_CURRENT_BIT) restores ctx->Current but not vbo's copy, so
+            # the next glFlush or glBegin/glEnd brings the popped colour back
+            # (glPushAttrib(GL_CURRENT_BIT); glColor3f(0, .5, .4); glPopAttrib(); glFlush()
+            # leaves the colour (0, .5, .4)). The current attributes and the frame (drawn in the
+            # current colour) are not compared after it.
+            keys.update(f"get:{int(pname)}" for pname in _e("GL_CURRENT_COLOR", "GL_CURRENT_NORMAL",
+                                                              "GL_CURRENT_TEXTURE_COORDS"))
+            keys.add("frame")
     return keys
 
 
@@ -550,7 +562,7 @@ def disagreements(calls, comparison):
             problems.append(f"state {label}: Mesa {mesa.records[key]!r}, glenv {ours.records.get(key)!r}")
     if tuple(mesa.pending_errors) != tuple(ours.pending_errors):
         problems.append(f"pending errors: Mesa {mesa.pending_errors}, glenv {ours.pending_errors}")
-    if not problems and comparison.stats is not None and not comparison.ok:
+    if not problems and comparison.stats is not None and not comparison.ok and "frame" not in skipped:
         problems.append(f"frames differ: {comparison.stats}")
     return problems
 
