@@ -318,15 +318,24 @@ def _tex_sub_image(ctx, function, target, level, x, y, width, height, rgba):
 _TARGETS_2D = (E.GL_TEXTURE_2D,) + CUBE_FACES
 
 
-def _validate_image(ctx, function, target, targets, level, internal_format, width, height, border):
+def _validate_image(ctx, function, target, targets, level, internal_format, width, height, border,
+                    format_type=None):
+    """Mesa's order (texture_error_check): target, level, border, negative sizes, then the
+    client format and type (returned checked, when given), the internal format, and only then
+    whether the dimensions are legal."""
     _outside_begin(ctx, function)
     target = _enum(target, targets, function, "texture target")
     level = _check_level(function, level)
-    border = _check_size(function, level, border, width, height)
+    if int(border) not in (0, 1):
+        _fail(E.GL_INVALID_VALUE, function, f"border must be 0 or 1, got {int(border)}")
+    if int(width) < 0 or int(height) < 0:
+        _fail(E.GL_INVALID_VALUE, function, "negative width or height")
+    checked = _check_format_type(function, *format_type) if format_type is not None else None
     _internal_format(function, internal_format)
+    border = _check_size(function, level, border, width, height)
     if target in CUBE_FACES and int(width) != int(height):
         _fail(E.GL_INVALID_VALUE, function, "cube map faces must be square")
-    return target, level, border
+    return target, level, border, checked
 
 
 _PROXIES = (E.GL_PROXY_TEXTURE_1D, E.GL_PROXY_TEXTURE_2D, E.GL_PROXY_TEXTURE_CUBE_MAP, E.GL_PROXY_TEXTURE_3D)
@@ -361,9 +370,9 @@ def glTexImage2D(target, level, internalformat, width, height, border, format, t
         _outside_begin(ctx, "glTexImage2D")
         return _proxy_image(ctx, "glTexImage2D", int(target), level, internalformat, (width, height), border,
                             format, type)
-    target, level, border = _validate_image(ctx, "glTexImage2D", target, _TARGETS_2D, level, internalformat,
-                                            width, height, border)
-    fmt, gl_type = _check_format_type("glTexImage2D", format, type)
+    target, level, border, (fmt, gl_type) = _validate_image(ctx, "glTexImage2D", target, _TARGETS_2D, level,
+                                                            internalformat, width, height, border,
+                                                            (format, type))
     width, height = int(width), int(height)
     rgba = None if pixels is None else decode_pixels(pixels, width, height, fmt, gl_type, ctx.textures.unpack)
     _tex_image("glTexImage2D", target, level, internalformat, width, height, border, rgba)
@@ -376,9 +385,9 @@ def glTexImage1D(target, level, internalformat, width, border, format, type, pix
         _outside_begin(ctx, "glTexImage1D")
         return _proxy_image(ctx, "glTexImage1D", int(target), level, internalformat, (width,), border,
                             format, type)
-    target, level, border = _validate_image(ctx, "glTexImage1D", target, (E.GL_TEXTURE_1D,), level,
-                                            internalformat, width, 1 + 2 * int(border), border)
-    fmt, gl_type = _check_format_type("glTexImage1D", format, type)
+    target, level, border, (fmt, gl_type) = _validate_image(ctx, "glTexImage1D", target, (E.GL_TEXTURE_1D,),
+                                                            level, internalformat, width, 1 + 2 * int(border),
+                                                            border, (format, type))
     width = int(width)
     rgba = None if pixels is None else decode_pixels(pixels, width, 1, fmt, gl_type, ctx.textures.unpack)
     _tex_image("glTexImage1D", target, level, internalformat, width, 1, border, rgba)
@@ -503,7 +512,7 @@ def _copy_tex_sub_image(ctx, target, level, xoffset, yoffset, x, y, width, heigh
 def glCopyTexImage2D(target, level, internalformat, x, y, width, height, border):
     """Framebuffer → texture level (the context's colour buffer; also into cube faces)."""
     ctx = current()
-    target, level, border = _validate_image(ctx, "glCopyTexImage2D", target, _TARGETS_2D, level,
+    target, level, border, _ = _validate_image(ctx, "glCopyTexImage2D", target, _TARGETS_2D, level,
                                             internalformat, width, height, border)
     _copy_tex_image(target, level, internalformat, int(x), int(y), int(width), int(height), border)
 
@@ -524,7 +533,7 @@ def _copy_tex_image_1d(ctx, level, internal_format, x, y, width, border):
 @_entry
 def glCopyTexImage1D(target, level, internalformat, x, y, width, border):
     ctx = current()
-    target, level, border = _validate_image(ctx, "glCopyTexImage1D", target, (E.GL_TEXTURE_1D,), level,
+    target, level, border, _ = _validate_image(ctx, "glCopyTexImage1D", target, (E.GL_TEXTURE_1D,), level,
                                             internalformat, width, 1 + 2 * int(border), border)
     _copy_tex_image_1d(level, internalformat, int(x), int(y), int(width), border)
 

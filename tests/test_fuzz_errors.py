@@ -630,6 +630,8 @@ KNOWN_ERRORS = [
       ("glStencilMask", (0xFFFFFFFF,))], 2, E.GL_NO_ERROR),
     ([("glEnable", (E.GL_COLOR_MATERIAL,)), ("glColor4f", (0.1, 0.2, 0.3, 0.4)),
       ("glDisable", (E.GL_COLOR_MATERIAL,))], 2, E.GL_NO_ERROR),  # the material keeps the tracked colour
+    ([("glTexImage2D", (E.GL_TEXTURE_2D, 0, E.GL_RGBA, 2, 0, 1, 3, E.GL_FLOAT, None))], 0,
+     E.GL_INVALID_ENUM),  # the client format is checked before the dimensions' legality
 ]
 
 
