@@ -1365,9 +1365,6 @@ def glDrawElements(mode, count, type, indices):
     _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order), indexed=True))
 
 
-glDrawElementsui = glDrawElementsus = glDrawElementsub = None  # set below with the typed shortcuts
-
-
 def _draw_elements_typed(gl_type, dtype):
     def draw(mode, indices):
         array = np.asarray(indices, dtype=dtype).ravel()
