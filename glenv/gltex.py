@@ -363,6 +363,27 @@ def _proxy_image(ctx, function, target, level, internal_format, sizes, border, f
         LevelImage(width, height, internal_format, base, border, depth) if fits else None)
 
 
+def _unpacked(ctx, pixels, width, height, fmt, gl_type):
+    """The client image, decoded with the unpack state in force now, or None when there is none
+    or the call's arguments cannot describe one (it then fails with its GL error when it runs)."""
+    if pixels is None or int(fmt) not in _FORMATS or int(gl_type) not in _TYPES:
+        return None
+    if not (0 <= int(width) <= MAX_SIZE + 2 and 0 <= int(height) <= MAX_SIZE + 2):
+        return None  # an illegal size: never allocate for it, the call fails when it runs
+    return decode_pixels(pixels, int(width), int(height), int(fmt), int(gl_type), ctx.textures.unpack)
+
+
+@_recorded
+def _checked_tex_image(ctx, function, targets, target, level, internalformat, width, height, border, fmt, gl_type,
+                       rgba):
+    """glTexImage1D/2D once its pixels are decoded. Recorded as it stands while a list compiles:
+    Mesa unpacks the image at compile time and validates the call when the list runs."""
+    check_height = height if targets != (E.GL_TEXTURE_1D,) else 1 + 2 * int(border)
+    target, level, border, _ = _validate_image(ctx, function, target, targets, level, internalformat, width,
+                                               check_height, border, (fmt, gl_type))
+    _define(ctx, function, target, level, internalformat, int(width), int(height), border, rgba)
+
+
 @_entry
 def glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels=None):
     ctx = current()
@@ -370,12 +391,9 @@ def glTexImage2D(target, level, internalformat, width, height, border, format, t
         _outside_begin(ctx, "glTexImage2D")
         return _proxy_image(ctx, "glTexImage2D", int(target), level, internalformat, (width, height), border,
                             format, type)
-    target, level, border, (fmt, gl_type) = _validate_image(ctx, "glTexImage2D", target, _TARGETS_2D, level,
-                                                            internalformat, width, height, border,
-                                                            (format, type))
-    width, height = int(width), int(height)
-    rgba = None if pixels is None else decode_pixels(pixels, width, height, fmt, gl_type, ctx.textures.unpack)
-    _tex_image("glTexImage2D", target, level, internalformat, width, height, border, rgba)
+    rgba = _unpacked(ctx, pixels, width, height, format, type)
+    _checked_tex_image("glTexImage2D", _TARGETS_2D, target, level, internalformat, width, height, border,
+                       format, type, rgba)
 
 
 @_entry
@@ -385,12 +403,9 @@ def glTexImage1D(target, level, internalformat, width, border, format, type, pix
         _outside_begin(ctx, "glTexImage1D")
         return _proxy_image(ctx, "glTexImage1D", int(target), level, internalformat, (width,), border,
                             format, type)
-    target, level, border, (fmt, gl_type) = _validate_image(ctx, "glTexImage1D", target, (E.GL_TEXTURE_1D,),
-                                                            level, internalformat, width, 1 + 2 * int(border),
-                                                            border, (format, type))
-    width = int(width)
-    rgba = None if pixels is None else decode_pixels(pixels, width, 1, fmt, gl_type, ctx.textures.unpack)
-    _tex_image("glTexImage1D", target, level, internalformat, width, 1, border, rgba)
+    rgba = _unpacked(ctx, pixels, width, 1, format, type)
+    _checked_tex_image("glTexImage1D", (E.GL_TEXTURE_1D,), target, level, internalformat, width, 1, border,
+                       format, type, rgba)
 
 
 def _validate_sub(ctx, function, target, targets, level, width, height):

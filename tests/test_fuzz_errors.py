@@ -632,6 +632,9 @@ KNOWN_ERRORS = [
       ("glDisable", (E.GL_COLOR_MATERIAL,))], 2, E.GL_NO_ERROR),  # the material keeps the tracked colour
     ([("glTexImage2D", (E.GL_TEXTURE_2D, 0, E.GL_RGBA, 2, 0, 1, 3, E.GL_FLOAT, None))], 0,
      E.GL_INVALID_ENUM),  # the client format is checked before the dimensions' legality
+    ([("glNewList", (1, E.GL_COMPILE)), ("glTexImage2D", (E.GL_TEXTURE_2D, 0, E.GL_RGBA, 0, 0, 0, 0,
+                                                           E.GL_UNSIGNED_BYTE, None)),
+      ("glEndList", ()), ("glCallList", (1,))], 3, E.GL_INVALID_ENUM),  # compiled as is, fails when run
 ]
 
 
