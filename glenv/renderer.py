@@ -6,6 +6,7 @@ only when it changed since the last draw.
 import ctypes
 import functools
 import math
+import weakref
 from dataclasses import replace
 
 import moderngl
@@ -125,6 +126,8 @@ class Renderer:
         self.applied = {}
         self.draw_calls = 0
         self._point_keys = {}  # ShaderKey -> the same key with point_snap
+        self._affine_keys = {}  # (ShaderKey, the batch's q-is-1 per unit) -> the key with `affine` set
+        self._q_ones = weakref.WeakKeyDictionary()  # Batch -> per unit: is q 1 at every vertex
         # moderngl turns these on at start; GL starts with them off
         self.raw.glDisable(E.GL_PROGRAM_POINT_SIZE)
         self.raw.glDisable(E.GL_TEXTURE_CUBE_MAP_SEAMLESS)
@@ -207,6 +210,8 @@ class Renderer:
         key = key_of(state, textures, self.context.texgen)
         if batch.kind == POINTS:
             key = self._point_keys.get(key) or self._point_keys.setdefault(key, replace(key, point_snap=True))
+        if key.units:
+            key = self._affine_key(key, batch)
         program = self.programs.get(key)
         self.apply_draw_state(state)
         self._set_uniforms(state, key, program)
@@ -221,6 +226,21 @@ class Renderer:
             gpu = batch.gpu[flat] = GpuBatch(self.mgl, batch, flat)
         gpu.vao(program).render(_MODES[batch.kind], vertices=gpu.count)
         self.draw_calls += 1
+
+    def _affine_key(self, key, batch):
+        """`key` with `affine` set on the units whose q is exactly 1 at every vertex of `batch`
+        (q not generated, an identity texture matrix, every vertex's q 1): their lookups skip
+        the division by the interpolated q, which is then 1 up to rounding anyway."""
+        ones = self._q_ones.get(batch)
+        if ones is None:
+            ones = self._q_ones[batch] = tuple(bool((q == 1.0).all()) for q in batch.texcoords[:, :, 3])
+        cached = self._affine_keys.get((key, ones))
+        if cached is None:
+            units = tuple(replace(unit, affine=True) if (unit.target and not unit.texgen[3] and not unit.texture_matrix
+                                                         and index < len(ones) and ones[index]) else unit
+                          for index, unit in enumerate(key.units))
+            cached = self._affine_keys[(key, ones)] = replace(key, units=units)
+        return cached
 
     def _set_uniforms(self, state, key, program):
         u = _Uniforms(program)

@@ -33,6 +33,7 @@ class UnitKey:
     clamp: int = 0  # GL_CLAMP under linear filtering: bits s=1, t=2, r=4 clamped to [0,1] in the shader
     combine: tuple = ()  # GL_COMBINE settings in gltex.COMBINE_ORDER; () for the other env modes
     texture_matrix: bool = True  # False when the unit's texture matrix is the identity (Mesa keys this too)
+    affine: bool = False  # q is exactly 1 at every vertex (set by the renderer per batch): no division by q
 
 
 @dataclass(frozen=True)
@@ -199,6 +200,7 @@ def preamble(key):
             d[f"UNIT{i}_ENV"] = unit.env_mode
             d[f"UNIT{i}_FORMAT"] = unit.base_format
             d[f"UNIT{i}_CLAMP"] = unit.clamp
+            d[f"UNIT{i}_AFFINE"] = int(unit.affine)
             d[f"UNIT{i}_COMBINE"] = int(bool(unit.combine))
             if unit.combine:
                 c = unit.combine  # rgb, alpha, src0..2 rgb, src0..2 alpha, op0..2 rgb, op0..2 alpha, scales

@@ -26,18 +26,38 @@ uniform vec4 u_env_color[NUM_UNITS];
 #if UNIT0_TARGET
 in vec4 v_texcoord0;
 uniform UNIT0_SAMPLER u_sampler0;
+#if UNIT0_AFFINE
+#define TEXCOORD0 vec4(v_texcoord0.xyz, 1.0)  // q is 1 at every vertex: no division
+#else
+#define TEXCOORD0 v_texcoord0
+#endif
 #endif
 #if UNIT1_TARGET
 in vec4 v_texcoord1;
 uniform UNIT1_SAMPLER u_sampler1;
+#if UNIT1_AFFINE
+#define TEXCOORD1 vec4(v_texcoord1.xyz, 1.0)  // q is 1 at every vertex: no division
+#else
+#define TEXCOORD1 v_texcoord1
+#endif
 #endif
 #if UNIT2_TARGET
 in vec4 v_texcoord2;
 uniform UNIT2_SAMPLER u_sampler2;
+#if UNIT2_AFFINE
+#define TEXCOORD2 vec4(v_texcoord2.xyz, 1.0)  // q is 1 at every vertex: no division
+#else
+#define TEXCOORD2 v_texcoord2
+#endif
 #endif
 #if UNIT3_TARGET
 in vec4 v_texcoord3;
 uniform UNIT3_SAMPLER u_sampler3;
+#if UNIT3_AFFINE
+#define TEXCOORD3 vec4(v_texcoord3.xyz, 1.0)  // q is 1 at every vertex: no division
+#else
+#define TEXCOORD3 v_texcoord3
+#endif
 #endif
 
 out vec4 out_color;
@@ -83,43 +103,43 @@ void main() {
     vec4 primary_color = color;  // GL_PRIMARY_COLOR for GL_COMBINE
     mat4 crossbar = mat4(0.0);  // each unit's texture sample, for GL_TEXTUREn combine sources
 #if CROSSBAR && UNIT0_TARGET
-    CROSSBAR_SAMPLE(0, u_sampler0, v_texcoord0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_CLAMP);
+    CROSSBAR_SAMPLE(0, u_sampler0, TEXCOORD0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_CLAMP);
 #endif
 #if CROSSBAR && UNIT1_TARGET
-    CROSSBAR_SAMPLE(1, u_sampler1, v_texcoord1, UNIT1_FRAGMENT_TEXGEN, UNIT1_FRAGMENT, UNIT1_CLAMP);
+    CROSSBAR_SAMPLE(1, u_sampler1, TEXCOORD1, UNIT1_FRAGMENT_TEXGEN, UNIT1_FRAGMENT, UNIT1_CLAMP);
 #endif
 #if CROSSBAR && UNIT2_TARGET
-    CROSSBAR_SAMPLE(2, u_sampler2, v_texcoord2, UNIT2_FRAGMENT_TEXGEN, UNIT2_FRAGMENT, UNIT2_CLAMP);
+    CROSSBAR_SAMPLE(2, u_sampler2, TEXCOORD2, UNIT2_FRAGMENT_TEXGEN, UNIT2_FRAGMENT, UNIT2_CLAMP);
 #endif
 #if CROSSBAR && UNIT3_TARGET
-    CROSSBAR_SAMPLE(3, u_sampler3, v_texcoord3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_CLAMP);
+    CROSSBAR_SAMPLE(3, u_sampler3, TEXCOORD3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_CLAMP);
 #endif
 #if UNIT0_TARGET && UNIT0_COMBINE
-    APPLY_COMBINE(0, u_sampler0, v_texcoord0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_CLAMP,
+    APPLY_COMBINE(0, u_sampler0, TEXCOORD0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_CLAMP,
                   UNIT0_COMBINE_ARGS);
 #elif UNIT0_TARGET
-    APPLY_UNIT(0, u_sampler0, v_texcoord0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_ENV, UNIT0_FORMAT,
+    APPLY_UNIT(0, u_sampler0, TEXCOORD0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_ENV, UNIT0_FORMAT,
                UNIT0_CLAMP);
 #endif
 #if UNIT1_TARGET && UNIT1_COMBINE
-    APPLY_COMBINE(1, u_sampler1, v_texcoord1, UNIT1_FRAGMENT_TEXGEN, UNIT1_FRAGMENT, UNIT1_CLAMP,
+    APPLY_COMBINE(1, u_sampler1, TEXCOORD1, UNIT1_FRAGMENT_TEXGEN, UNIT1_FRAGMENT, UNIT1_CLAMP,
                   UNIT1_COMBINE_ARGS);
 #elif UNIT1_TARGET
-    APPLY_UNIT(1, u_sampler1, v_texcoord1, UNIT1_FRAGMENT_TEXGEN, UNIT1_FRAGMENT, UNIT1_ENV, UNIT1_FORMAT,
+    APPLY_UNIT(1, u_sampler1, TEXCOORD1, UNIT1_FRAGMENT_TEXGEN, UNIT1_FRAGMENT, UNIT1_ENV, UNIT1_FORMAT,
                UNIT1_CLAMP);
 #endif
 #if UNIT2_TARGET && UNIT2_COMBINE
-    APPLY_COMBINE(2, u_sampler2, v_texcoord2, UNIT2_FRAGMENT_TEXGEN, UNIT2_FRAGMENT, UNIT2_CLAMP,
+    APPLY_COMBINE(2, u_sampler2, TEXCOORD2, UNIT2_FRAGMENT_TEXGEN, UNIT2_FRAGMENT, UNIT2_CLAMP,
                   UNIT2_COMBINE_ARGS);
 #elif UNIT2_TARGET
-    APPLY_UNIT(2, u_sampler2, v_texcoord2, UNIT2_FRAGMENT_TEXGEN, UNIT2_FRAGMENT, UNIT2_ENV, UNIT2_FORMAT,
+    APPLY_UNIT(2, u_sampler2, TEXCOORD2, UNIT2_FRAGMENT_TEXGEN, UNIT2_FRAGMENT, UNIT2_ENV, UNIT2_FORMAT,
                UNIT2_CLAMP);
 #endif
 #if UNIT3_TARGET && UNIT3_COMBINE
-    APPLY_COMBINE(3, u_sampler3, v_texcoord3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_CLAMP,
+    APPLY_COMBINE(3, u_sampler3, TEXCOORD3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_CLAMP,
                   UNIT3_COMBINE_ARGS);
 #elif UNIT3_TARGET
-    APPLY_UNIT(3, u_sampler3, v_texcoord3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_ENV, UNIT3_FORMAT,
+    APPLY_UNIT(3, u_sampler3, TEXCOORD3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_ENV, UNIT3_FORMAT,
                UNIT3_CLAMP);
 #endif
 #if FOG
