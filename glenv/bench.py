@@ -503,7 +503,7 @@ def format_table(rows, markdown=False):
 
 def cost(row):
     """The time a cell costs, in ms: its median process CPU time per frame where measured (steady
-    on a shared machine; equal to wall time on an idle one), else the median wall time."""
+    on a shared machine; it counts llvmpipe's threads on every core), else the median wall time."""
     return row.get("cpu_ms", row["ms"])
 
 
