@@ -121,14 +121,22 @@ def image_compare(request):
 
 
 @pytest.fixture(scope="session")
-def oracle():
-    """Mesa's fixed-function pipeline (glenv.oracle): `.run_oracle`, `.run_glenv`,
-    `.compare_programs`, `.info`. Skips when PyOpenGL or Mesa's EGL is missing."""
+def needs_oracle():
+    """Skips, saying why, where Mesa's fixed-function oracle cannot run (no PyOpenGL, no EGL
+    compatibility context); `pytestmark = pytest.mark.usefixtures("needs_oracle")` for a module."""
     from glenv import oracle as module
 
     available, reason = module.oracle_available()
     if not available:
-        pytest.skip(reason)
+        pytest.skip(f"the Mesa oracle is unavailable: {reason}")
+
+
+@pytest.fixture(scope="session")
+def oracle(needs_oracle):
+    """Mesa's fixed-function pipeline (glenv.oracle): `.run_oracle`, `.run_glenv`,
+    `.compare_programs`, `.info`. Skips when PyOpenGL or Mesa's EGL is missing."""
+    from glenv import oracle as module
+
     return types.SimpleNamespace(
         run_oracle=module.run_oracle, run_glenv=module.run_glenv,
         compare_programs=module.compare_programs, info=module.get_oracle(True).info,

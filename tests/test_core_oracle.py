@@ -15,11 +15,7 @@ from glenv import oracle as O
 W, H = 192, 160
 
 
-@pytest.fixture(scope="module", autouse=True)
-def need_oracle():
-    available, reason = O.oracle_available()
-    if not available:
-        pytest.skip(f"no Mesa oracle: {reason}")
+pytestmark = pytest.mark.usefixtures("needs_oracle")
 
 
 PRELUDE = '''

@@ -11,11 +11,7 @@ import pytest
 from glenv import oracle as O
 
 
-@pytest.fixture(scope="module", autouse=True)
-def need_oracle():
-    available, reason = O.oracle_available()
-    if not available:
-        pytest.skip(f"no Mesa oracle: {reason}")
+pytestmark = pytest.mark.usefixtures("needs_oracle")
 
 
 HEADER = '''

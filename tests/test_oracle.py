@@ -14,11 +14,7 @@ from glenv import oracle as O
 ROOT = Path(__file__).resolve().parent.parent
 
 
-@pytest.fixture(scope="module", autouse=True)
-def need_oracle():
-    available, reason = O.oracle_available()
-    if not available:
-        pytest.skip(reason)
+pytestmark = pytest.mark.usefixtures("needs_oracle")
 
 
 def program(body, imports="from OpenGL.GL import *"):

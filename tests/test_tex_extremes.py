@@ -17,11 +17,6 @@ from glenv import oracle as O
 W, H = 64, 48
 
 
-@pytest.fixture(scope="module")
-def need_oracle():
-    available, reason = O.oracle_available()
-    if not available:
-        pytest.skip(f"the Mesa oracle is unavailable: {reason}")
 
 
 HEAD = '''
@@ -131,7 +126,7 @@ record("p", np.frombuffer(glReadPixels(W // 2, H // 2, 1, 1, GL_RGBA, GL_UNSIGNE
     assert s > 0.99  # the probe really is next to the rim
 
 
-def test_eye_at_the_origin(need_oracle):
+def test_eye_at_the_origin(needs_oracle):
     """pe = 0: u = 0, r = 0, (s,t) = (0.5, 0.5) for SPHERE_MAP; REFLECTION_MAP gives 0 → +Z centre."""
     body = """
 ortho(); st_texture(); sphere_gen()
@@ -159,7 +154,7 @@ record("row", np.frombuffer(glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE),
 
 @pytest.mark.parametrize("mode", ["0", "GL_NORMALIZE", "GL_RESCALE_NORMAL"])
 @pytest.mark.parametrize("scale", [1.0, 0.5])
-def test_zero_and_unnormalized_normals(mode, scale, need_oracle):
+def test_zero_and_unnormalized_normals(mode, scale, needs_oracle):
     """Zero, tiny and long normals under NORMALIZE / RESCALE_NORMAL / neither: same as Mesa,
     except that glenv never produces NaN from the zero normal (Mesa's normalize of 0 may)."""
     body = NORMALS_BODY.replace("@MODE@", mode).replace("@SCALE@", repr(scale))
@@ -200,7 +195,7 @@ record("frame", np.frombuffer(glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE
 
 
 @pytest.mark.parametrize("mode", ["GL_OBJECT_LINEAR", "GL_EYE_LINEAR"])
-def test_vertices_with_w_not_one_and_negative(mode, need_oracle):
+def test_vertices_with_w_not_one_and_negative(mode, needs_oracle):
     comparison = run(W_BODY.replace("@MODE@", mode))
     ours, mesa = comparison.glenv.records["frame"], comparison.oracle.records["frame"]
     assert (ours[..., 3] > 0).sum() == 4  # four points; the w < 0 triangle is clipped away
@@ -230,7 +225,7 @@ record("modelview", glGetFloatv(GL_MODELVIEW_MATRIX))
     "glScalef(0.0, 1.0, 1.0)",  # singular: Mesa's inverse is the identity
     "glTranslatef(1e6, 0, 0); glScalef(1e-3, 1e-3, 1e-3)",
 ], ids=["translated", "mirrored", "singular", "huge-tiny"])
-def test_eye_planes_under_modelviews(ops, need_oracle):
+def test_eye_planes_under_modelviews(ops, needs_oracle):
     comparison = run(PLANES_BODY.replace("@OPS@", ops))
     ours, mesa = comparison.glenv.records["plane"], comparison.oracle.records["plane"]
     assert np.all(np.isfinite(ours))
@@ -255,7 +250,7 @@ record("frame", np.frombuffer(glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE
 """
 
 
-def test_projective_texture_matrix_q_negative_matches_mesa(need_oracle):
+def test_projective_texture_matrix_q_negative_matches_mesa(needs_oracle):
     """A projective row (q = 1 + 0.5 s) and q < 0 inputs: Mesa divides by q; so does glenv."""
     matrix = (1, 0, 0, 0.5, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1)  # column-major: q' = q + 0.5 s
     comparison = run(Q_BODY.replace("@MATRIX@", repr(matrix)))
@@ -301,7 +296,7 @@ CUBE_DIRECTIONS = [(1, 1, 0), (1, -1, 0), (-1, 1, 0), (0, 1, 1), (0, 1, -1), (1,
                    (0.0, -0.0, 0.0), (-0.0, -0.0, -0.0), (1e-30, 0.0, 0.0), (0.0, 2.0, 0.0), (0.0, 0.0, -3.0)]
 
 
-def test_cube_edges_corners_signed_zeros_and_the_zero_vector(need_oracle):
+def test_cube_edges_corners_signed_zeros_and_the_zero_vector(needs_oracle):
     """Ties and zeros choose the face as llvmpipe does (z over y over x, sign bit; 0 → +Z centre)."""
     comparison = run(CUBE_BODY.replace("@DIRECTIONS@", repr(CUBE_DIRECTIONS)))
     ours, mesa = comparison.glenv.records["frame"], comparison.oracle.records["frame"]
@@ -315,7 +310,7 @@ def test_cube_edges_corners_signed_zeros_and_the_zero_vector(need_oracle):
     assert tuple(ours[y, x, :3]) == (127, 0, 127)  # +Z is magenta here
 
 
-def test_one_by_one_and_maximum_size_textures(need_oracle):
+def test_one_by_one_and_maximum_size_textures(needs_oracle):
     body = """
 ortho()
 tex = glGenTextures(2)
@@ -369,7 +364,7 @@ for i in range(n // 2):
 
 
 @pytest.mark.parametrize("dist,near", [(1e6, 1e-2), (3.0, 1e-6)], ids=["huge-translation", "tiny-near"])
-def test_huge_translation_and_tiny_near_plane(dist, near, need_oracle):
+def test_huge_translation_and_tiny_near_plane(dist, near, needs_oracle):
     """Finite and as Mesa inside the silhouette. At 1e6 the float32 vertex transform (glenv:
     P·(MV·p); Mesa: one concatenated matrix) rounds silhouette coverage differently, so a few
     rim pixels may differ in coverage: at most 0.5% of pixels, and none inside the sphere."""

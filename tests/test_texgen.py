@@ -19,11 +19,6 @@ W, H = 192, 160
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 
-@pytest.fixture(scope="module")
-def need_oracle():
-    available, reason = O.oracle_available()
-    if not available:
-        pytest.skip(f"the Mesa oracle is unavailable: {reason}")
 
 
 SCENE = '''
@@ -205,13 +200,13 @@ SCENES = {
 
 
 @pytest.mark.parametrize("name", sorted(SCENES))
-def test_texgen_scene_matches_mesa(name, need_oracle):
+def test_texgen_scene_matches_mesa(name, needs_oracle):
     comparison = O.compare_programs(SCENE.replace("PARAMS", repr(SCENES[name])), W, H)
     comparison.assert_close(name=f"texgen-{name}")
     assert comparison.stats.rms <= 2.0 and comparison.stats.bad_fraction <= 0.005
 
 
-def test_fragment_hint_keeps_linear_texgen_and_differs_for_sphere_map(need_oracle):
+def test_fragment_hint_keeps_linear_texgen_and_differs_for_sphere_map(needs_oracle):
     """Under GL_NICEST, OBJECT/EYE_LINEAR are unchanged (still match Mesa); a coarse sphere map changes."""
     linear = SCENE.replace("PARAMS", repr(SCENES["eye-plane-translated-modelview"]))
     O.compare_programs(linear, W, H, texgen="fragment").assert_close(name="texgen-hint-linear")
@@ -262,7 +257,7 @@ def draw():
 '''
 
 
-def test_dynamic_cube_map_by_copy(need_oracle):
+def test_dynamic_cube_map_by_copy(needs_oracle):
     comparison = O.compare_programs(CUBE_COPY, W, H)
     comparison.assert_close(name="texgen-cube-copy")
     frame = comparison.glenv.frame

@@ -1,10 +1,9 @@
 """glPushAttrib(GL_TEXTURE_BIT) saves and glPopAttrib restores the bound textures' parameters."""
 import pytest
 
-from glenv.oracle import compare_programs, oracle_available
+from glenv.oracle import compare_programs
 
-available, reason = oracle_available()
-pytestmark = pytest.mark.skipif(not available, reason=reason)
+pytestmark = pytest.mark.usefixtures("needs_oracle")
 
 SOURCE = """
 from OpenGL.GL import *

@@ -14,11 +14,7 @@ from glenv import oracle as O
 W, H = 192, 160
 
 
-@pytest.fixture(scope="module", autouse=True)
-def need_oracle():
-    available, reason = O.oracle_available()
-    if not available:
-        pytest.skip(f"the Mesa oracle is unavailable: {reason}")
+pytestmark = pytest.mark.usefixtures("needs_oracle")
 
 
 # One template: a textured quad, tilted in perspective when TILT, with per-vertex colours.
