@@ -1,10 +1,11 @@
-"""The `glenv` command: render | run | convert | bench | info.
+"""The `glenv` command: render | run | convert | bench | info | diff.
 
     glenv render                      # the built-in default: a teapot in a built-in environment
     glenv run program.py -o out.png   # an unmodified PyOpenGL GLUT program, headless
     glenv convert in.hdr out.png --to cube
     glenv bench
     glenv info [--shaders SCENE]
+    glenv diff expected/ actual/ --rms 2 --bad 0.005 -o diffs/
 
 Every failure is one line on stderr ("glenv <command>: ...") and a non-zero exit status
 (2 for bad input, 1 for a failed run); no partial output file is ever left behind.
@@ -147,11 +148,14 @@ def build_parser(argv=()):
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     from glenv import render, runner
 
-    render.add_parser(subparsers)
+    from glenv import batch, diffcmd
+
+    batch.add_render_arguments(render.add_parser(subparsers))
     runner.add_parser(subparsers)
     _add_convert(subparsers)
     _add_bench(subparsers, load="bench" in list(argv)[:1])
     _add_info(subparsers)
+    diffcmd.add_parser(subparsers)
     return parser
 
 

@@ -152,12 +152,22 @@ class Context:
         self.raw = RawGL(load)
         self.owner_thread = threading.get_ident()
         self.closed = False
+        self._initial_state()
+        self._make_framebuffer()
+        from .renderer import Renderer  # the renderer needs a live context to exist
+        from .texture import TextureRegistry
+
+        self.textures = TextureRegistry(self)
+        self.renderer = Renderer(self)
+        _local.context = self
+
+    def _initial_state(self):
         self.state = State()
         # the stencil masks start as all ones of this framebuffer's 8 stencil bits (Mesa reads back 0xFF)
         self.state.stencil_func = (E.GL_ALWAYS, 0, 0xFF)
         self.state.stencil_writemask = 0xFF
-        self.state.viewport = (0, 0, width, height)
-        self.state.scissor_box = (0, 0, width, height)
+        self.state.viewport = (0, 0, self.width, self.height)
+        self.state.scissor_box = (0, 0, self.width, self.height)
         # per-context GL bookkeeping that is not fixed-function state (gl.py owns it)
         self.gl_error = E.GL_NO_ERROR
         self.immediate = None  # the glBegin in progress
@@ -167,13 +177,35 @@ class Context:
         self.list_base = 0
         self.client_arrays = {}
         self.client_enables = set()
-        self._make_framebuffer()
-        from .renderer import Renderer  # the renderer needs a live context to exist
+
+    def reset(self, texgen=None):
+        """Back to the GL state of a new context of this size (objects deleted, colour and depth
+        cleared to zero), keeping the compiled programs: glenv.batch runs program after program
+        on one context without a context or shader compile each."""
         from .texture import TextureRegistry
 
+        self.make_current()
+        for display_list in self.lists.values():
+            if display_list is not None:
+                display_list.release()
+        for texture in list(self.textures.objects.values()) + list(self.textures.defaults.values()):
+            texture.release()
         self.textures = TextureRegistry(self)
-        self.renderer = Renderer(self)
-        _local.context = self
+        if texgen is not None:
+            self.texgen = texgen
+        self._initial_state()
+        raw = self.raw
+        for cap in (E.GL_SCISSOR_TEST, E.GL_STENCIL_TEST, E.GL_DEPTH_TEST, E.GL_BLEND):
+            raw.glDisable(cap)
+        raw.glColorMask(1, 1, 1, 1)
+        raw.glDepthMask(1)
+        raw.glStencilMask(0xFF)
+        raw.glClearColor(0.0, 0.0, 0.0, 0.0)
+        raw.glClearDepth(1.0)
+        raw.glClearStencil(0)
+        raw.glClear(E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT | E.GL_STENCIL_BUFFER_BIT)
+        self.renderer.invalidate()
+        return self
 
     def _make_framebuffer(self):
         raw = self.raw

@@ -53,6 +53,7 @@ import math
 import os
 import sys
 import time
+import weakref
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -608,6 +609,44 @@ def _source(name, defines):
     return "\n".join(lines + [(root / "mapping.glsl").read_text(), (root / name).read_text()])
 
 
+class RenderPrograms:
+    """The shaders/render programs compiled on one context, shared by every SceneRenderer on it
+    (glenv.batch renders scene after scene on one context). stats: compiled and hits."""
+
+    def __init__(self, mgl):
+        self.mgl = mgl
+        self.entries = {}  # (vert, frag, defines) -> (program, description)
+        self.stats = {"compiled": 0, "hits": 0}
+
+    def get(self, key, label):
+        entry = self.entries.get(key)
+        if entry is None:
+            vert, frag, defines = key
+            defines = dict(defines)
+            program = self.mgl.program(vertex_shader=_source(vert, defines), fragment_shader=_source(frag, defines))
+            entry = self.entries[key] = (program, label + " " + " ".join(f"{k}={v}" for k, v in defines.items()))
+            self.stats["compiled"] += 1
+        else:
+            self.stats["hits"] += 1
+        return entry
+
+    def release(self):
+        for program, _ in self.entries.values():
+            program.release()
+        self.entries.clear()
+
+
+_render_programs = weakref.WeakKeyDictionary()  # glenv Context -> RenderPrograms
+
+
+def render_programs(ctx):
+    """The RenderPrograms of the glenv Context `ctx` (made on first use)."""
+    cache = _render_programs.get(ctx)
+    if cache is None:
+        cache = _render_programs[ctx] = RenderPrograms(ctx.mgl)
+    return cache
+
+
 @dataclass
 class RenderReport:
     image: np.ndarray = None                             # (H, W, 4) float32, top row first
@@ -762,8 +801,7 @@ class SceneRenderer:
     def _program(self, vert, frag, defines, label):
         key = (vert, frag, tuple(sorted(defines.items())))
         if key not in self.programs:
-            program = self.mgl.program(vertex_shader=_source(vert, defines), fragment_shader=_source(frag, defines))
-            self.programs[key] = (program, label + " " + " ".join(f"{k}={v}" for k, v in defines.items()))
+            self.programs[key] = render_programs(self.ctx).get(key, label)
         return self.programs[key][0]
 
     def _setup(self):
@@ -909,16 +947,18 @@ class SceneRenderer:
             pass
 
     def release(self):
-        self._forget_converter()
+        """Frees what this scene made; the programs and the GPU converter stay with a context
+        the caller owns (the next scene on it reuses them), and go with one made here."""
+        if self.own_ctx:
+            self._forget_converter()
         for tex in self.textures:
             tex.release()
         self.textures = []
-        for program, _ in self.programs.values():
-            program.release()
         self.programs = {}
         for obj in (self.vbo, self.ibo, self.fbo, self.color, self.depth):
             obj.release()
         if self.own_ctx:
+            render_programs(self.ctx).release()
             self.ctx.close()
 
 
@@ -1085,9 +1125,14 @@ class FixedFunctionRenderer(SceneRenderer):
         return []
 
     def release(self):
-        self._forget_converter()
         if self.own_ctx:
+            self._forget_converter()
             self.ctx.close()
+            return
+        names = [n for n in (self.cube_name, self.sphere_name, self.base_name) if n is not None]
+        if names:  # a context the caller keeps: the next scene on it starts with no textures of ours
+            self.ctx.make_current()
+            self.gl.glDeleteTextures(names)
 
 
 def make_renderer(scene, ctx=None):
@@ -1205,9 +1250,23 @@ def _triple(text, name):
 
 def scenes_from_args(args):
     """The validated scenes the command line asks for (options applied over each file)."""
+    scenes = [load_scene(path) for path in args.scenes] or [Scene()]
+    if args.output and len(scenes) > 1:
+        raise RenderError("-o names one output: with several scene files, set output in each file "
+                          "(or give a pattern such as out/{scene}.png)")
+    out = []
+    for scene in scenes:
+        scene = apply_overrides(scene, args)
+        if args.output:
+            scene.output = args.output
+        out.append(scene.validated())
+    return out
+
+
+def apply_overrides(scene, args):
+    """A copy of `scene` with the command line's scene options (not -o) set over it."""
     from .runner import parse_size
 
-    scenes = [load_scene(path) for path in args.scenes] or [Scene()]
     overrides = {k: getattr(args, k) for k in ("object", "environment", "environment_layout", "mapping",
                                                 "intermediate", "omap", "evaluation", "background",
                                                 "supersampling", "base_texture", "texenv", "reflectivity",
@@ -1218,21 +1277,14 @@ def scenes_from_args(args):
             overrides["size"] = parse_size(args.size)
         except RunError as exc:
             raise RenderError(str(exc)) from None
-    if args.output and len(scenes) > 1:
-        raise RenderError("-o names one output: with several scene files, set output in each file")
-    out = []
-    for scene in scenes:
-        scene = dataclasses.replace(scene, **overrides)
-        if args.output:
-            scene.output = args.output
-        if args.eye:
-            scene.camera.eye = _triple(args.eye, "eye")
-        if args.target:
-            scene.camera.target = _triple(args.target, "target")
-        if args.fov is not None:
-            scene.camera.fov = args.fov
-        out.append(scene.validated())
-    return out
+    scene = dataclasses.replace(scene, camera=dataclasses.replace(scene.camera), **overrides)
+    if args.eye:
+        scene.camera.eye = _triple(args.eye, "eye")
+    if args.target:
+        scene.camera.target = _triple(args.target, "target")
+    if args.fov is not None:
+        scene.camera.fov = args.fov
+    return scene
 
 
 def _frame_path(output, index, frames):

@@ -175,11 +175,13 @@ def _check_output(output):
 
 
 def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0, argv=(),
-        backend=None, texgen=None, inspect=None):
+        backend=None, texgen=None, inspect=None, create_context=None):
     """Run `script` headlessly; returns RunResult, raises RunError (one line, exit code).
 
     output: a .png path (the last frame), a pattern with %d (every frame), or None.
     inspect: called with the glenv Context once the program has run, before it is closed.
+    create_context(width, height): the program's context; one it returns stays open (glenv.batch
+    reuses one per worker). Default: a new glenv.Context, closed after the run.
     """
     from . import glut
 
@@ -199,7 +201,9 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
             result.frames[:] = [(index, rgba)]
         result.captured = index + 1
 
-    def create_context(width, height):
+    own_context = create_context is None
+
+    def new_context(width, height):
         from .context import Context
 
         kwargs = {}
@@ -210,7 +214,7 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
         return Context(width, height, **kwargs)
 
     session = glut.HeadlessSession(frames=frames, size=size, keys=keys, special=special, fps=fps,
-                                   on_frame=on_frame, create_context=create_context)
+                                   on_frame=on_frame, create_context=create_context or new_context)
     name = os.path.basename(script)
     try:
         execute_program(script, session, None, argv)
@@ -231,7 +235,7 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
     finally:
         if inspect is not None and session.context is not None:
             inspect(session.context)
-        if session.context is not None and hasattr(session.context, "close"):
+        if own_context and session.context is not None and hasattr(session.context, "close"):
             try:
                 session.context.close()
             except Exception:
