@@ -252,6 +252,7 @@ class RunJob:
     options: dict                  # glenv.runner.run's keyword arguments
     outputs: list | None = None    # the expected files, or None: the last frame comes back
     pattern: str | None = None     # runner's printf pattern (every frame) or one path
+    frames: list = field(default_factory=list)  # the frames it should save
 
 
 @dataclass
@@ -677,10 +678,8 @@ def _dask_task(job, environment=None):
     return worker.execute(job)
 
 
-def _dask_stats():
-    from distributed import get_worker
-
-    plugin = get_worker().plugins["glenv"]
+def _dask_stats(dask_worker):
+    plugin = dask_worker.plugins["glenv"]
     return [w.program_stats() for w in plugin.workers.values()]
 
 
@@ -831,7 +830,8 @@ def plan_run(programs, output=None, skip_existing=False, **options):
                 skipped.append(Result(-1, name, list(range(frames)) if len(outputs) > 1 else [frames - 1],
                                       outputs, skipped=True))
                 continue
-        jobs.append(RunJob(len(jobs), name, os.path.abspath(path), dict(options), outputs, pattern))
+        saved = list(range(frames)) if pattern is not None and "%" in pattern else [frames - 1]
+        jobs.append(RunJob(len(jobs), name, os.path.abspath(path), dict(options), outputs, pattern, saved))
     return jobs, skipped
 
 
@@ -859,12 +859,16 @@ class Progress:
     def __init__(self, total, command="render"):
         from .render import _Progress
 
-        self.bar = _Progress(total)
-        self.command = command
+        self.bar = _Progress(total, command=command)
 
     def advance(self, count, label):
-        for _ in range(count):
+        for _ in range(min(count, self.bar.total - self.bar.done)):
             self.bar.step(label)
+
+    def finish(self):
+        """End the bar's line where jobs made fewer frames than planned (a program that exited)."""
+        if 1 < self.bar.total and self.bar.done < self.bar.total:
+            self.bar.stream.write("\n")
 
 
 def write_report(path, results, seconds, extra=None):
@@ -895,6 +899,7 @@ def drive(results, total_frames, command, report=None, stream=None):
                          else f"glenv {command}: {result.name} failed: {result.error}\n")
         progress.advance(max(1, len(result.frames)) if not result.skipped else len(result.frames),
                          result.name)
+    progress.finish()
     seconds = time.perf_counter() - start
     failed = [r for r in done if not r.ok]
     written = sum(len(r.paths) for r in done if r.ok and not r.skipped)
@@ -1002,3 +1007,45 @@ def add_render_arguments(parser):
     """The batch options on `glenv render`'s parser; its handler becomes render_command."""
     add_batch_arguments(parser, "scenes")
     parser.set_defaults(handler=render_command)
+
+
+def _is_batch_run(args):
+    return wants_batch(args) or bool(args.output and "{program}" in args.output)
+
+
+def run_command(args, single):
+    """`glenv run` with many programs (an -o pattern with {program}, or --jobs...): every
+    positional argument is a program (globs too); otherwise `single` (glenv.runner.main)."""
+    from .runner import parse_keys, parse_size, parse_special
+
+    if not _is_batch_run(args):
+        return single(args)
+    check_batch_arguments(args)
+    if args.frames < 1:
+        raise BatchError(f"--frames must be at least 1, got {args.frames}")
+    if not args.fps > 0:
+        raise BatchError(f"--fps must be > 0, got {args.fps}")
+    programs = [args.script, *args.args]
+    output = args.output or ("{program}/{frame:04d}.png" if args.frames > 1 else "{program}.png")
+    options = {"frames": args.frames, "size": parse_size(args.size) if args.size else None,
+               "keys": parse_keys(args.keys), "special": parse_special(args.special), "fps": args.fps,
+               "texgen": args.texgen}
+    jobs, skipped = plan_run(programs, output, args.skip_existing, **options)  # bad input: before any work
+    total = sum(len(j.outputs) for j in jobs) + sum(len(r.paths) for r in skipped)
+    client, own = _client(None, args.scheduler)
+
+    def results():
+        try:
+            yield from skipped
+            yield from execute(jobs, {}, args.jobs or 0, client)
+        finally:
+            if own:
+                client.close()
+    return drive(results(), total, "run", args.report)
+
+
+def add_run_arguments(parser):
+    """The batch options on `glenv run`'s parser (its own options stay glenv.runner's)."""
+    add_batch_arguments(parser, "programs")
+    single = parser.get_default("handler")
+    parser.set_defaults(handler=lambda args: run_command(args, single))

@@ -151,7 +151,7 @@ def build_parser(argv=()):
     from glenv import batch, diffcmd
 
     batch.add_render_arguments(render.add_parser(subparsers))
-    runner.add_parser(subparsers)
+    batch.add_run_arguments(runner.add_parser(subparsers))
     _add_convert(subparsers)
     _add_bench(subparsers, load="bench" in list(argv)[:1])
     _add_info(subparsers)

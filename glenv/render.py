@@ -1185,8 +1185,8 @@ def save_image(path, image):
 class _Progress:
     """A one-line progress bar on stderr (only for more than one frame or scene)."""
 
-    def __init__(self, total, stream=None):
-        self.total, self.done = total, 0
+    def __init__(self, total, stream=None, command="render"):
+        self.total, self.done, self.command = total, 0, command
         self.stream = stream or sys.stderr
         self.start = time.perf_counter()
 
@@ -1197,7 +1197,7 @@ class _Progress:
         width = 24
         filled = int(width * self.done / self.total)
         elapsed = time.perf_counter() - self.start
-        self.stream.write(f"\rglenv render [{'#' * filled}{'-' * (width - filled)}] {self.done}/{self.total} "
+        self.stream.write(f"\rglenv {self.command} [{'#' * filled}{'-' * (width - filled)}] {self.done}/{self.total} "
                           f"{elapsed:5.1f}s {label[:40]:<40}")
         if self.done == self.total:
             self.stream.write("\n")
