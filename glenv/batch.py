@@ -299,8 +299,8 @@ def plan_render(scenes, output=None, skip_existing=False, workers=1, chunk=None)
 
     environments, by_id = {}, {}
     jobs, skipped = [], []
-    if chunk is None:  # enough jobs for every worker, but a scene's frames together where possible
-        chunk = max(1, math.ceil(sum(s.frames for s in scenes) / max(1, 2 * workers)))
+    if chunk is None:  # enough jobs for every worker, a scene's frames together, few lost to a kill
+        chunk = max(1, min(8, math.ceil(sum(s.frames for s in scenes) / max(1, 2 * workers))))
     for bs in scenes:
         scene = bs.scene
         if isinstance(scene.environment, EnvMap):
@@ -486,6 +486,8 @@ class Worker:
         from .runner import run
 
         options = dict(job.options)
+        if job.pattern is not None and "%" not in job.pattern:  # runner makes a frame pattern's folder itself
+            os.makedirs(os.path.dirname(os.path.abspath(job.pattern)), exist_ok=True)
         run_result = run(job.program, output=job.pattern, create_context=self._glut_context(options.get("texgen")),
                          **options)
         result.frames = [index for index, _ in run_result.frames]
@@ -683,6 +685,9 @@ def _dask_stats(dask_worker):
     return [w.program_stats() for w in plugin.workers.values()]
 
 
+CONNECT_TIMEOUT_S = 10
+
+
 def connect(scheduler):
     """A dask Client for tcp://HOST:PORT (BatchError when dask is missing or it cannot connect)."""
     try:
@@ -690,7 +695,7 @@ def connect(scheduler):
     except ImportError:
         raise BatchError("--scheduler needs dask's distributed package: pip install 'glenv[dist]'") from None
     try:
-        return Client(scheduler, timeout="10s")
+        return Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
     except Exception as exc:  # noqa: BLE001 - OSError, TimeoutError...: one line either way
         raise BatchError(f"--scheduler {scheduler}: cannot connect ({_one_line(exc)})", 1) from None
 
