@@ -268,6 +268,7 @@ class Result:
     error: str | None = None
     skipped: bool = False
     worker: int | None = None      # the worker's process id
+    peak_rss_mb: float = 0.0       # the worker's peak resident memory after this job
 
     @property
     def ok(self):
@@ -277,7 +278,7 @@ class Result:
         """The JSON report's entry (no pixels)."""
         return {"job": self.job, "name": self.name, "frames": self.frames, "paths": self.paths,
                 "seconds": round(self.seconds, 4), "error": self.error, "skipped": self.skipped,
-                "worker": self.worker}
+                "worker": self.worker, "peak_rss_mb": round(self.peak_rss_mb, 1)}
 
 
 @dataclass(frozen=True)
@@ -333,6 +334,14 @@ def plan_render(scenes, output=None, skip_existing=False, workers=1, chunk=None)
 def _one_line(exc):
     text = str(exc).strip().splitlines()
     return f"{type(exc).__name__}: {text[0]}" if text and not isinstance(exc, RunError) else (text[0] if text else type(exc).__name__)
+
+
+def peak_rss_mb():
+    """This process's peak resident set size in MiB (Linux: ru_maxrss is in KiB)."""
+    import resource
+
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return peak / (1024 * 1024) if sys.platform == "darwin" else peak / 1024
 
 
 class Worker:
@@ -434,6 +443,7 @@ class Worker:
             result.error = _one_line(exc)
             result.images = []
         result.seconds = time.perf_counter() - start
+        result.peak_rss_mb = peak_rss_mb()
         self.jobs += 1
         return result
 
@@ -562,6 +572,7 @@ class _Slot:
         self.process.start()
         child.close()
         self.job = None
+        self.group = None  # the scene whose renderer it holds
 
 
 class Pool:
@@ -580,13 +591,30 @@ class Pool:
     def __exit__(self, *exc):
         self.close()
 
+    @staticmethod
+    def _next(slot, pending, slots):
+        """The job for an idle worker: the next frames of the scene it has set up, else a scene
+        no worker is on, else a share of the scene with most frames left (its setup is repeated)."""
+        group = slot.group if pending.get(slot.group) else None
+        if group is None:
+            busy = {s.group for s in slots if s.job is not None}
+            free = [g for g in pending if g not in busy]
+            group = free[0] if free else max(pending, key=lambda g: len(pending[g]))
+        job = pending[group].popleft()
+        if not pending[group]:
+            del pending[group]
+        slot.group = group
+        return job
+
     def map(self, jobs):
         """Results as jobs finish."""
-        pending = collections.deque(jobs)
+        pending = collections.OrderedDict()  # scene (or program) -> its jobs, in order
+        for job in jobs:
+            pending.setdefault(job.name, collections.deque()).append(job)
         while pending or any(s.job is not None for s in self.slots):
             for slot in self.slots:
                 if slot.job is None and pending:
-                    slot.job = pending.popleft()
+                    slot.job = self._next(slot, pending, self.slots)
                     try:
                         slot.conn.send(slot.job)
                     except (BrokenPipeError, OSError):

@@ -165,6 +165,7 @@ def builtin_environment():
 
 
 _halved_cache = {}
+_coarser_cache = weakref.WeakKeyDictionary()  # EnvMap -> {face size: the halved lat-long map or None}
 
 
 def _builtin_rgb():
@@ -759,11 +760,13 @@ class SceneRenderer:
         if env.param.name == getattr(param, "name", param) and getattr(param, "rotation", None) is None:
             return env
         if env.param.name == "latlong":  # a source far finer than the target only costs time
-            data = env.data[0]
-            while data.shape[1] > 8 * size and data.shape[0] % 2 == 0 and data.shape[1] % 2 == 0:
-                data = _halve(data)
-            if data is not env.data[0]:
-                env = EnvMap(data.astype(np.float32), "latlong")
+            per_env = _coarser_cache.setdefault(env, {})  # every scene on this map needs the same
+            if size not in per_env:
+                data = env.data[0]
+                while data.shape[1] > 8 * size and data.shape[0] % 2 == 0 and data.shape[1] % 2 == 0:
+                    data = _halve(data)
+                per_env[size] = EnvMap(data.astype(np.float32), "latlong") if data is not env.data[0] else None
+            env = per_env[size] or env
         try:  # glenv.envmap's GPU converter on this context: ~10x less CPU than the float64 path
             converted = env.convert(param, size=size, device="gpu", ctx=self.mgl, filter=filter, samples=samples)
         except Exception:  # noqa: BLE001 - any GPU failure: the CPU path computes the same map
