@@ -1213,7 +1213,9 @@ def add_parser(subparsers):
         description="Render a reflective object in an environment map. With no arguments: a teapot "
                     f"in the built-in studio environment, written to ./{DEFAULT_OUTPUT}. "
                     "Scene files (TOML) may be given; options override their values.")
-    p.add_argument("scenes", nargs="*", metavar="SCENE.toml", help="scene files (default: the built-in scene)")
+    p.add_argument("scenes", nargs="*", metavar="SCENE.toml",
+                   help="scene files, scene lists (TOML [[scenes]] or JSON) or globs of them "
+                        "(default: the built-in scene)")
     p.add_argument("--object", help="sphere | teapot | torus | cube | FILE.obj")
     p.add_argument("--environment", "--env", dest="environment",
                    help="environment map: a file or a folder of six faces (default: built-in studio)")
@@ -1236,7 +1238,8 @@ def add_parser(subparsers):
     p.add_argument("--reflectivity", type=float, help="decal blend factor (default 0.6)")
     p.add_argument("--tessellation", type=int, help="sphere/torus slices")
     p.add_argument("--frames", type=int, default=1, help="frames of a camera orbit (output needs %%04d)")
-    p.add_argument("-o", "--output", help=f".png or .exr (default {DEFAULT_OUTPUT}; a scene's own output)")
+    p.add_argument("-o", "--output", help=f".png or .exr (default {DEFAULT_OUTPUT}; a scene's own output); "
+                                          "for many scenes a pattern such as out/{scene}/{frame:04d}.png")
     p.set_defaults(handler=main)
     return p
 
