@@ -34,11 +34,7 @@ import glenv
 import glenv.gl as gl
 from glenv import enums as E
 
-try:  # textures arrive with glenv.gltex; without it the soak runs without them
-    from glenv import gltex  # noqa: F401
-    HAVE_TEXTURES = hasattr(gl, "glTexImage2D")
-except ImportError:
-    HAVE_TEXTURES = False
+HAVE_TEXTURES = hasattr(gl, "glTexImage2D")  # glenv.gl.texture; without it the soak runs without them
 
 PAGE = os.sysconf("SC_PAGE_SIZE")
 

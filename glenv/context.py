@@ -11,7 +11,7 @@ import threading
 from . import enums as E
 from .errors import ContextError
 from .rawgl import RawGL
-from .state import State
+from .state import CLIENT_CAPS, State
 
 BACKENDS = ("egl", "osmesa")
 _INSTALL_HINT = {
@@ -158,7 +158,7 @@ class Context:
         self.state.stencil_writemask = 0xFF
         self.state.viewport = (0, 0, width, height)
         self.state.scissor_box = (0, 0, width, height)
-        # per-context GL bookkeeping that is not fixed-function state (gl.py owns it)
+        # per-context GL bookkeeping that is not fixed-function state (the glenv.gl chapters own it)
         self.gl_error = E.GL_NO_ERROR
         self.immediate = None  # the glBegin in progress
         self.compiler = None  # the display list being compiled
@@ -195,11 +195,9 @@ class Context:
 
     def client_enabled(self):
         """The GL client-array capabilities enabled now (texture arrays of the client-active unit)."""
-        from .gl import _CLIENT_CAPS
-
         unit = self.state.client_active_texture
         kinds = {k if not isinstance(k, tuple) else ("texcoord" if k[1] == unit else None) for k in self.client_enables}
-        return {cap for cap, kind in _CLIENT_CAPS.items() if kind in kinds}
+        return {cap for cap, kind in CLIENT_CAPS.items() if kind in kinds}
 
     def check_usable(self):
         if self.closed:

@@ -240,7 +240,7 @@ class Immediate:
         self.color = self.texcoords = None  # the value objects of the current runs
 
     def add(self, state, x, y, z, w):
-        """One vertex with the current attributes (glVertex's slow path; gl.py inlines this)."""
+        """One vertex with the current attributes (glVertex's slow path; gl/immediate.py inlines this)."""
         self.vertices.extend((x, y, z, w))
         self.normals.extend(state.normal)
         if state.color is not self.color:

@@ -59,7 +59,7 @@ def _check(internal_format, fmt, gl_type):
 
 
 def _user_elements(data, dtype):
-    from .gltex import _source_bytes
+    from .gl.pixels import _source_bytes
 
     raw = _source_bytes(data, dtype)
     size = np.dtype(dtype).itemsize
@@ -362,7 +362,7 @@ def gluScaleImage(format, widthin, heightin, typein, datain, widthout, heightout
 
 
 def _closest_fit(width, height):
-    from .gltex import MAX_SIZE
+    from .gl.texture import MAX_SIZE
 
     return min(nearest_power(width), MAX_SIZE), min(nearest_power(height), MAX_SIZE)
 

@@ -1282,8 +1282,3 @@ def main(args):
         print(f"glenv render: wrote {os.path.abspath(first)}{more} ({what})", file=sys.stderr)
     return 0
 
-
-if __name__ == "__main__":
-    from .cli import main as _cli_main
-
-    sys.exit(_cli_main(["render", *sys.argv[1:]]))

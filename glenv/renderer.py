@@ -245,7 +245,7 @@ class Renderer:
     def _set_uniforms(self, state, key, program):
         u = _Uniforms(program)
         # A program keeps its uniforms between draws: skip what is unchanged since this
-        # program's last draw. Matrices are never modified in place (matrix.py / gl.py replace
+        # program's last draw. Matrices are never modified in place (matrix.py / gl/matrix.py replace
         # the stack's top), so the same object means the same values; lighting is compared by value.
         last = program.extra.setdefault("last_uniforms", {})
         modelview = state.modelview.top

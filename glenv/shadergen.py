@@ -9,9 +9,7 @@ import pathlib
 from dataclasses import dataclass
 
 from . import enums as E
-from .state import MAX_TEXTURE_UNITS
-
-GLENV_TEXGEN_HINT = 0x1F0F0  # glenv's own hint target (outside GL's enum ranges)
+from .state import COMBINE_ORDER, GLENV_TEXGEN_HINT, MAX_TEXTURE_UNITS, combine_state
 
 TEXGEN_CODES = {E.GL_OBJECT_LINEAR: 1, E.GL_EYE_LINEAR: 2, E.GL_SPHERE_MAP: 3, E.GL_REFLECTION_MAP: 4,
                 E.GL_NORMAL_MAP: 5}
@@ -31,7 +29,7 @@ class UnitKey:
     texgen: tuple  # TEXGEN_CODES per coordinate s, t, r, q; 0 = not generated
     fragment: bool  # some coordinate is generated per fragment
     clamp: int = 0  # GL_CLAMP under linear filtering: bits s=1, t=2, r=4 clamped to [0,1] in the shader
-    combine: tuple = ()  # GL_COMBINE settings in gltex.COMBINE_ORDER; () for the other env modes
+    combine: tuple = ()  # GL_COMBINE settings in state.COMBINE_ORDER; () for the other env modes
     texture_matrix: bool = True  # False when the unit's texture matrix is the identity (Mesa keys this too)
     affine: bool = False  # q is exactly 1 at every vertex (set by the renderer per batch): no division by q
 
@@ -97,7 +95,6 @@ def _unit_key(state, index, textures, fragment_texgen):
             fragment = fragment_texgen and any(code in _FRAGMENT_MODES for code in codes)
             combine = ()
             if unit.env_mode == E.GL_COMBINE:
-                from .gltex import COMBINE_ORDER, combine_state
                 settings = combine_state(unit)
                 combine = tuple(settings[name] for name in COMBINE_ORDER)
             return UnitKey(target, texture.base_format, unit.env_mode, codes, fragment,

@@ -1,6 +1,8 @@
 """The fixed-function state of one context, as plain data, and glPushAttrib's groups.
 
-gl.py validates and then mutates this; shadergen.key_of reads it; nothing here talks to GL.
+The glenv.gl chapters validate and then mutate this; shadergen.key_of reads it; nothing here
+talks to GL. Constants both layers need (client caps, glenv's texgen hint, GL_COMBINE's
+defaults) live here too, so that neither imports the other.
 Colours and vectors are tuples of floats (immutable, so snapshots can share them).
 """
 import copy
@@ -35,6 +37,27 @@ GLOBAL_CAPS = frozenset({
     E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_COVERAGE, E.GL_MAP2_VERTEX_3,
 }) | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)}
 DEFAULT_ON = frozenset({E.GL_DITHER, E.GL_MULTISAMPLE})
+# client-array capabilities -> the array they enable (glEnableClientState)
+CLIENT_CAPS = {E.GL_VERTEX_ARRAY: "vertex", E.GL_NORMAL_ARRAY: "normal", E.GL_COLOR_ARRAY: "color",
+               E.GL_TEXTURE_COORD_ARRAY: "texcoord", E.GL_INDEX_ARRAY: "index", E.GL_EDGE_FLAG_ARRAY: "edge"}
+
+GLENV_TEXGEN_HINT = 0x1F0F0  # glenv's own hint target (outside GL's enum ranges)
+
+# GL_COMBINE (ARB_texture_env_combine, GL 1.3) settings of a unit, with GL's defaults
+COMBINE_DEFAULTS = {
+    "rgb": E.GL_MODULATE, "alpha": E.GL_MODULATE,
+    "src0_rgb": E.GL_TEXTURE, "src1_rgb": E.GL_PREVIOUS, "src2_rgb": E.GL_CONSTANT,
+    "src0_alpha": E.GL_TEXTURE, "src1_alpha": E.GL_PREVIOUS, "src2_alpha": E.GL_CONSTANT,
+    "op0_rgb": E.GL_SRC_COLOR, "op1_rgb": E.GL_SRC_COLOR, "op2_rgb": E.GL_SRC_ALPHA,
+    "op0_alpha": E.GL_SRC_ALPHA, "op1_alpha": E.GL_SRC_ALPHA, "op2_alpha": E.GL_SRC_ALPHA,
+    "rgb_scale": 1.0, "alpha_scale": 1.0,
+}
+COMBINE_ORDER = tuple(COMBINE_DEFAULTS)
+
+
+def combine_state(unit):
+    """The unit's GL_COMBINE settings (the defaults until glTexEnv sets one)."""
+    return getattr(unit, "combine", None) or dict(COMBINE_DEFAULTS)
 
 
 @dataclass

@@ -201,7 +201,7 @@ CALLS = {
     "glFinish": (),
     "glFlush": (),
 }
-# Texture entry points (glenv.gltex), when this glenv has them.
+# Texture entry points (glenv.gl.texture), when this glenv has them.
 TEX_TARGETS = _e("GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP")
 TEX_PARAMS = _e("GL_TEXTURE_MIN_FILTER", "GL_TEXTURE_MAG_FILTER", "GL_TEXTURE_WRAP_S", "GL_TEXTURE_WRAP_T",
                 "GL_TEXTURE_WRAP_R", "GL_GENERATE_MIPMAP", "GL_TEXTURE_BASE_LEVEL", "GL_TEXTURE_MAX_LEVEL")
@@ -607,7 +607,7 @@ KNOWN_ERRORS = [
     ([("glEndList", ())], 0, E.GL_INVALID_OPERATION),
     ([("glActiveTexture", (E.GL_TEXTURE0 + 192,))], 0, E.GL_INVALID_ENUM),
     ([("glClear", (0x1,))], 0, E.GL_INVALID_VALUE),
-    # regressions: disagreements the fuzzer found, fixed in gl.py
+    # regressions: disagreements the fuzzer found, fixed in glenv.gl
     ([("glNewList", (1, E.GL_COMPILE)), ("glFrustum", (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)), ("glEndList", ()),
       ("glCallList", (1,))], 3, E.GL_INVALID_VALUE),  # validated when the list runs, not when compiled
     ([("glCallList", (0,))], 0, E.GL_INVALID_VALUE),

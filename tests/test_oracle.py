@@ -280,7 +280,7 @@ def test_run_glenv_restores_modules_and_current_context(glenv_side):
             from OpenGL.GL import glBegin
             record("gl", glBegin.__module__)
         """, imports=""), 4, 4)
-        assert result.records["gl"] == "glenv.gl"  # the program saw glenv's modules
+        assert result.records["gl"] == "glenv.gl.immediate"  # the program saw glenv's modules (a chapter of glenv.gl)
         assert sys.modules.get("OpenGL") is before  # and this process gets its own back
         assert glenv.current_context() is previous
     finally:

@@ -1,50 +1,28 @@
-"""Texture, texture-environment and texgen entry points in PyOpenGL spelling.
+"""Texture objects: names, binding, images (1D/2D/3D/cube, copies, proxies), parameters and
+readback (Mesa's texobj.c, teximage.c, texparam.c, texgetimage.c).
 
-glenv.gl re-exports everything public here (`from .gltex import *` at its end). Each entry
-point validates first and raises GLError with the code Mesa's glGetError gives, with no side
-effect, then mutates the current context's state (units, texgen) or texture objects
-(glenv.texture). Image data is decoded here under the glPixelStore unpack state, converted to
-RGBA as GL's pixel transfer does, and handed to the texture object as its base-format texel.
+Each entry point validates first and raises GLError with the code Mesa's glGetError gives, with
+no side effect, then mutates the texture objects (glenv.texture). Image data is decoded under the
+glPixelStore unpack state (pixels.py), converted to RGBA as GL's pixel transfer does, and handed
+to the texture object as its base-format texel.
 """
 import ctypes
-import sys
 
 import numpy as np
 
-from . import enums as E
-from .context import current
-from .gl import _enum, _entry, _fail, _outside_begin, _recorded, _scalar_or_vector
-from .matrix import safe_inverse
-from .state import MAX_TEXTURE_UNITS
-from .texture import BASE_FORMATS, CUBE_FACES, MAG_FILTERS, MIN_FILTERS, WRAP_MODES, LevelImage, expand
+from .. import enums as E
+from ..context import current
+from ..texture import BASE_FORMATS, CUBE_FACES, MAG_FILTERS, MIN_FILTERS, WRAP_MODES, LevelImage, expand
+from ._entry import _entry, _enum, _fail, _outside_begin, _recorded, _scalar_or_vector, _unit, _unit_of
+from .pixels import _FORMATS, _PIXEL_STORE, _TYPES, _check_format_type, _pack, decode_pixels
+
+MAX_TEXTURE_SIZE = 16384
 
 MAX_TEXTURE_LEVELS = 15  # 16384 = 2^14, as llvmpipe
 MAX_SIZE = 1 << (MAX_TEXTURE_LEVELS - 1)
 
 _BIND_TARGETS = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP)
 _PARAM_TARGETS = _BIND_TARGETS
-
-# pixel formats: components and how they become RGBA (index into the group, or a constant)
-_FORMATS = {
-    E.GL_RED: (1, (0, 0.0, 0.0, 1.0)), E.GL_GREEN: (1, (0.0, 0, 0.0, 1.0)), E.GL_BLUE: (1, (0.0, 0.0, 0, 1.0)),
-    E.GL_ALPHA: (1, (0.0, 0.0, 0.0, 0)), E.GL_RGB: (3, (0, 1, 2, 1.0)), E.GL_RGBA: (4, (0, 1, 2, 3)),
-    E.GL_BGR: (3, (2, 1, 0, 1.0)), E.GL_BGRA: (4, (2, 1, 0, 3)),
-    E.GL_LUMINANCE: (1, (0, 0, 0, 1.0)), E.GL_LUMINANCE_ALPHA: (2, (0, 0, 0, 1)),
-}
-# type -> (numpy dtype, the value that maps to 1.0, lowest normalized value)
-_TYPES = {
-    E.GL_UNSIGNED_BYTE: (np.uint8, 255.0, 0.0), E.GL_BYTE: (np.int8, 127.0, -1.0),
-    E.GL_UNSIGNED_SHORT: (np.uint16, 65535.0, 0.0), E.GL_SHORT: (np.int16, 32767.0, -1.0),
-    E.GL_UNSIGNED_INT: (np.uint32, 4294967295.0, 0.0), E.GL_INT: (np.int32, 2147483647.0, -1.0),
-    E.GL_FLOAT: (np.float32, 1.0, None),
-}
-_PACKED_TYPES = (E.GL_UNSIGNED_BYTE_3_3_2, E.GL_UNSIGNED_SHORT_5_6_5, E.GL_UNSIGNED_SHORT_4_4_4_4,
-                 E.GL_UNSIGNED_SHORT_5_5_5_1, E.GL_UNSIGNED_INT_8_8_8_8, E.GL_UNSIGNED_INT_10_10_10_2,
-                 E.GL_BITMAP)
-
-
-def _unit(ctx):
-    return ctx.state.units[ctx.state.active_texture]
 
 
 def _bound(ctx, target):
@@ -53,7 +31,11 @@ def _bound(ctx, target):
     return ctx.textures.resolve(bind_target, _unit(ctx).bindings[bind_target])
 
 
-# -- names and binding --------------------------------------------------------------------
+@_recorded
+def glActiveTexture(ctx, texture):
+    ctx.state.active_texture = _unit_of(texture, "glActiveTexture")
+
+
 @_entry
 def glGenTextures(n, textures=None):
     """glGenTextures(1) → int; glGenTextures(n) → uint32 array; glGenTextures(n, array) fills it."""
@@ -123,42 +105,6 @@ def glBindTexture(ctx, target, texture):
     _unit(ctx).bindings[target] = name
 
 
-# -- pixel store --------------------------------------------------------------------------
-_PIXEL_STORE = {
-    E.GL_UNPACK_ALIGNMENT: ("unpack", "alignment"), E.GL_UNPACK_ROW_LENGTH: ("unpack", "row_length"),
-    E.GL_UNPACK_SKIP_ROWS: ("unpack", "skip_rows"), E.GL_UNPACK_SKIP_PIXELS: ("unpack", "skip_pixels"),
-    E.GL_UNPACK_SWAP_BYTES: ("unpack", "swap_bytes"), E.GL_UNPACK_LSB_FIRST: ("unpack", "lsb_first"),
-    E.GL_UNPACK_IMAGE_HEIGHT: ("unpack", "image_height"), E.GL_UNPACK_SKIP_IMAGES: ("unpack", "skip_images"),
-    E.GL_PACK_ALIGNMENT: ("pack", "alignment"), E.GL_PACK_ROW_LENGTH: ("pack", "row_length"),
-    E.GL_PACK_SKIP_ROWS: ("pack", "skip_rows"), E.GL_PACK_SKIP_PIXELS: ("pack", "skip_pixels"),
-    E.GL_PACK_SWAP_BYTES: ("pack", "swap_bytes"), E.GL_PACK_LSB_FIRST: ("pack", "lsb_first"),
-    E.GL_PACK_IMAGE_HEIGHT: ("pack", "image_height"), E.GL_PACK_SKIP_IMAGES: ("pack", "skip_images"),
-}
-
-
-@_entry
-def glPixelStorei(pname, param):
-    ctx = current()
-    _outside_begin(ctx, "glPixelStorei")
-    which = _PIXEL_STORE.get(int(pname))
-    if which is None:
-        _fail(E.GL_INVALID_ENUM, "glPixelStore", f"{int(pname):#x} is not a pixel-store parameter")
-    group, field = which
-    if field in ("swap_bytes", "lsb_first"):
-        value = bool(param)
-    else:
-        value = int(round(float(param))) if not isinstance(param, (int, np.integer)) else int(param)
-        if field == "alignment" and value not in (1, 2, 4, 8):
-            _fail(E.GL_INVALID_VALUE, "glPixelStore", f"alignment must be 1, 2, 4 or 8, got {value}")
-        if value < 0:
-            _fail(E.GL_INVALID_VALUE, "glPixelStore", f"{field} must not be negative")
-    getattr(ctx.textures, group)[field] = value
-
-
-glPixelStoref = glPixelStorei
-glPixelStore = glPixelStorei
-
-
 def texture_query(ctx, pname):
     """glGet* values this module owns, as a tuple, or None: the pixel-store state and the
     texture size limits (for glenv.gl's query table to consult)."""
@@ -169,89 +115,6 @@ def texture_query(ctx, pname):
     limits = {E.GL_MAX_3D_TEXTURE_SIZE: 1 << (MAX_3D_LEVELS - 1), E.GL_MAX_TEXTURE_LOD_BIAS: 16.0}
     value = limits.get(int(pname))
     return None if value is None else (value,)
-
-
-def _row_stride(width, group_bytes, element_bytes, store):
-    row_pixels = store["row_length"] or width
-    row_bytes = row_pixels * group_bytes
-    alignment = store["alignment"]
-    if element_bytes >= alignment:
-        return row_bytes
-    return -(-row_bytes // alignment) * alignment
-
-
-def _source_bytes(pixels, dtype):
-    if isinstance(pixels, (bytes, bytearray, memoryview)):
-        return bytes(pixels)
-    if isinstance(pixels, str):
-        return pixels.encode("latin-1")
-    if isinstance(pixels, ctypes.Array):
-        return bytes(pixels)
-    array = np.asarray(pixels)
-    if array.dtype != dtype:
-        array = array.astype(dtype)  # PyOpenGL converts an array to the given type first
-    return np.ascontiguousarray(array).tobytes()
-
-
-def _check_format_type(function, fmt, gl_type):
-    fmt = int(fmt)
-    gl_type = int(gl_type)
-    if fmt not in _FORMATS:
-        if fmt in (E.GL_COLOR_INDEX, E.GL_DEPTH_COMPONENT, E.GL_STENCIL_INDEX):
-            _fail(E.GL_INVALID_OPERATION, function, f"format {fmt:#x} does not fit a colour texture")
-        _fail(E.GL_INVALID_ENUM, function, f"{fmt:#x} is not a pixel format")
-    if gl_type not in _TYPES:
-        if gl_type in _PACKED_TYPES:
-            _fail(E.GL_INVALID_ENUM, function, f"packed pixel type {gl_type:#x} is not supported by glenv")
-        _fail(E.GL_INVALID_ENUM, function, f"{gl_type:#x} is not a pixel type")
-    return fmt, gl_type
-
-
-def decode_pixels(pixels, width, height, fmt, gl_type, store, depth=None):
-    """Client pixels under the unpack state → (height, width, 4) float64 RGBA, clamped to [0,1]
-    ((depth, height, width, 4) when `depth` is given: IMAGE_HEIGHT and SKIP_IMAGES apply)."""
-    count, mapping = _FORMATS[fmt]
-    dtype, one, low = _TYPES[gl_type]
-    size = np.dtype(dtype).itemsize
-    group = count * size
-    stride = _row_stride(width, group, size, store)
-    start = store["skip_rows"] * stride + store["skip_pixels"] * group
-    images = 1 if depth is None else depth
-    image_stride = (store["image_height"] or height) * stride
-    if depth is not None:
-        start += store["skip_images"] * image_stride
-    data = _source_bytes(pixels, dtype)
-    needed = (start + (images - 1) * image_stride + (height - 1) * stride + width * group
-              if height and width and images else 0)
-    if len(data) < needed:
-        # GL would read past the client's buffer (a common slip: rows not padded to
-        # GL_UNPACK_ALIGNMENT); glenv reads zeros there instead of foreign memory
-        data = data + bytes(needed - len(data))
-    buffer = np.frombuffer(data, np.uint8)
-    row_bytes = width * group
-    if stride == row_bytes and image_stride == height * stride:  # tight: one slice of the buffer
-        raw = buffer[start:start + images * height * row_bytes]
-    else:
-        rows = [buffer[start + z * image_stride + y * stride: start + z * image_stride + y * stride + row_bytes]
-                for z in range(images) for y in range(height)]
-        raw = np.concatenate(rows) if rows else np.zeros(0, np.uint8)
-    values = raw.view(np.dtype(dtype).newbyteorder("S") if store["swap_bytes"] and size > 1 else dtype)
-    shape = (height, width) if depth is None else (depth, height, width)
-    if gl_type == E.GL_UNSIGNED_BYTE:  # the common case stays in bytes: no float copy of a big image
-        values = values.reshape(shape + (count,))
-        rgba = np.empty(shape + (4,), np.uint8)
-        for channel, source in enumerate(mapping):
-            rgba[..., channel] = values[..., source] if isinstance(source, int) else int(source * 255)
-        return rgba
-    values = values.astype(np.float64).reshape(shape + (count,))
-    if one != 1.0:
-        values = values / one
-    if low is not None and low < 0:
-        values = np.maximum(values, -1.0)
-    rgba = np.empty(shape + (4,), np.float64)
-    for channel, source in enumerate(mapping):
-        rgba[..., channel] = values[..., source] if isinstance(source, int) else source
-    return np.clip(rgba, 0.0, 1.0)
 
 
 def _internal_format(function, internal_format):
@@ -619,7 +482,6 @@ def glAreTexturesResident(*args):
     return output
 
 
-# -- reading textures back ----------------------------------------------------------------
 def _texel_to_rgba(texel, base):
     """Stored (expanded) texel → the RGBA that glGetTexImage packs (GL 2.1 table 6.1)."""
     out = texel.astype(np.float64) / 255.0
@@ -630,35 +492,6 @@ def _texel_to_rgba(texel, base):
         elif base == E.GL_INTENSITY:
             out[..., 3] = 1.0
     return out
-
-
-def _pack(rgba, fmt, gl_type, store):
-    count, mapping = _FORMATS[fmt]
-    dtype, one, _ = _TYPES[gl_type]
-    height, width = rgba.shape[:2]
-    groups = np.empty((height, width, count), np.float64)
-    for channel, source in enumerate(mapping):
-        if isinstance(source, int):
-            groups[..., source] = rgba[..., channel]
-    if fmt in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA):
-        groups[..., 0] = rgba[..., 0]
-        if fmt == E.GL_LUMINANCE_ALPHA:
-            groups[..., 1] = rgba[..., 3]
-    if gl_type == E.GL_FLOAT:
-        values = groups.astype(np.float32)
-    else:
-        values = np.rint(np.clip(groups, 0.0, 1.0) * one).astype(dtype)
-    size = np.dtype(dtype).itemsize
-    group = count * size
-    stride = _row_stride(width, group, size, store)
-    start = store["skip_rows"] * stride + store["skip_pixels"] * group
-    total = start + (height - 1) * stride + width * group if height and width else 0
-    out = bytearray(total)
-    flat = values.reshape(height, width * count)
-    for y in range(height):
-        offset = start + y * stride
-        out[offset:offset + width * group] = flat[y].tobytes()
-    return bytes(out), values
 
 
 @_entry
@@ -856,252 +689,3 @@ def glGetTexParameteriv(target, pname):
     if isinstance(value, tuple):
         return np.asarray(np.round(np.asarray(value) * 2147483647.0), np.int64).astype(np.int32)
     return np.int32(round(value))
-
-
-# -- texture environment ------------------------------------------------------------------
-_ENV_MODES = (E.GL_MODULATE, E.GL_REPLACE, E.GL_DECAL, E.GL_BLEND, E.GL_ADD, E.GL_COMBINE)
-
-# GL_COMBINE (ARB_texture_env_combine, GL 1.3): pname -> (field, allowed values); per unit
-_COMBINE_RGB_MODES = (E.GL_REPLACE, E.GL_MODULATE, E.GL_ADD, E.GL_ADD_SIGNED, E.GL_INTERPOLATE, E.GL_SUBTRACT,
-                      E.GL_DOT3_RGB, E.GL_DOT3_RGBA)
-_COMBINE_ALPHA_MODES = (E.GL_REPLACE, E.GL_MODULATE, E.GL_ADD, E.GL_ADD_SIGNED, E.GL_INTERPOLATE, E.GL_SUBTRACT)
-_COMBINE_SOURCES = (E.GL_TEXTURE, E.GL_CONSTANT, E.GL_PRIMARY_COLOR, E.GL_PREVIOUS)
-_RGB_OPERANDS = (E.GL_SRC_COLOR, E.GL_ONE_MINUS_SRC_COLOR, E.GL_SRC_ALPHA, E.GL_ONE_MINUS_SRC_ALPHA)
-_ALPHA_OPERANDS = (E.GL_SRC_ALPHA, E.GL_ONE_MINUS_SRC_ALPHA)
-_COMBINE_PNAMES = {E.GL_COMBINE_RGB: ("rgb", _COMBINE_RGB_MODES), E.GL_COMBINE_ALPHA: ("alpha", _COMBINE_ALPHA_MODES)}
-for _k in range(3):
-    _COMBINE_PNAMES[E.GL_SOURCE0_RGB + _k] = (f"src{_k}_rgb", _COMBINE_SOURCES)
-    _COMBINE_PNAMES[E.GL_SOURCE0_ALPHA + _k] = (f"src{_k}_alpha", _COMBINE_SOURCES)
-    _COMBINE_PNAMES[E.GL_OPERAND0_RGB + _k] = (f"op{_k}_rgb", _RGB_OPERANDS)
-    _COMBINE_PNAMES[E.GL_OPERAND0_ALPHA + _k] = (f"op{_k}_alpha", _ALPHA_OPERANDS)
-COMBINE_DEFAULTS = {
-    "rgb": E.GL_MODULATE, "alpha": E.GL_MODULATE,
-    "src0_rgb": E.GL_TEXTURE, "src1_rgb": E.GL_PREVIOUS, "src2_rgb": E.GL_CONSTANT,
-    "src0_alpha": E.GL_TEXTURE, "src1_alpha": E.GL_PREVIOUS, "src2_alpha": E.GL_CONSTANT,
-    "op0_rgb": E.GL_SRC_COLOR, "op1_rgb": E.GL_SRC_COLOR, "op2_rgb": E.GL_SRC_ALPHA,
-    "op0_alpha": E.GL_SRC_ALPHA, "op1_alpha": E.GL_SRC_ALPHA, "op2_alpha": E.GL_SRC_ALPHA,
-    "rgb_scale": 1.0, "alpha_scale": 1.0,
-}
-COMBINE_ORDER = tuple(COMBINE_DEFAULTS)
-
-
-def combine_state(unit):
-    """The unit's GL_COMBINE settings (the defaults until glTexEnv sets one)."""
-    return getattr(unit, "combine", None) or dict(COMBINE_DEFAULTS)
-
-
-def _set_combine(unit, function, pname, value):
-    combine = dict(combine_state(unit))
-    if pname in (E.GL_RGB_SCALE, E.GL_ALPHA_SCALE):
-        if value not in (1.0, 2.0, 4.0):
-            _fail(E.GL_INVALID_VALUE, function, f"scale must be 1, 2 or 4, got {value}")
-        combine["rgb_scale" if pname == E.GL_RGB_SCALE else "alpha_scale"] = float(value)
-    else:
-        field, allowed = _COMBINE_PNAMES[pname]
-        value = int(value)
-        if field.startswith("src") and E.GL_TEXTURE0 <= value < E.GL_TEXTURE0 + MAX_TEXTURE_UNITS:
-            combine[field] = value  # ARB_texture_env_crossbar: another unit's texture
-        else:
-            combine[field] = _enum(value, allowed, function, "combine parameter")
-    unit.combine = combine
-
-
-@_recorded
-def _tex_env(ctx, function, target, pname, values, vector, integer):
-    target, pname = int(target), int(pname)
-    unit = _unit(ctx)
-    if target == E.GL_TEXTURE_ENV:
-        if pname == E.GL_TEXTURE_ENV_MODE:
-            unit.env_mode = _enum(int(values[0]), _ENV_MODES, function, "texture environment mode")
-        elif pname in _COMBINE_PNAMES or pname in (E.GL_RGB_SCALE, E.GL_ALPHA_SCALE):
-            _set_combine(unit, function, pname, values[0])
-        elif pname == E.GL_TEXTURE_ENV_COLOR:
-            if not vector:
-                _fail(E.GL_INVALID_ENUM, function, "GL_TEXTURE_ENV_COLOR needs the vector form")
-            if len(values) < 4:
-                raise TypeError(f"{function}(GL_TEXTURE_ENV_COLOR) needs 4 values")
-            color = [v / 2147483647.0 for v in values[:4]] if integer else values[:4]
-            unit.env_color = tuple(min(max(float(v), 0.0), 1.0) for v in color)
-        else:
-            _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texture environment parameter")
-    elif target == E.GL_TEXTURE_FILTER_CONTROL:
-        if pname != E.GL_TEXTURE_LOD_BIAS:
-            _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a filter-control parameter")
-        unit.lod_bias = float(values[0])  # kept for glGetTexEnv; the per-texture bias is what samples
-    elif target == E.GL_POINT_SPRITE:
-        if pname != E.GL_COORD_REPLACE:
-            _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a point-sprite parameter")
-        unit.coord_replace = bool(values[0])
-    else:
-        _fail(E.GL_INVALID_ENUM, function, f"{target:#x} is not a texture environment target")
-
-
-def glTexEnvi(target, pname, param):
-    _tex_env("glTexEnvi", target, pname, (float(param),), False, True)
-
-
-def glTexEnvf(target, pname, param):
-    _tex_env("glTexEnvf", target, pname, (float(param),), False, False)
-
-
-def glTexEnviv(target, pname, params):
-    _tex_env("glTexEnviv", target, pname, _scalar_or_vector(params), True, True)
-
-
-def glTexEnvfv(target, pname, params):
-    _tex_env("glTexEnvfv", target, pname, _scalar_or_vector(params), True, False)
-
-
-def glTexEnv(target, pname, params):
-    if np.ndim(params) == 0:
-        glTexEnvf(target, pname, params)
-    else:
-        glTexEnvfv(target, pname, params)
-
-
-def _get_tex_env(function, target, pname):
-    ctx = current()
-    _outside_begin(ctx, function)
-    target, pname = int(target), int(pname)
-    unit = _unit(ctx)
-    if target == E.GL_TEXTURE_ENV:
-        if pname == E.GL_TEXTURE_ENV_MODE:
-            return unit.env_mode
-        if pname == E.GL_TEXTURE_ENV_COLOR:
-            return unit.env_color
-        if pname in _COMBINE_PNAMES:
-            return combine_state(unit)[_COMBINE_PNAMES[pname][0]]
-        if pname in (E.GL_RGB_SCALE, E.GL_ALPHA_SCALE):
-            return combine_state(unit)["rgb_scale" if pname == E.GL_RGB_SCALE else "alpha_scale"]
-        _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texture environment parameter")
-    if target == E.GL_TEXTURE_FILTER_CONTROL and pname == E.GL_TEXTURE_LOD_BIAS:
-        return getattr(unit, "lod_bias", 0.0)
-    if target == E.GL_POINT_SPRITE and pname == E.GL_COORD_REPLACE:
-        return int(getattr(unit, "coord_replace", False))
-    _fail(E.GL_INVALID_ENUM, function, f"{target:#x}/{pname:#x} is not a texture environment query")
-
-
-@_entry
-def glGetTexEnvfv(target, pname):
-    value = _get_tex_env("glGetTexEnvfv", target, pname)
-    return np.asarray(value, np.float32) if isinstance(value, tuple) else np.float32(value)
-
-
-@_entry
-def glGetTexEnviv(target, pname):
-    value = _get_tex_env("glGetTexEnviv", target, pname)
-    if isinstance(value, tuple):  # colours map [0,1] to the integer range
-        return np.asarray(np.round(np.asarray(value) * 2147483647.0), np.int64).clip(-2**31, 2**31 - 1).astype(np.int32)
-    return np.int32(value)
-
-
-glGetTexEnvf, glGetTexEnvi = glGetTexEnvfv, glGetTexEnviv
-
-
-# -- texture-coordinate generation --------------------------------------------------------
-_COORDS = {E.GL_S: 0, E.GL_T: 1, E.GL_R: 2, E.GL_Q: 3}
-_TEXGEN_MODES = (E.GL_OBJECT_LINEAR, E.GL_EYE_LINEAR, E.GL_SPHERE_MAP, E.GL_REFLECTION_MAP, E.GL_NORMAL_MAP)
-
-
-@_recorded
-def _tex_gen(ctx, function, coord, pname, values, vector):
-    index = _COORDS.get(int(coord))
-    if index is None:
-        _fail(E.GL_INVALID_ENUM, function, f"{int(coord):#x} is not a texture coordinate")
-    pname = int(pname)
-    texgen = _unit(ctx).texgen[index]
-    if pname == E.GL_TEXTURE_GEN_MODE:
-        mode = int(values[0])
-        legal = mode in (E.GL_OBJECT_LINEAR, E.GL_EYE_LINEAR)
-        legal = legal or (mode == E.GL_SPHERE_MAP and index < 2)
-        legal = legal or (mode in (E.GL_REFLECTION_MAP, E.GL_NORMAL_MAP) and index < 3)
-        if not legal:
-            _fail(E.GL_INVALID_ENUM, function, f"texgen mode {mode:#x} is not allowed for coordinate "
-                                               f"{'STRQ'[index]}")
-        texgen.mode = mode
-    elif pname in (E.GL_OBJECT_PLANE, E.GL_EYE_PLANE):
-        if not vector:
-            _fail(E.GL_INVALID_ENUM, function, "planes need the vector form")
-        if len(values) < 4:
-            raise TypeError(f"{function}: a plane needs 4 values")
-        plane = np.asarray(values[:4], np.float64)
-        if pname == E.GL_OBJECT_PLANE:
-            texgen.object_plane = tuple(float(v) for v in plane)
-        else:
-            # the plane is taken into eye space now, through the current inverse modelview
-            texgen.eye_plane = tuple(float(v) for v in plane @ safe_inverse(ctx.state.modelview.top))
-    else:
-        _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texgen parameter")
-
-
-def glTexGeni(coord, pname, param):
-    _tex_gen("glTexGeni", coord, pname, (float(param),), False)
-
-
-def glTexGenf(coord, pname, param):
-    _tex_gen("glTexGenf", coord, pname, (float(param),), False)
-
-
-glTexGend = glTexGenf
-
-
-def glTexGeniv(coord, pname, params):
-    _tex_gen("glTexGeniv", coord, pname, _scalar_or_vector(params), True)
-
-
-def glTexGenfv(coord, pname, params):
-    _tex_gen("glTexGenfv", coord, pname, _scalar_or_vector(params), True)
-
-
-glTexGendv = glTexGenfv
-
-
-def glTexGen(coord, pname, params):
-    if np.ndim(params) == 0:
-        glTexGenf(coord, pname, params)
-    else:
-        glTexGenfv(coord, pname, params)
-
-
-def _get_tex_gen(function, coord, pname):
-    ctx = current()
-    _outside_begin(ctx, function)
-    index = _COORDS.get(int(coord))
-    if index is None:
-        _fail(E.GL_INVALID_ENUM, function, f"{int(coord):#x} is not a texture coordinate")
-    texgen = _unit(ctx).texgen[index]
-    pname = int(pname)
-    if pname == E.GL_TEXTURE_GEN_MODE:
-        return texgen.mode
-    if pname == E.GL_OBJECT_PLANE:
-        return texgen.object_plane
-    if pname == E.GL_EYE_PLANE:
-        return texgen.eye_plane
-    _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texgen parameter")
-
-
-@_entry
-def glGetTexGenfv(coord, pname):
-    value = _get_tex_gen("glGetTexGenfv", coord, pname)
-    return np.asarray(value, np.float32) if isinstance(value, tuple) else np.float32(value)
-
-
-@_entry
-def glGetTexGendv(coord, pname):
-    value = _get_tex_gen("glGetTexGendv", coord, pname)
-    return np.asarray(value, np.float64) if isinstance(value, tuple) else np.float64(value)
-
-
-@_entry
-def glGetTexGeniv(coord, pname):
-    value = _get_tex_gen("glGetTexGeniv", coord, pname)
-    return np.asarray(np.round(value), np.int32) if isinstance(value, tuple) else np.int32(value)
-
-
-# glenv.gl ends with `from .gltex import *`; if this module was imported first, that star
-# import saw it half-built, so hand the public names to glenv.gl explicitly as well.
-_gl = sys.modules.get("glenv.gl")
-if _gl is not None:
-    for _name, _value in list(globals().items()):
-        if _name.startswith("gl") and _name != "glenv" and callable(_value) and not hasattr(_gl, _name):
-            setattr(_gl, _name, _value)

@@ -1,0 +1,53 @@
+"""GL 1.x entry points in PyOpenGL's spelling: `from glenv.gl import *` replaces `from OpenGL.GL import *`.
+
+One module per GL chapter, as Mesa's src/mesa/main keeps one file each (enable.c, light.c,
+texgen.c…), all built on the machinery of _entry.py: each function validates first and raises
+GLError (code as Mesa's glGetError gives it) before touching anything, then mutates the current
+context's State; draws go to the renderer. This package re-exports every chapter as PyOpenGL's
+one flat namespace; a new chapter is one more `from .chapter import *` line below.
+
+`glenv.gl.error_checking = False` keeps errors for glGetError instead of raising them (the
+role of PyOpenGL's OpenGL.ERROR_CHECKING); the flag itself lives in _entry.py, which every
+chapter reads, and this package's attribute reads and writes it there.
+"""
+import sys
+import types as _types
+
+from ..enums import *  # noqa: F401,F403  (PyOpenGL exports every GL_ constant)
+from . import _entry
+from ._entry import *  # noqa: F401,F403  (the ctypes GL types, GLError, error_checking)
+
+# the chapters, one line each
+from .enable import *  # noqa: F401,F403
+from .matrix import *  # noqa: F401,F403
+from .raster import *  # noqa: F401,F403
+from .immediate import *  # noqa: F401,F403
+from .lighting import *  # noqa: F401,F403
+from .arrays import *  # noqa: F401,F403
+from .lists import *  # noqa: F401,F403
+from .query import *  # noqa: F401,F403
+from .pixels import *  # noqa: F401,F403
+from .texture import *  # noqa: F401,F403
+from .texenv import *  # noqa: F401,F403
+from .texgen import *  # noqa: F401,F403
+
+# What `import *` exports: every public name, but not the chapter modules themselves (a
+# program's own `texture` or `lists` variable must not meet them).
+__all__ = sorted(name for name, value in globals().items()
+                 if not name.startswith("_")
+                 and not (isinstance(value, _types.ModuleType) and value.__name__.startswith(__name__ + ".")))
+
+
+class _Package(_types.ModuleType):
+    """glenv.gl itself: `error_checking` is _entry's flag (one flag, wherever it is set)."""
+
+    @property
+    def error_checking(self):
+        return _entry.error_checking
+
+    @error_checking.setter
+    def error_checking(self, value):
+        _entry.error_checking = value
+
+
+sys.modules[__name__].__class__ = _Package

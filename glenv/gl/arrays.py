@@ -1,0 +1,259 @@
+"""Client vertex arrays: glXxxPointer, glDrawArrays/glDrawElements, glArrayElement,
+glInterleavedArrays (Mesa's varray.c, draw.c)."""
+import ctypes
+
+import numpy as np
+
+from .. import enums as E
+from ..context import current
+from ..geometry import Batch
+from ..state import MAX_TEXTURE_UNITS
+from ._entry import _compile_fail, _entry, _fail, _outside_begin, _unit_of
+from .immediate import _PRIMITIVES, _submit, _texcoord, glColor4f, glNormal3f, glVertex4f
+
+
+_TYPES = {E.GL_BYTE: np.int8, E.GL_UNSIGNED_BYTE: np.uint8, E.GL_SHORT: np.int16, E.GL_UNSIGNED_SHORT: np.uint16,
+          E.GL_INT: np.int32, E.GL_UNSIGNED_INT: np.uint32, E.GL_FLOAT: np.float32, E.GL_DOUBLE: np.float64}
+
+
+class ClientArray:
+    """A glXxxPointer: data converted to an (n, size) float array when drawn."""
+
+    __slots__ = ("size", "dtype", "stride", "data")
+
+    def __init__(self, size, dtype, stride, data):
+        self.size, self.dtype, self.stride, self.data = size, dtype, stride, data
+
+    def rows(self, normalized=False):
+        itemsize = np.dtype(self.dtype).itemsize
+        raw = _as_bytes(self.data, self.dtype)
+        stride = self.stride or self.size * itemsize
+        count = (len(raw) - self.size * itemsize) // stride + 1 if len(raw) >= self.size * itemsize else 0
+        view = np.lib.stride_tricks.as_strided(np.frombuffer(raw, dtype=np.uint8), (count, self.size * itemsize),
+                                               (stride, 1))
+        values = np.ascontiguousarray(view).view(self.dtype).reshape(count, self.size).astype(np.float64)
+        if normalized and np.issubdtype(self.dtype, np.integer):
+            values /= np.iinfo(self.dtype).max
+        return values
+
+
+def _as_bytes(data, dtype):
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        return bytes(data)
+    if isinstance(data, ctypes.Array):
+        return bytes(memoryview(data).cast("B"))
+    array = np.asarray(data)
+    if array.dtype != dtype and not (array.dtype.kind == "V"):
+        array = array.astype(dtype)
+    return np.ascontiguousarray(array).tobytes()
+
+
+def _pointer(kind, size, type_, stride, data, function, sizes, types):
+    ctx = current()
+    _outside_begin(ctx, function)
+    # Mesa's order (validate_array, then validate_array_format): stride, type, size
+    if int(stride) < 0:
+        _fail(E.GL_INVALID_VALUE, function, "negative stride")
+    dtype = _TYPES.get(int(type_))
+    if dtype is None or int(type_) not in types:
+        _fail(E.GL_INVALID_ENUM, function, f"{int(type_):#x} is not a valid type")
+    if int(size) not in sizes:
+        _fail(E.GL_INVALID_VALUE, function, f"size {size} is not one of {sizes}")
+    key = kind if kind != "texcoord" else ("texcoord", ctx.state.client_active_texture)
+    ctx.client_arrays[key] = ClientArray(int(size), dtype, int(stride), data)
+
+
+_FLOATISH = (E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE)
+
+
+@_entry
+def glVertexPointer(size, type, stride, pointer):
+    _pointer("vertex", size, type, stride, pointer, "glVertexPointer", (2, 3, 4), _FLOATISH)
+
+
+@_entry
+def glNormalPointer(type, stride, pointer):
+    _pointer("normal", 3, type, stride, pointer, "glNormalPointer", (3,), (E.GL_BYTE,) + _FLOATISH)
+
+
+@_entry
+def glColorPointer(size, type, stride, pointer):
+    _pointer("color", size, type, stride, pointer, "glColorPointer", (3, 4), tuple(_TYPES))
+
+
+@_entry
+def glTexCoordPointer(size, type, stride, pointer):
+    _pointer("texcoord", size, type, stride, pointer, "glTexCoordPointer", (1, 2, 3, 4), _FLOATISH)
+
+
+def glVertexPointerf(pointer):
+    a = np.asarray(pointer, dtype=np.float32)
+    glVertexPointer(a.shape[-1], E.GL_FLOAT, 0, a)
+
+
+def glNormalPointerf(pointer):
+    glNormalPointer(E.GL_FLOAT, 0, np.asarray(pointer, dtype=np.float32))
+
+
+def glColorPointerf(pointer):
+    a = np.asarray(pointer, dtype=np.float32)
+    glColorPointer(a.shape[-1], E.GL_FLOAT, 0, a)
+
+
+def glTexCoordPointerf(pointer):
+    a = np.asarray(pointer, dtype=np.float32)
+    glTexCoordPointer(a.shape[-1], E.GL_FLOAT, 0, a)
+
+
+glVertexPointerd, glNormalPointerd, glColorPointerd, glTexCoordPointerd = (
+    glVertexPointerf, glNormalPointerf, glColorPointerf, glTexCoordPointerf)
+
+
+@_entry
+def glClientActiveTexture(texture):
+    ctx = current()
+    _outside_begin(ctx, "glClientActiveTexture")
+    ctx.state.client_active_texture = _unit_of(texture, "glClientActiveTexture")
+
+
+def _gather(ctx, order):
+    """Vertex data for the array elements `order` (a numpy index array), as a Batch's arrays."""
+    state, arrays, enabled = ctx.state, ctx.client_arrays, ctx.client_enables
+    n = len(order)
+    positions = np.zeros((n, 4))
+    positions[:, 3] = 1.0
+    rows = arrays["vertex"].rows()[order]
+    positions[:, :rows.shape[1]] = rows
+
+    def attribute(kind, current_value, width, normalized):
+        if kind in enabled and kind in arrays:
+            values = arrays[kind].rows(normalized)[order]
+            out = np.tile(np.asarray(current_value if kind != "color" else (0, 0, 0, 1.0), dtype=np.float64), (n, 1))
+            if kind == "normal" or kind == "color":
+                out[:, :values.shape[1]] = values
+            else:
+                out[:] = (0.0, 0.0, 0.0, 1.0)
+                out[:, :values.shape[1]] = values
+            return out
+        return np.tile(np.asarray(current_value, dtype=np.float64), (n, 1))
+
+    normals = attribute("normal", state.normal, 3, True)
+    colors = attribute("color", state.color, 4, True)
+    texcoords = np.stack([attribute(("texcoord", u), state.texcoords[u], 4, False) for u in range(MAX_TEXTURE_UNITS)])
+    return positions, normals, colors, texcoords
+
+
+def _check_draw(ctx, mode, count, function):
+    _outside_begin(ctx, function)
+    # count before mode, as Mesa's validate_DrawArrays/Elements; while compiling these are
+    # compile errors (Mesa's save_DrawArrays, which checks the mode first): stored in the list,
+    # raised now unless GL_COMPILE
+    checks = [(int(count) < 0, E.GL_INVALID_VALUE, "negative count"),
+              (int(mode) not in _PRIMITIVES, E.GL_INVALID_ENUM, f"{int(mode):#x} is not a valid primitive mode")]
+    for failed, code, message in (checks[::-1] if ctx.compiler is not None else checks):
+        if failed:
+            _compile_fail(ctx, code, function, message)
+    return int(mode)
+
+
+@_entry
+def glDrawArrays(mode, first, count):
+    ctx = current()
+    mode = _check_draw(ctx, mode, count, "glDrawArrays")
+    # A negative first is no error in Mesa's compatibility profile (it reads before the array:
+    # undefined); glenv accepts it too and draws nothing, having nothing there to read.
+    if "vertex" not in ctx.client_enables or int(count) == 0 or int(first) < 0:
+        return
+    order = np.arange(int(first), int(first) + int(count))
+    _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order)), mode)
+
+
+@_entry
+def glDrawElements(mode, count, type, indices):
+    ctx = current()
+    mode = _check_draw(ctx, mode, count, "glDrawElements")
+    dtype = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_UNSIGNED_SHORT: np.uint16, E.GL_UNSIGNED_INT: np.uint32}.get(int(type))
+    if dtype is None:
+        _fail(E.GL_INVALID_ENUM, "glDrawElements", f"{int(type):#x} is not an index type")
+    if "vertex" not in ctx.client_enables or int(count) == 0:
+        return
+    order = np.frombuffer(_as_bytes(indices, dtype), dtype=dtype)[:int(count)].astype(np.int64)
+    _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order), indexed=True))
+
+
+def _draw_elements_typed(gl_type, dtype):
+    def draw(mode, indices):
+        array = np.asarray(indices, dtype=dtype).ravel()
+        glDrawElements(mode, len(array), gl_type, array)
+    return draw
+
+
+glDrawElementsui = _draw_elements_typed(E.GL_UNSIGNED_INT, np.uint32)
+glDrawElementsus = _draw_elements_typed(E.GL_UNSIGNED_SHORT, np.uint16)
+glDrawElementsub = _draw_elements_typed(E.GL_UNSIGNED_BYTE, np.uint8)
+
+
+@_entry
+def glArrayElement(i):
+    # As Mesa's _mesa_ArrayElement: each enabled array's attribute call, then the vertex; outside
+    # glBegin/glEnd the attributes still become current (only the vertex does nothing).
+    ctx = current()
+    if "vertex" not in ctx.client_arrays:
+        return
+    enabled = ctx.client_enables
+    positions, normals, colors, texcoords = _gather(ctx, np.array([int(i)]))
+    if "normal" in enabled:
+        glNormal3f(*normals[0])
+    if "color" in enabled:
+        glColor4f(*colors[0])
+    for unit in range(MAX_TEXTURE_UNITS):
+        if ("texcoord", unit) in enabled:
+            _texcoord(unit, *texcoords[unit][0])
+    if ctx.immediate is not None and "vertex" in enabled:
+        glVertex4f(*positions[0])
+
+
+# format: (texcoord size, color size, color is ubyte, normal, vertex size)
+_INTERLEAVED = {
+    E.GL_V2F: (0, 0, False, False, 2), E.GL_V3F: (0, 0, False, False, 3),
+    E.GL_C4UB_V2F: (0, 4, True, False, 2), E.GL_C4UB_V3F: (0, 4, True, False, 3),
+    E.GL_C3F_V3F: (0, 3, False, False, 3), E.GL_N3F_V3F: (0, 0, False, True, 3),
+    E.GL_C4F_N3F_V3F: (0, 4, False, True, 3), E.GL_T2F_V3F: (2, 0, False, False, 3),
+    E.GL_T4F_V4F: (4, 0, False, False, 4), E.GL_T2F_C4UB_V3F: (2, 4, True, False, 3),
+    E.GL_T2F_C3F_V3F: (2, 3, False, False, 3), E.GL_T2F_N3F_V3F: (2, 0, False, True, 3),
+    E.GL_T2F_C4F_N3F_V3F: (2, 4, False, True, 3), E.GL_T4F_C4F_N3F_V4F: (4, 4, False, True, 4),
+}
+
+
+@_entry
+def glInterleavedArrays(format, stride, pointer):
+    ctx = current()
+    _outside_begin(ctx, "glInterleavedArrays")
+    if int(stride) < 0:  # before the format, as Mesa's _mesa_InterleavedArrays
+        _fail(E.GL_INVALID_VALUE, "glInterleavedArrays", "negative stride")
+    layout = _INTERLEAVED.get(int(format))
+    if layout is None:
+        _fail(E.GL_INVALID_ENUM, "glInterleavedArrays", f"{int(format):#x} is not an interleaved format")
+    tex, col, col_ubyte, normal, vert = layout
+    col_bytes = 4 if col_ubyte else col * 4
+    size = tex * 4 + col_bytes + (12 if normal else 0) + vert * 4
+    stride = int(stride) or size
+    raw = _as_bytes(pointer, np.float32)
+    unit = ctx.state.client_active_texture
+    offset = 0
+
+    def place(kind, count, dtype, width):
+        nonlocal offset
+        ctx.client_arrays[kind] = ClientArray(count, dtype, stride, raw[offset:])
+        ctx.client_enables.add(kind)
+        offset += width
+
+    for kind in ("vertex", "normal", "color", ("texcoord", unit)):
+        ctx.client_enables.discard(kind)
+    if tex:
+        place(("texcoord", unit), tex, np.float32, tex * 4)
+    if col:
+        place("color", col, np.uint8 if col_ubyte else np.float32, col_bytes)
+    if normal:
+        place("normal", 3, np.float32, 12)
+    place("vertex", vert, np.float32, vert * 4)

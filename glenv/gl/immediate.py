@@ -1,0 +1,411 @@
+"""glBegin/glEnd, the current vertex attributes (colour, normal, texture coordinates) and
+glRect: immediate mode, as Mesa's vbo_exec."""
+import math
+
+from .. import enums as E
+from ..context import _local, current
+from ..geometry import Batch, Immediate
+from ..lists import INHERIT_COLOR, INHERIT_NORMAL, INHERIT_TEXCOORD, DrawOp
+from ..state import MAX_TEXTURE_UNITS
+from ._entry import _compile_fail, _deferred_error, _entry, _fail, _recorded
+
+
+_PRIMITIVES = (E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TRIANGLES, E.GL_TRIANGLE_STRIP,
+               E.GL_TRIANGLE_FAN, E.GL_QUADS, E.GL_QUAD_STRIP, E.GL_POLYGON)
+
+
+@_entry
+def glBegin(mode):
+    ctx = current()
+    if ctx.immediate is not None:
+        _compile_fail(ctx, E.GL_INVALID_OPERATION, "glBegin", "glBegin inside glBegin/glEnd")
+    if int(mode) not in _PRIMITIVES:
+        _compile_fail(ctx, E.GL_INVALID_ENUM, "glBegin", f"{int(mode):#x} is not a valid primitive mode")
+    ctx.immediate = Immediate(int(mode))
+
+
+@_entry
+def glEnd():
+    ctx = current()
+    immediate = ctx.immediate
+    if immediate is None:
+        if ctx.compiler is not None:  # Mesa compiles the glEnd; it fails where the list runs
+            ctx.compiler.list.add((_deferred_error, (E.GL_INVALID_OPERATION, "glEnd", "glEnd without glBegin")))
+            if not ctx.compiler.executes:
+                return
+        _fail(E.GL_INVALID_OPERATION, "glEnd", "glEnd without glBegin")
+    ctx.immediate = None
+    normal = ctx.state.normal
+    ctx.state.normal = (float(normal[0]), float(normal[1]), float(normal[2]))  # glNormal3f stored it raw
+    if immediate.vertices:
+        _submit(ctx, immediate.to_batch(MAX_TEXTURE_UNITS), immediate.mode)
+        if ctx.compiler is not None:
+            state = ctx.state
+            _record_current(ctx, state.color, state.normal, state.texcoords)
+
+
+def _record_current(ctx, color, normal, texcoords):
+    """After a list's glEnd, the attributes it set stay current (GL semantics)."""
+    ctx.compiler.list.add((_set_current.apply, (color, normal, tuple(texcoords))))
+
+
+@_recorded
+def _set_current(ctx, color, normal, texcoords):
+    state = ctx.state
+    if not math.isnan(color[0]):
+        state.color = color
+    if not math.isnan(normal[0]):
+        state.normal = normal
+    state.texcoords = [old if math.isnan(new[0]) else new for old, new in zip(state.texcoords, texcoords)]
+
+
+_set_current.apply.sets_current = True  # lists.DisplayList merges these ops
+
+
+def _submit(ctx, batch, mode=None):
+    """Draw a batch now, or compile it into the list being built (and draw it if executing).
+
+    `mode`: the GL primitive when it came from glBegin or glDrawArrays. Mesa's display lists
+    replay GL_QUADS as indexed triangles, split (v0,v1,v3),(v1,v2,v3) like glDrawElements,
+    while GL_COMPILE_AND_EXECUTE draws them now as immediate mode does, (v0,v1,v2),(v0,v2,v3).
+    """
+    if batch.empty:
+        return
+    compiler = ctx.compiler
+    if compiler is None:
+        ctx.renderer.draw(ctx.state, batch)
+        batch.release()
+        return
+    recorded = batch
+    if mode == E.GL_QUADS:
+        recorded = Batch.from_primitive(mode, batch.positions, batch.normals, batch.colors, batch.texcoords,
+                                        indexed=True)
+    op = DrawOp(recorded)
+    if compiler.executes:
+        now = op if recorded is batch else DrawOp(batch)
+        compiler.swap_current(ctx.state)
+        try:
+            ctx.renderer.draw(ctx.state, now.batch_for(ctx.state))
+        finally:
+            compiler.swap_current(ctx.state)
+            if now is not op:
+                now.release()
+    compiler.list.add(op)
+
+
+def _attribute_recorder(ctx, name, value):
+    """Outside glBegin/glEnd while compiling, an attribute change is a list command too."""
+    if ctx.immediate is not None:
+        return  # inside glBegin/glEnd the batch itself captures it
+    args = (value if name == "color" else INHERIT_COLOR, value if name == "normal" else INHERIT_NORMAL,
+            tuple(ctx.state.texcoords) if name == "texcoord" else (INHERIT_TEXCOORD,) * MAX_TEXTURE_UNITS)
+    compiler = ctx.compiler
+    compiler.list.add((_set_current.apply, args))
+    if compiler.executes:
+        compiler.swap_current(ctx.state)
+        _set_current.apply(ctx, *args)
+        compiler.swap_current(ctx.state)
+
+
+# The per-vertex entry points are the immediate-mode hot path: the current context comes
+# straight from the thread-local (current() only when there is none, to raise ContextError),
+# and Immediate.add is inlined. Numbers are checked when glEnd converts them.
+def glVertex4f(x, y, z, w):
+    try:
+        ctx = _local.context
+        immediate = ctx.immediate
+    except AttributeError:
+        immediate = current().immediate
+    if immediate is not None:
+        immediate.add(ctx.state, x, y, z, w)
+
+
+def glVertex3f(x, y, z):
+    try:
+        ctx = _local.context
+        immediate = ctx.immediate
+    except AttributeError:
+        immediate = current().immediate
+    if immediate is not None:
+        s = ctx.state
+        immediate.vertices.extend((x, y, z, 1.0))
+        normals = immediate.normals
+        normals.extend(s.normal)
+        if s.color is not immediate.color:
+            immediate.color = s.color
+            immediate.color_runs.append((len(normals) // 3 - 1, s.color))
+        if s.texcoords is not immediate.texcoords:
+            immediate.texcoords = s.texcoords
+            immediate.texcoord_runs.append((len(normals) // 3 - 1, tuple(s.texcoords)))
+
+
+def glVertex2f(x, y):
+    glVertex4f(x, y, 0.0, 1.0)
+
+
+def glVertex2fv(v):
+    glVertex4f(v[0], v[1], 0.0, 1.0)
+
+
+def glVertex3fv(v):
+    glVertex3f(v[0], v[1], v[2])
+
+
+def glVertex4fv(v):
+    glVertex4f(v[0], v[1], v[2], v[3])
+
+
+def glVertex(*args):
+    v = args[0] if len(args) == 1 else args
+    n = len(v)
+    glVertex4f(v[0], v[1], v[2] if n > 2 else 0.0, v[3] if n > 3 else 1.0)
+
+
+glVertex2d = glVertex2i = glVertex2s = glVertex2f
+glVertex3d = glVertex3i = glVertex3s = glVertex3f
+glVertex4d = glVertex4i = glVertex4s = glVertex4f
+glVertex2dv = glVertex2iv = glVertex2sv = glVertex2fv
+glVertex3dv = glVertex3iv = glVertex3sv = glVertex3fv
+glVertex4dv = glVertex4iv = glVertex4sv = glVertex4fv
+
+
+def glRectf(x1, y1, x2, y2):
+    """A rectangle in z = 0, drawn as Mesa's vbo_exec_Rectf does: one GL_QUADS quad."""
+    glBegin(E.GL_QUADS)
+    glVertex4f(x1, y1, 0.0, 1.0)
+    glVertex4f(x2, y1, 0.0, 1.0)
+    glVertex4f(x2, y2, 0.0, 1.0)
+    glVertex4f(x1, y2, 0.0, 1.0)
+    glEnd()
+
+
+def glRectfv(v1, v2):
+    glRectf(v1[0], v1[1], v2[0], v2[1])
+
+
+glRectd = glRecti = glRects = glRect = glRectf
+glRectdv = glRectiv = glRectsv = glRectfv
+
+
+def glNormal3f(x, y, z):
+    try:
+        ctx = _local.context
+        if ctx.immediate is not None:
+            # inside glBegin/glEnd (the hot path) glEnd's conversion checks the numbers
+            ctx.state.normal = (x, y, z)
+            return
+        ctx.state.normal = (x + 0.0, y + 0.0, z + 0.0)  # floats (TypeError for non-numbers), cheaper than float()
+    except AttributeError:
+        current().state  # raises ContextError
+    if ctx.compiler is not None:
+        _attribute_recorder(ctx, "normal", ctx.state.normal)
+
+
+def glNormal3fv(v):
+    glNormal3f(v[0], v[1], v[2])
+
+
+def glNormal(*args):
+    v = args[0] if len(args) == 1 else args
+    glNormal3f(v[0], v[1], v[2])
+
+
+glNormal3d = glNormal3f
+glNormal3dv = glNormal3fv
+
+
+# Integer attributes are normalized as Mesa's vbo does it: signed (2c + 1) / (2^n - 1)
+# (BYTE_TO_FLOAT, SHORT_TO_FLOAT, INT_TO_FLOAT), unsigned c / (2^n - 1).
+def _signed(bits):
+    scale = 1.0 / (2.0 ** bits - 1.0)
+    return lambda c: (2.0 * c + 1.0) * scale
+
+
+def _unsigned(bits):
+    scale = 1.0 / (2.0 ** bits - 1.0)
+    return lambda c: c * scale
+
+
+_BYTE, _SHORT, _INT = _signed(8), _signed(16), _signed(32)
+_UBYTE, _USHORT, _UINT = _unsigned(8), _unsigned(16), _unsigned(32)
+
+
+def _integer_normal(convert):
+    def normal(x, y, z):
+        glNormal3f(convert(x), convert(y), convert(z))
+
+    def normal_v(v):
+        glNormal3f(convert(v[0]), convert(v[1]), convert(v[2]))
+    return normal, normal_v
+
+
+glNormal3b, glNormal3bv = _integer_normal(_BYTE)
+glNormal3s, glNormal3sv = _integer_normal(_SHORT)
+glNormal3i, glNormal3iv = _integer_normal(_INT)
+
+
+def glColor4f(r, g, b, a):
+    ctx = current()
+    ctx.state.color = (float(r), float(g), float(b), float(a))
+    if ctx.compiler is not None:
+        _attribute_recorder(ctx, "color", ctx.state.color)
+
+
+def glColor3f(r, g, b):
+    glColor4f(r, g, b, 1.0)
+
+
+def glColor3fv(v):
+    glColor4f(v[0], v[1], v[2], 1.0)
+
+
+def glColor4fv(v):
+    glColor4f(v[0], v[1], v[2], v[3])
+
+
+def glColor3ub(r, g, b):
+    glColor4f(r / 255.0, g / 255.0, b / 255.0, 1.0)
+
+
+def glColor4ub(r, g, b, a):
+    glColor4f(r / 255.0, g / 255.0, b / 255.0, a / 255.0)
+
+
+def glColor3ubv(v):
+    glColor3ub(v[0], v[1], v[2])
+
+
+def glColor4ubv(v):
+    glColor4ub(v[0], v[1], v[2], v[3])
+
+
+def glColor(*args):
+    v = args[0] if len(args) == 1 else args
+    glColor4f(v[0], v[1], v[2], v[3] if len(v) > 3 else 1.0)
+
+
+glColor3d = glColor3f
+glColor4d = glColor4f
+glColor3dv = glColor3fv
+glColor4dv = glColor4fv
+
+
+def _integer_color(convert):
+    def color3(r, g, b):
+        glColor4f(convert(r), convert(g), convert(b), 1.0)
+
+    def color4(r, g, b, a):
+        glColor4f(convert(r), convert(g), convert(b), convert(a))
+
+    def color3v(v):
+        glColor4f(convert(v[0]), convert(v[1]), convert(v[2]), 1.0)
+
+    def color4v(v):
+        glColor4f(convert(v[0]), convert(v[1]), convert(v[2]), convert(v[3]))
+    return color3, color4, color3v, color4v
+
+
+glColor3b, glColor4b, glColor3bv, glColor4bv = _integer_color(_BYTE)
+glColor3s, glColor4s, glColor3sv, glColor4sv = _integer_color(_SHORT)
+glColor3i, glColor4i, glColor3iv, glColor4iv = _integer_color(_INT)
+glColor3us, glColor4us, glColor3usv, glColor4usv = _integer_color(_USHORT)
+glColor3ui, glColor4ui, glColor3uiv, glColor4uiv = _integer_color(_UINT)
+
+
+def _texcoord(unit, s, t, r, q):
+    ctx = current()
+    texcoords = list(ctx.state.texcoords)
+    texcoords[unit] = (float(s), float(t), float(r), float(q))
+    ctx.state.texcoords = texcoords
+    if ctx.compiler is not None:
+        _attribute_recorder(ctx, "texcoord", None)
+
+
+def glTexCoord1f(s):
+    _texcoord(0, s, 0.0, 0.0, 1.0)
+
+
+def glTexCoord2f(s, t):
+    _texcoord(0, s, t, 0.0, 1.0)
+
+
+def glTexCoord3f(s, t, r):
+    _texcoord(0, s, t, r, 1.0)
+
+
+def glTexCoord4f(s, t, r, q):
+    _texcoord(0, s, t, r, q)
+
+
+def glTexCoord(*args):
+    v = args[0] if len(args) == 1 and not isinstance(args[0], (int, float)) else args
+    v = list(v) + [0.0] * (3 - len(v))
+    _texcoord(0, v[0], v[1], v[2], v[3] if len(v) > 3 else 1.0)
+
+
+def glTexCoord1fv(v):
+    glTexCoord1f(v[0])
+
+
+def glTexCoord2fv(v):
+    glTexCoord2f(v[0], v[1])
+
+
+def glTexCoord3fv(v):
+    glTexCoord3f(v[0], v[1], v[2])
+
+
+def glTexCoord4fv(v):
+    glTexCoord4f(v[0], v[1], v[2], v[3])
+
+
+glTexCoord1d = glTexCoord1i = glTexCoord1s = glTexCoord1f
+glTexCoord2d = glTexCoord2i = glTexCoord2s = glTexCoord2f
+glTexCoord3d = glTexCoord3i = glTexCoord3s = glTexCoord3f
+glTexCoord4d = glTexCoord4i = glTexCoord4s = glTexCoord4f
+glTexCoord1dv = glTexCoord1fv
+glTexCoord2dv = glTexCoord2iv = glTexCoord2fv
+glTexCoord3dv = glTexCoord3iv = glTexCoord3fv
+glTexCoord4dv = glTexCoord4iv = glTexCoord4fv
+
+
+@_entry
+def glMultiTexCoord4f(target, s, t, r, q):
+    # Mesa does not validate the target (no error, as in vbo_exec_MultiTexCoord*): the unit is
+    # its low 3 bits; units glenv does not have are ignored
+    unit = int(target) & 0x7
+    if unit < MAX_TEXTURE_UNITS:
+        _texcoord(unit, s, t, r, q)
+
+
+def glMultiTexCoord1f(target, s):
+    glMultiTexCoord4f(target, s, 0.0, 0.0, 1.0)
+
+
+def glMultiTexCoord2f(target, s, t):
+    glMultiTexCoord4f(target, s, t, 0.0, 1.0)
+
+
+def glMultiTexCoord3f(target, s, t, r):
+    glMultiTexCoord4f(target, s, t, r, 1.0)
+
+
+def glMultiTexCoord2fv(target, v):
+    glMultiTexCoord4f(target, v[0], v[1], 0.0, 1.0)
+
+
+def glMultiTexCoord3fv(target, v):
+    glMultiTexCoord4f(target, v[0], v[1], v[2], 1.0)
+
+
+def glMultiTexCoord4fv(target, v):
+    glMultiTexCoord4f(target, v[0], v[1], v[2], v[3])
+
+
+glMultiTexCoord1d = glMultiTexCoord1f
+glMultiTexCoord2d = glMultiTexCoord2f
+glMultiTexCoord3d = glMultiTexCoord3f
+glMultiTexCoord4d = glMultiTexCoord4f
+glMultiTexCoord2dv = glMultiTexCoord2fv
+glMultiTexCoord3dv = glMultiTexCoord3fv
+glMultiTexCoord4dv = glMultiTexCoord4fv

@@ -1,0 +1,204 @@
+"""Pixel transfer: glPixelStore, client images decoded under the unpack state and packed under
+the pack state, glReadPixels (Mesa's pixelstore.c, pack.c, unpack.c, readpix.c)."""
+import ctypes
+
+import numpy as np
+
+from .. import enums as E
+from ..context import current
+from ._entry import _entry, _enum, _fail, _outside_begin
+
+
+# pixel formats: components and how they become RGBA (index into the group, or a constant)
+_FORMATS = {
+    E.GL_RED: (1, (0, 0.0, 0.0, 1.0)), E.GL_GREEN: (1, (0.0, 0, 0.0, 1.0)), E.GL_BLUE: (1, (0.0, 0.0, 0, 1.0)),
+    E.GL_ALPHA: (1, (0.0, 0.0, 0.0, 0)), E.GL_RGB: (3, (0, 1, 2, 1.0)), E.GL_RGBA: (4, (0, 1, 2, 3)),
+    E.GL_BGR: (3, (2, 1, 0, 1.0)), E.GL_BGRA: (4, (2, 1, 0, 3)),
+    E.GL_LUMINANCE: (1, (0, 0, 0, 1.0)), E.GL_LUMINANCE_ALPHA: (2, (0, 0, 0, 1)),
+}
+# type -> (numpy dtype, the value that maps to 1.0, lowest normalized value)
+_TYPES = {
+    E.GL_UNSIGNED_BYTE: (np.uint8, 255.0, 0.0), E.GL_BYTE: (np.int8, 127.0, -1.0),
+    E.GL_UNSIGNED_SHORT: (np.uint16, 65535.0, 0.0), E.GL_SHORT: (np.int16, 32767.0, -1.0),
+    E.GL_UNSIGNED_INT: (np.uint32, 4294967295.0, 0.0), E.GL_INT: (np.int32, 2147483647.0, -1.0),
+    E.GL_FLOAT: (np.float32, 1.0, None),
+}
+_PACKED_TYPES = (E.GL_UNSIGNED_BYTE_3_3_2, E.GL_UNSIGNED_SHORT_5_6_5, E.GL_UNSIGNED_SHORT_4_4_4_4,
+                 E.GL_UNSIGNED_SHORT_5_5_5_1, E.GL_UNSIGNED_INT_8_8_8_8, E.GL_UNSIGNED_INT_10_10_10_2,
+                 E.GL_BITMAP)
+
+
+_PIXEL_STORE = {
+    E.GL_UNPACK_ALIGNMENT: ("unpack", "alignment"), E.GL_UNPACK_ROW_LENGTH: ("unpack", "row_length"),
+    E.GL_UNPACK_SKIP_ROWS: ("unpack", "skip_rows"), E.GL_UNPACK_SKIP_PIXELS: ("unpack", "skip_pixels"),
+    E.GL_UNPACK_SWAP_BYTES: ("unpack", "swap_bytes"), E.GL_UNPACK_LSB_FIRST: ("unpack", "lsb_first"),
+    E.GL_UNPACK_IMAGE_HEIGHT: ("unpack", "image_height"), E.GL_UNPACK_SKIP_IMAGES: ("unpack", "skip_images"),
+    E.GL_PACK_ALIGNMENT: ("pack", "alignment"), E.GL_PACK_ROW_LENGTH: ("pack", "row_length"),
+    E.GL_PACK_SKIP_ROWS: ("pack", "skip_rows"), E.GL_PACK_SKIP_PIXELS: ("pack", "skip_pixels"),
+    E.GL_PACK_SWAP_BYTES: ("pack", "swap_bytes"), E.GL_PACK_LSB_FIRST: ("pack", "lsb_first"),
+    E.GL_PACK_IMAGE_HEIGHT: ("pack", "image_height"), E.GL_PACK_SKIP_IMAGES: ("pack", "skip_images"),
+}
+
+
+@_entry
+def glPixelStorei(pname, param):
+    ctx = current()
+    _outside_begin(ctx, "glPixelStorei")
+    which = _PIXEL_STORE.get(int(pname))
+    if which is None:
+        _fail(E.GL_INVALID_ENUM, "glPixelStore", f"{int(pname):#x} is not a pixel-store parameter")
+    group, field = which
+    if field in ("swap_bytes", "lsb_first"):
+        value = bool(param)
+    else:
+        value = int(round(float(param))) if not isinstance(param, (int, np.integer)) else int(param)
+        if field == "alignment" and value not in (1, 2, 4, 8):
+            _fail(E.GL_INVALID_VALUE, "glPixelStore", f"alignment must be 1, 2, 4 or 8, got {value}")
+        if value < 0:
+            _fail(E.GL_INVALID_VALUE, "glPixelStore", f"{field} must not be negative")
+    getattr(ctx.textures, group)[field] = value
+
+
+glPixelStoref = glPixelStorei
+glPixelStore = glPixelStorei
+
+
+def _row_stride(width, group_bytes, element_bytes, store):
+    row_pixels = store["row_length"] or width
+    row_bytes = row_pixels * group_bytes
+    alignment = store["alignment"]
+    if element_bytes >= alignment:
+        return row_bytes
+    return -(-row_bytes // alignment) * alignment
+
+
+def _source_bytes(pixels, dtype):
+    if isinstance(pixels, (bytes, bytearray, memoryview)):
+        return bytes(pixels)
+    if isinstance(pixels, str):
+        return pixels.encode("latin-1")
+    if isinstance(pixels, ctypes.Array):
+        return bytes(pixels)
+    array = np.asarray(pixels)
+    if array.dtype != dtype:
+        array = array.astype(dtype)  # PyOpenGL converts an array to the given type first
+    return np.ascontiguousarray(array).tobytes()
+
+
+def _check_format_type(function, fmt, gl_type):
+    fmt = int(fmt)
+    gl_type = int(gl_type)
+    if fmt not in _FORMATS:
+        if fmt in (E.GL_COLOR_INDEX, E.GL_DEPTH_COMPONENT, E.GL_STENCIL_INDEX):
+            _fail(E.GL_INVALID_OPERATION, function, f"format {fmt:#x} does not fit a colour texture")
+        _fail(E.GL_INVALID_ENUM, function, f"{fmt:#x} is not a pixel format")
+    if gl_type not in _TYPES:
+        if gl_type in _PACKED_TYPES:
+            _fail(E.GL_INVALID_ENUM, function, f"packed pixel type {gl_type:#x} is not supported by glenv")
+        _fail(E.GL_INVALID_ENUM, function, f"{gl_type:#x} is not a pixel type")
+    return fmt, gl_type
+
+
+def decode_pixels(pixels, width, height, fmt, gl_type, store, depth=None):
+    """Client pixels under the unpack state → (height, width, 4) float64 RGBA, clamped to [0,1]
+    ((depth, height, width, 4) when `depth` is given: IMAGE_HEIGHT and SKIP_IMAGES apply)."""
+    count, mapping = _FORMATS[fmt]
+    dtype, one, low = _TYPES[gl_type]
+    size = np.dtype(dtype).itemsize
+    group = count * size
+    stride = _row_stride(width, group, size, store)
+    start = store["skip_rows"] * stride + store["skip_pixels"] * group
+    images = 1 if depth is None else depth
+    image_stride = (store["image_height"] or height) * stride
+    if depth is not None:
+        start += store["skip_images"] * image_stride
+    data = _source_bytes(pixels, dtype)
+    needed = (start + (images - 1) * image_stride + (height - 1) * stride + width * group
+              if height and width and images else 0)
+    if len(data) < needed:
+        # GL would read past the client's buffer (a common slip: rows not padded to
+        # GL_UNPACK_ALIGNMENT); glenv reads zeros there instead of foreign memory
+        data = data + bytes(needed - len(data))
+    buffer = np.frombuffer(data, np.uint8)
+    row_bytes = width * group
+    if stride == row_bytes and image_stride == height * stride:  # tight: one slice of the buffer
+        raw = buffer[start:start + images * height * row_bytes]
+    else:
+        rows = [buffer[start + z * image_stride + y * stride: start + z * image_stride + y * stride + row_bytes]
+                for z in range(images) for y in range(height)]
+        raw = np.concatenate(rows) if rows else np.zeros(0, np.uint8)
+    values = raw.view(np.dtype(dtype).newbyteorder("S") if store["swap_bytes"] and size > 1 else dtype)
+    shape = (height, width) if depth is None else (depth, height, width)
+    if gl_type == E.GL_UNSIGNED_BYTE:  # the common case stays in bytes: no float copy of a big image
+        values = values.reshape(shape + (count,))
+        rgba = np.empty(shape + (4,), np.uint8)
+        for channel, source in enumerate(mapping):
+            rgba[..., channel] = values[..., source] if isinstance(source, int) else int(source * 255)
+        return rgba
+    values = values.astype(np.float64).reshape(shape + (count,))
+    if one != 1.0:
+        values = values / one
+    if low is not None and low < 0:
+        values = np.maximum(values, -1.0)
+    rgba = np.empty(shape + (4,), np.float64)
+    for channel, source in enumerate(mapping):
+        rgba[..., channel] = values[..., source] if isinstance(source, int) else source
+    return np.clip(rgba, 0.0, 1.0)
+
+
+def _pack(rgba, fmt, gl_type, store):
+    count, mapping = _FORMATS[fmt]
+    dtype, one, _ = _TYPES[gl_type]
+    height, width = rgba.shape[:2]
+    groups = np.empty((height, width, count), np.float64)
+    for channel, source in enumerate(mapping):
+        if isinstance(source, int):
+            groups[..., source] = rgba[..., channel]
+    if fmt in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA):
+        groups[..., 0] = rgba[..., 0]
+        if fmt == E.GL_LUMINANCE_ALPHA:
+            groups[..., 1] = rgba[..., 3]
+    if gl_type == E.GL_FLOAT:
+        values = groups.astype(np.float32)
+    else:
+        values = np.rint(np.clip(groups, 0.0, 1.0) * one).astype(dtype)
+    size = np.dtype(dtype).itemsize
+    group = count * size
+    stride = _row_stride(width, group, size, store)
+    start = store["skip_rows"] * stride + store["skip_pixels"] * group
+    total = start + (height - 1) * stride + width * group if height and width else 0
+    out = bytearray(total)
+    flat = values.reshape(height, width * count)
+    for y in range(height):
+        offset = start + y * stride
+        out[offset:offset + width * group] = flat[y].tobytes()
+    return bytes(out), values
+
+
+_READ_FORMATS = (E.GL_RGBA, E.GL_RGB, E.GL_RED, E.GL_GREEN, E.GL_BLUE, E.GL_ALPHA, E.GL_LUMINANCE,
+                 E.GL_DEPTH_COMPONENT, E.GL_STENCIL_INDEX)
+
+
+@_entry
+def glReadPixels(x, y, width, height, format, type, array=None):
+    """As PyOpenGL: bytes for GL_UNSIGNED_BYTE, else an ndarray shaped (width, height[, channels])."""
+    ctx = current()
+    _outside_begin(ctx, "glReadPixels")
+    fmt = _enum(format, _READ_FORMATS, "glReadPixels", "format")
+    gl_type = _enum(type, (E.GL_UNSIGNED_BYTE, E.GL_FLOAT, E.GL_UNSIGNED_INT), "glReadPixels", "type")
+    if width < 0 or height < 0:
+        _fail(E.GL_INVALID_VALUE, "glReadPixels", "negative width or height")
+    dtype = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_FLOAT: np.float32, E.GL_UNSIGNED_INT: np.uint32}[gl_type]
+    pixels = ctx.renderer.read_pixels(int(x), int(y), int(width), int(height), fmt, dtype)
+    if gl_type == E.GL_UNSIGNED_BYTE:
+        return pixels.tobytes()
+    channels = pixels.shape[2]
+    shape = (int(width), int(height)) + ((channels,) if channels > 1 else ())
+    return pixels.reshape(shape)
+
+
+glReadPixelsub = glReadPixels
+
+
+def glReadPixelsf(x, y, width, height, format):
+    return glReadPixels(x, y, width, height, format, E.GL_FLOAT)

@@ -1,0 +1,231 @@
+"""glGet*, glIsEnabled, glGetError, glGetString (Mesa's get.c, getstring.c)."""
+import numpy as np
+
+from .. import enums as E
+from .. import matrix as M
+from ..context import current
+from ..state import (CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_CLIENT_ATTRIB_DEPTH, MAX_LIGHTS,
+                     MAX_LIST_NESTING, MAX_TEXTURE_UNITS, UNIT_CAPS)
+from ._entry import _entry, _entry_zero, _enum, _fail, _outside_begin
+from .arrays import _TYPES
+from .enable import _cap_key
+from .raster import _HINT_TARGETS
+from .texture import MAX_TEXTURE_SIZE, texture_query
+
+
+@_entry_zero
+def glIsEnabled(cap):
+    ctx = current()
+    _outside_begin(ctx, "glIsEnabled")
+    if int(cap) in _CLIENT_CAPS:
+        return E.GL_TRUE if int(cap) in ctx.client_enabled() else E.GL_FALSE
+    key = _cap_key(ctx, cap, "glIsEnabled")
+    return E.GL_TRUE if ctx.state.enabled(*(key if isinstance(key, tuple) else (key,))) else E.GL_FALSE
+
+
+def glGetError():
+    ctx = current()
+    if ctx.immediate is not None and (ctx.compiler is None or ctx.compiler.executes):
+        # Mesa's ASSERT_OUTSIDE_BEGIN_END_WITH_RETVAL: the call itself is the error, kept for later
+        # (a glBegin compiled under GL_COMPILE only is not an executing one)
+        if ctx.gl_error == E.GL_NO_ERROR:
+            ctx.gl_error = E.GL_INVALID_OPERATION
+        return E.GL_NO_ERROR
+    code, ctx.gl_error = ctx.gl_error, E.GL_NO_ERROR
+    return code
+
+
+_STRINGS = {E.GL_VENDOR: b"glenv", E.GL_RENDERER: None, E.GL_VERSION: b"1.5 glenv",
+            E.GL_EXTENSIONS: b"GL_ARB_texture_cube_map GL_ARB_multitexture GL_EXT_texture_env_add "
+                             b"GL_ARB_texture_env_combine GL_ARB_texture_mirrored_repeat GL_SGIS_generate_mipmap",
+            E.GL_SHADING_LANGUAGE_VERSION: b"1.10"}
+
+
+@_entry
+def glGetString(name):
+    ctx = current()
+    _outside_begin(ctx, "glGetString")
+    name = _enum(name, _STRINGS, "glGetString")
+    if name == E.GL_RENDERER:
+        return f"glenv on {ctx.mgl.info['GL_RENDERER']}".encode()
+    return _STRINGS[name]
+
+
+_QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 matrix)
+    E.GL_MODELVIEW_MATRIX: lambda ctx, state: M.to_gl(state.modelview.top),
+    E.GL_PROJECTION_MATRIX: lambda ctx, state: M.to_gl(state.projection.top),
+    E.GL_TEXTURE_MATRIX: lambda ctx, state: M.to_gl(state.texture_matrices[state.active_texture].top),
+    E.GL_MODELVIEW_STACK_DEPTH: lambda ctx, state: (state.modelview.depth,),
+    E.GL_PROJECTION_STACK_DEPTH: lambda ctx, state: (state.projection.depth,),
+    E.GL_TEXTURE_STACK_DEPTH: lambda ctx, state: (state.texture_matrices[state.active_texture].depth,),
+    E.GL_ATTRIB_STACK_DEPTH: lambda ctx, state: (len(state.attrib_stack),),
+    E.GL_MATRIX_MODE: lambda ctx, state: (state.matrix_mode,),
+    E.GL_VIEWPORT: lambda ctx, state: state.viewport,
+    E.GL_DEPTH_RANGE: lambda ctx, state: state.depth_range,
+    E.GL_CURRENT_COLOR: lambda ctx, state: state.color,
+    E.GL_CURRENT_NORMAL: lambda ctx, state: state.normal,
+    E.GL_CURRENT_TEXTURE_COORDS: lambda ctx, state: state.texcoords[state.active_texture],
+    E.GL_COLOR_CLEAR_VALUE: lambda ctx, state: state.clear_color,
+    E.GL_DEPTH_CLEAR_VALUE: lambda ctx, state: (state.clear_depth,),
+    E.GL_STENCIL_CLEAR_VALUE: lambda ctx, state: (state.clear_stencil,),
+    E.GL_DEPTH_FUNC: lambda ctx, state: (state.depth_func,),
+    E.GL_DEPTH_WRITEMASK: lambda ctx, state: (state.depth_mask,),
+    E.GL_COLOR_WRITEMASK: lambda ctx, state: state.color_mask,
+    E.GL_BLEND_SRC: lambda ctx, state: (state.blend_func[0],),
+    E.GL_BLEND_DST: lambda ctx, state: (state.blend_func[1],),
+    E.GL_ALPHA_TEST_FUNC: lambda ctx, state: (state.alpha_func[0],),
+    E.GL_ALPHA_TEST_REF: lambda ctx, state: (state.alpha_func[1],),
+    E.GL_CULL_FACE_MODE: lambda ctx, state: (state.cull_face_mode,),
+    E.GL_FRONT_FACE: lambda ctx, state: (state.front_face,),
+    E.GL_SCISSOR_BOX: lambda ctx, state: state.scissor_box,
+    E.GL_STENCIL_FUNC: lambda ctx, state: (state.stencil_func[0],),
+    E.GL_STENCIL_REF: lambda ctx, state: (state.stencil_func[1],),
+    E.GL_STENCIL_VALUE_MASK: lambda ctx, state: (state.stencil_func[2],),
+    E.GL_STENCIL_FAIL: lambda ctx, state: (state.stencil_op[0],),
+    E.GL_STENCIL_PASS_DEPTH_FAIL: lambda ctx, state: (state.stencil_op[1],),
+    E.GL_STENCIL_PASS_DEPTH_PASS: lambda ctx, state: (state.stencil_op[2],),
+    E.GL_STENCIL_WRITEMASK: lambda ctx, state: (state.stencil_writemask,),
+    E.GL_SHADE_MODEL: lambda ctx, state: (state.shade_model,),
+    E.GL_POLYGON_MODE: lambda ctx, state: state.polygon_mode,
+    E.GL_LINE_WIDTH: lambda ctx, state: (state.line_width,),
+    E.GL_POINT_SIZE: lambda ctx, state: (state.point_size,),
+    E.GL_FOG_MODE: lambda ctx, state: (state.fog_mode,),
+    E.GL_FOG_DENSITY: lambda ctx, state: (state.fog_density,),
+    E.GL_FOG_START: lambda ctx, state: (state.fog_start,),
+    E.GL_FOG_END: lambda ctx, state: (state.fog_end,),
+    E.GL_FOG_COLOR: lambda ctx, state: state.fog_color,
+    E.GL_LIGHT_MODEL_AMBIENT: lambda ctx, state: state.light_model_ambient,
+    E.GL_LIGHT_MODEL_LOCAL_VIEWER: lambda ctx, state: (state.light_model_local_viewer,),
+    E.GL_LIGHT_MODEL_TWO_SIDE: lambda ctx, state: (state.light_model_two_side,),
+    E.GL_COLOR_MATERIAL_FACE: lambda ctx, state: (state.color_material_face,),
+    E.GL_COLOR_MATERIAL_PARAMETER: lambda ctx, state: (state.color_material_mode,),
+    E.GL_ACTIVE_TEXTURE: lambda ctx, state: (E.GL_TEXTURE0 + state.active_texture,),
+    E.GL_CLIENT_ACTIVE_TEXTURE: lambda ctx, state: (E.GL_TEXTURE0 + state.client_active_texture,),
+    E.GL_TEXTURE_BINDING_1D: lambda ctx, state: (state.units[state.active_texture].bindings[E.GL_TEXTURE_1D],),
+    E.GL_TEXTURE_BINDING_2D: lambda ctx, state: (state.units[state.active_texture].bindings[E.GL_TEXTURE_2D],),
+    E.GL_TEXTURE_BINDING_3D: lambda ctx, state: (state.units[state.active_texture].bindings[E.GL_TEXTURE_3D],),
+    E.GL_TEXTURE_BINDING_CUBE_MAP: lambda ctx, state: (state.units[state.active_texture].bindings[E.GL_TEXTURE_CUBE_MAP],),
+    E.GL_LIST_BASE: lambda ctx, state: (ctx.list_base,),
+    E.GL_LIST_INDEX: lambda ctx, state: (ctx.compiler.name if ctx.compiler else 0,),
+    E.GL_LIST_MODE: lambda ctx, state: (ctx.compiler.mode if ctx.compiler else 0,),
+    E.GL_MAX_LIGHTS: lambda ctx, state: (MAX_LIGHTS,),
+    E.GL_MAX_TEXTURE_UNITS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
+    E.GL_MAX_TEXTURE_SIZE: lambda ctx, state: (MAX_TEXTURE_SIZE,),
+    E.GL_MAX_CUBE_MAP_TEXTURE_SIZE: lambda ctx, state: (MAX_TEXTURE_SIZE,),
+    E.GL_MAX_MODELVIEW_STACK_DEPTH: lambda ctx, state: (state.modelview.max_depth,),
+    E.GL_MAX_PROJECTION_STACK_DEPTH: lambda ctx, state: (state.projection.max_depth,),
+    E.GL_MAX_TEXTURE_STACK_DEPTH: lambda ctx, state: (state.texture_matrices[0].max_depth,),
+    E.GL_MAX_ATTRIB_STACK_DEPTH: lambda ctx, state: (MAX_ATTRIB_DEPTH,),
+    E.GL_MAX_LIST_NESTING: lambda ctx, state: (MAX_LIST_NESTING,),
+    E.GL_MAX_VIEWPORT_DIMS: lambda ctx, state: (16384, 16384),
+    # the rest as Mesa's llvmpipe reports them (glGet round-trips compare against it)
+    E.GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: lambda ctx, state: (MAX_CLIENT_ATTRIB_DEPTH,),
+    E.GL_MAX_3D_TEXTURE_SIZE: lambda ctx, state: (2048,),
+    E.GL_MAX_CLIP_PLANES: lambda ctx, state: (8,),
+    E.GL_MAX_ELEMENTS_VERTICES: lambda ctx, state: (3000,),
+    E.GL_MAX_ELEMENTS_INDICES: lambda ctx, state: (3000,),
+    E.GL_MAX_EVAL_ORDER: lambda ctx, state: (30,),
+    E.GL_MAX_PIXEL_MAP_TABLE: lambda ctx, state: (256,),
+    E.GL_MAX_NAME_STACK_DEPTH: lambda ctx, state: (64,),
+    E.GL_SUBPIXEL_BITS: lambda ctx, state: (8,),
+    E.GL_POINT_SIZE_RANGE: lambda ctx, state: (1.0, 255.0),
+    E.GL_LINE_WIDTH_RANGE: lambda ctx, state: (1.0, 255.0),
+    E.GL_ALIASED_POINT_SIZE_RANGE: lambda ctx, state: (1.0, 255.0),
+    E.GL_ALIASED_LINE_WIDTH_RANGE: lambda ctx, state: (1.0, 255.0),
+    E.GL_RED_BITS: lambda ctx, state: (8,), E.GL_GREEN_BITS: lambda ctx, state: (8,), E.GL_BLUE_BITS: lambda ctx, state: (8,),
+    E.GL_ALPHA_BITS: lambda ctx, state: (8,), E.GL_DEPTH_BITS: lambda ctx, state: (24,), E.GL_STENCIL_BITS: lambda ctx, state: (8,),
+    # found answering INVALID_ENUM where Mesa answers (tests/test_fuzz_errors.py's state read-back)
+    E.GL_POLYGON_OFFSET_FACTOR: lambda ctx, state: (state.polygon_offset[0],),
+    E.GL_POLYGON_OFFSET_UNITS: lambda ctx, state: (state.polygon_offset[1],),
+    E.GL_MAX_TEXTURE_COORDS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
+    E.GL_MAX_TEXTURE_IMAGE_UNITS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
+    E.GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
+    E.GL_RGBA_MODE: lambda ctx, state: (1,), E.GL_INDEX_MODE: lambda ctx, state: (0,), E.GL_DOUBLEBUFFER: lambda ctx, state: (0,),
+    E.GL_RENDER_MODE: lambda ctx, state: (E.GL_RENDER,), E.GL_SAMPLE_BUFFERS: lambda ctx, state: (0,), E.GL_AUX_BUFFERS: lambda ctx, state: (0,),
+}
+
+
+def _query(ctx, pname):
+    """The value of a glGet parameter as a tuple (or a 4×4 matrix array), or None if unknown."""
+    state = ctx.state
+    p = int(pname)
+    for kind, pnames in _ARRAY_QUERIES.items():
+        if p in pnames:
+            key = kind if kind != "texcoord" else ("texcoord", state.client_active_texture)
+            return _array_query(ctx, key, pnames.index(p))
+    getter = _QUERIES.get(p)
+    if getter is not None:
+        return getter(ctx, state)
+    if p in GLOBAL_CAPS or p in UNIT_CAPS:
+        key = (p, state.active_texture) if p in UNIT_CAPS else p
+        return (state.enabled(*(key if isinstance(key, tuple) else (key,))),)
+    hint = state.hints.get(p) if p in _HINT_TARGETS else None
+    if p in _HINT_TARGETS:
+        return (hint or E.GL_DONT_CARE,)
+    return texture_query(ctx, p)
+
+
+_ARRAY_QUERIES = {  # client array -> its glGet pnames for (size, type, stride)
+    "vertex": (E.GL_VERTEX_ARRAY_SIZE, E.GL_VERTEX_ARRAY_TYPE, E.GL_VERTEX_ARRAY_STRIDE),
+    "normal": (None, E.GL_NORMAL_ARRAY_TYPE, E.GL_NORMAL_ARRAY_STRIDE),
+    "color": (E.GL_COLOR_ARRAY_SIZE, E.GL_COLOR_ARRAY_TYPE, E.GL_COLOR_ARRAY_STRIDE),
+    "texcoord": (E.GL_TEXTURE_COORD_ARRAY_SIZE, E.GL_TEXTURE_COORD_ARRAY_TYPE, E.GL_TEXTURE_COORD_ARRAY_STRIDE),
+}
+
+
+def _array_query(ctx, key, field):
+    """(size, GL type, stride) of a client array as glGet reports it; GL's defaults when unset."""
+    array = ctx.client_arrays.get(key)
+    if array is None:
+        return ((3 if key == "normal" else 4, E.GL_FLOAT, 0)[field],)
+    gl_type = next(t for t, d in _TYPES.items() if np.dtype(d) == np.dtype(array.dtype))
+    return ((array.size, gl_type, array.stride)[field],)
+
+
+def _get(pname, function, dtype, convert):
+    ctx = current()
+    _outside_begin(ctx, function)
+    value = _query(ctx, pname)
+    if value is None:
+        _fail(E.GL_INVALID_ENUM, function, f"{int(pname):#x} is not a queryable parameter")
+    array = np.asarray(value)
+    if array.shape == (4, 4):
+        return array.astype(dtype)
+    array = convert(np.asarray(value, dtype=np.float64)).astype(dtype)
+    return array[0] if array.size == 1 else array
+
+
+# glGet values of normalized type (Mesa's TYPE_FLOATN / DOUBLEN)
+_NORMALIZED = frozenset({E.GL_CURRENT_COLOR, E.GL_COLOR_CLEAR_VALUE, E.GL_FOG_COLOR, E.GL_LIGHT_MODEL_AMBIENT,
+                         E.GL_DEPTH_RANGE, E.GL_DEPTH_CLEAR_VALUE, E.GL_ALPHA_TEST_REF, E.GL_CURRENT_NORMAL})
+
+
+def _to_int(values):
+    rounded = np.round(values)
+    return np.where(rounded > 2**31 - 1, rounded - 2**32, rounded)  # masks such as 0xFFFFFFFF read back as -1
+
+
+@_entry
+def glGetFloatv(pname):
+    return _get(pname, "glGetFloatv", np.float32, lambda v: v)
+
+
+@_entry
+def glGetDoublev(pname):
+    return _get(pname, "glGetDoublev", np.float64, lambda v: v)
+
+
+@_entry
+def glGetIntegerv(pname):
+    pname_value = int(pname)
+    if pname_value in _NORMALIZED:  # [-1, 1] maps to the integer range, truncated (Mesa's FLOAT_TO_INT)
+        return _get(pname, "glGetIntegerv", np.int32, lambda v: np.trunc(v * 2147483647.0).clip(-2**31, 2**31 - 1))
+    return _get(pname, "glGetIntegerv", np.int32, _to_int)
+
+
+@_entry
+def glGetBooleanv(pname):
+    return _get(pname, "glGetBooleanv", np.uint8, lambda v: v != 0)
+
+
+glGetFloat, glGetDouble, glGetInteger, glGetBoolean = glGetFloatv, glGetDoublev, glGetIntegerv, glGetBooleanv
