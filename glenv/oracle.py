@@ -206,6 +206,16 @@ class _EglPbuffer:
         from OpenGL import EGL
 
         self.EGL = EGL
+        # PyOpenGL >= 4.0 checks errors through a GL_KHR_debug callback that it installs in the
+        # context current at the first checked call, and must be told of every context change
+        # (OpenGL.dispatch.make_current / forget_context). Untold, the next context has no
+        # callback and its errors pass until a periodic glGetError audit raises one at a later
+        # call. 3.1 calls glGetError after every call and has no such module.
+        try:
+            from OpenGL import dispatch
+        except ImportError:
+            dispatch = None
+        self.dispatch = dispatch
         self.display = EGL.eglGetDisplay(EGL.EGL_DEFAULT_DISPLAY)
         if not self.display:
             raise RuntimeError("eglGetDisplay(EGL_DEFAULT_DISPLAY) returned no display")
@@ -267,12 +277,32 @@ class _EglPbuffer:
         if not EGL.eglMakeCurrent(self.display, surface, surface, context):
             EGL.eglDestroyContext(self.display, context)
             raise RuntimeError("eglMakeCurrent failed")
+        if self.dispatch is not None:
+            self.dispatch.make_current(context, "GL")
         return context
 
     def drop_context(self, context):
         EGL = self.EGL
+        if self.dispatch is not None:
+            # While it is still current: this removes PyOpenGL's debug callback from it and
+            # closes a glBegin block the program left open.
+            self.dispatch.forget_context(context)
+        else:
+            _end_open_block()
         EGL.eglMakeCurrent(self.display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE, EGL.EGL_NO_CONTEXT)
         EGL.eglDestroyContext(self.display, context)
+        if self.dispatch is not None:
+            self.dispatch.make_current(None)
+
+
+def _end_open_block():
+    """PyOpenGL 3.1: a program that raised between glBegin and glEnd leaves error checking
+    suspended for the process (the checker skips glGetError until glEnd); resume it, since
+    the next program gets a fresh context anyway. Outside a block onEnd changes nothing."""
+    from OpenGL.raw.GL import _errors
+
+    if _errors._error_checker:
+        _errors._error_checker.onEnd()
 
 
 def _read_frame(GL, width, height):
@@ -375,6 +405,11 @@ def _worker_main():
             "egl_version": egl.egl_version,
             "egl_config": egl.config_sizes,
             "moderngl_loaded": "moderngl" in sys.modules,
+            "pyopengl_version": OpenGL.__version__,
+            "pyopengl_path": os.path.dirname(OpenGL.__file__),
+            # 4.0: "debug-output" (a GL_KHR_debug callback) or "get-error"; 3.1 always polls
+            "error_mode": (egl.dispatch.error_checking_mode() if egl.dispatch is not None
+                           else "get-error" if OpenGL.ERROR_CHECKING else "off"),
         }
         egl.drop_context(context)
     except Exception:

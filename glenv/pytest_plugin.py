@@ -12,6 +12,11 @@ Fixtures:
   glenv_ctx       a glenv.Context(192, 160), closed after the test
   image_compare   image_compare(actual, name, **tolerances) against the stored baseline
   oracle          namespace: run_oracle, run_glenv, compare_programs, info (skips if no oracle)
+  needs_oracle    skips where Mesa's oracle cannot run
+Marker:
+  oracle          every test that uses `needs_oracle` (directly, through `oracle` or another
+                  fixture) gets it: `pytest -m oracle` runs the tests that need Mesa's real
+                  pipeline through PyOpenGL (CI runs them under each PyOpenGL it supports)
 """
 from __future__ import annotations
 
@@ -38,11 +43,20 @@ def pytest_addoption(parser):
 
 def pytest_configure(config):
     config.stash[_WRITTEN] = []
+    config.addinivalue_line("markers", "oracle: needs Mesa's fixed-function pipeline through "
+                            "PyOpenGL (set on every test that uses the needs_oracle fixture)")
     output = config.getoption("glenv_output", None)
     if output:
         # The environment reaches assert_images_close calls made outside image_compare too.
         config.stash[_SAVED_ENV] = os.environ.get(OUTPUT_ENV)
         os.environ[OUTPUT_ENV] = str(Path(output).resolve())
+
+
+def pytest_collection_modifyitems(items):
+    # A marker, not only the fixture, so that `-m oracle` selects the tests before they run.
+    for item in items:
+        if "needs_oracle" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.oracle)
 
 
 def pytest_unconfigure(config):

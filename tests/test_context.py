@@ -95,10 +95,8 @@ def test_read_pixels_top_row_first_and_gl_read_pixels_bottom_first(glenv_ctx):
     np.testing.assert_allclose(floats.reshape(height, width, 4), bottom_first / 255.0, atol=1e-6)
 
 
+@pytest.mark.usefixtures("needs_oracle")
 def test_gl_read_pixels_types_and_shapes_as_pyopengl():
-    available, reason = O.oracle_available()
-    if not available:
-        pytest.skip(f"no Mesa oracle: {reason}")
     source = textwrap.dedent("""
         import numpy as np
         from OpenGL.GL import *

@@ -32,10 +32,7 @@ FUZZ_SETTINGS = settings(max_examples=EXAMPLES, deadline=None, derandomize=not R
 
 
 @pytest.fixture(scope="module")
-def need_oracle():
-    available, reason = O.oracle_available()
-    if not available:
-        pytest.skip(f"no Mesa oracle to compare with: {reason}")
+def need_oracle(needs_oracle):
     available, reason = O.glenv_available()
     if not available:
         pytest.skip(reason)

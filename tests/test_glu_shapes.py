@@ -63,13 +63,13 @@ def _run_oracle(mode, env):
 
 
 @pytest.fixture(scope="module")
-def glu_oracle():
+def glu_oracle(needs_oracle):  # PyOpenGL and Mesa's EGL, as glenv.oracle
     pytest.importorskip("OpenGL", reason="PyOpenGL is needed for the libGLU oracle")
     return _run_oracle("glu", _oracle_env())
 
 
 @pytest.fixture(scope="module")
-def glut_oracle():
+def glut_oracle(needs_oracle):  # PyOpenGL and Mesa's EGL, as glenv.oracle
     pytest.importorskip("OpenGL", reason="PyOpenGL is needed for the freeglut oracle")
     xvfb = shutil.which("Xvfb")
     if xvfb is None:

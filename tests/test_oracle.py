@@ -125,6 +125,56 @@ def test_gl_error_raises_with_error_checking():
     assert "GLError" in result.error
 
 
+# Raises at the bad call itself, or records which later call raised instead.
+BAD_ENABLE_FIRST = program("""
+    try:
+        glEnable(0x1234)
+    except GLError as exc:
+        record("raised_at", ("glEnable", int(exc.err)))
+        return
+    try:
+        for _ in range(100):  # past PyOpenGL 4.0's periodic glGetError audit (every 64 calls)
+            glGetFloatv(GL_CURRENT_COLOR)
+    except GLError as exc:
+        record("raised_at", ("glGetFloatv", int(exc.err)))
+    else:
+        record("raised_at", None)
+""", imports="from OpenGL.GL import *\nfrom OpenGL.error import GLError")
+
+
+def test_error_raises_at_its_call_in_every_fresh_context():
+    # PyOpenGL 4.0 checks errors through a debug callback in the context current at its first
+    # check; the oracle tells it of each new context, so the first bad call of every request
+    # raises there, whichever PyOpenGL is installed. A new worker: this must be its first request.
+    with O.Oracle(error_checking=True) as oracle:
+        for _ in range(3):
+            assert oracle.run(BAD_ENABLE_FIRST, 8, 8).records == {"raised_at": ("glEnable", 0x500)}
+
+
+def test_error_checking_resumes_after_a_program_raised_inside_glbegin():
+    # PyOpenGL suspends checking from glBegin until glEnd; a program that raised in between
+    # must not leave the next program's errors unchecked.
+    abandoned = program("""
+        glBegin(GL_TRIANGLES)
+        raise RuntimeError("left inside glBegin")
+    """)
+    with O.Oracle(error_checking=True) as oracle:
+        assert "left inside glBegin" in oracle.run(abandoned, 8, 8).error
+        assert oracle.run(BAD_ENABLE_FIRST, 8, 8).records == {"raised_at": ("glEnable", 0x500)}
+
+
+def test_worker_imports_the_pyopengl_this_sys_path_finds():
+    # CI runs the oracle tests under an older PyOpenGL put first on PYTHONPATH; the worker
+    # (a subprocess with its own sys.path set-up) must import that one, not site-packages'.
+    import importlib.util
+
+    info = O.get_oracle(True).start().info
+    origin = Path(importlib.util.find_spec("OpenGL").origin).resolve().parent
+    assert Path(info["pyopengl_path"]).resolve() == origin
+    assert info["error_mode"] in ("get-error", "debug-output")
+    assert O.get_oracle(False).start().info["error_mode"] == "off"
+
+
 def test_glgeterror_codes_without_error_checking():
     result = O.run_oracle(program("""
         glEnable(12345)
