@@ -298,13 +298,33 @@ def test_dask_cluster_gives_the_same_pixels(one_process, dask_client, tmp_path):
                           np.round(np.clip(reference[("teapot-cube", 1)], 0, 1) * 255).astype(np.uint8))
 
 
-def test_dask_scatters_environments_once(dask_client):
+def test_dask_scatters_environments_once(dask_client, monkeypatch):
+    from distributed import Future
+
     env = EnvMap.from_function(render.studio_environment, "latlong", 32)
     scenes = [render.Scene(size=(16, 16), supersampling=1, object="sphere", tessellation=12, environment=env,
-                           mapping="latlong")] * 3
+                           mapping="latlong", color=(1.0, c, 1.0)) for c in (1.0, 0.5, 0.2)]
+    scattered, submitted = [], []
+    real_scatter, real_submit = dask_client.scatter, dask_client.submit
+
+    def scatter(data, **kwargs):
+        scattered.append((data, kwargs))
+        return real_scatter(data, **kwargs)
+
+    def submit(func, job, ref, **kwargs):
+        submitted.append((job, ref))
+        return real_submit(func, job, ref, **kwargs)
+
+    monkeypatch.setattr(dask_client, "scatter", scatter)
+    monkeypatch.setattr(dask_client, "submit", submit)
     here = frames_of(batch.render_many(scenes))
     there = frames_of(batch.render_many(scenes, client=dask_client, chunk=1))
-    assert all(np.array_equal(here[k], there[k]) for k in here)
+    assert here.keys() == there.keys() and all(np.array_equal(here[k], there[k]) for k in here)
+    # the map went out once, to every worker; each task carries a reference, not the pixels
+    assert len(scattered) == 1 and scattered[0][0] is env and scattered[0][1]["broadcast"] is True
+    assert len(submitted) == 3
+    for job, ref in submitted:
+        assert isinstance(job.scene.environment, batch.EnvRef) and isinstance(ref, Future)
 
 
 def test_scheduler_address_that_does_not_answer(tmp_path, capsys, monkeypatch):
