@@ -355,7 +355,8 @@ class Worker:
     def __init__(self, environments=None, backend=None):
         self.environments = dict(environments or {})
         self.backend = backend
-        self.contexts = {}  # (width, height) -> glenv Context
+        self.contexts = {}  # (width, height) -> glenv Context, for scenes
+        self.glut_contexts = {}  # (window size, buffer options) -> [glenv Context], for programs
         self.loaded = {}    # (path, layout, mtime) -> EnvMap
         self.renderers = collections.OrderedDict()  # scene key -> SceneRenderer
         self.jobs = 0
@@ -378,8 +379,9 @@ class Worker:
         """Programs compiled and cache hits over all this worker's contexts."""
         from .render import render_programs
 
-        total = {"contexts": len(self.contexts), "compiled": 0, "hits": 0, "render_compiled": 0, "render_hits": 0}
-        for ctx in self.contexts.values():
+        contexts = list(self.contexts.values()) + [c for kept in self.glut_contexts.values() for c in kept]
+        total = {"contexts": len(contexts), "compiled": 0, "hits": 0, "render_compiled": 0, "render_hits": 0}
+        for ctx in contexts:
             stats = ctx.renderer.programs.stats
             total["compiled"] += stats.get("compiled", 0)
             total["hits"] += stats.get("hits", 0)
@@ -480,15 +482,23 @@ class Worker:
         result.paths = list(job.outputs)
 
     def _glut_context(self, texgen):
-        def create(width, height):
+        """glenv.runner's create_context for one program: the worker's contexts of that window
+        size and buffer options, reset to a new context's state, a different one per window."""
+        taken = set()
+
+        def create(width, height, options=None):
             from .context import Context
 
-            size = (int(width), int(height))
-            ctx = self.contexts.get(size)
+            buffers = tuple(sorted((options or {}).items()))
+            kept = self.glut_contexts.setdefault(((int(width), int(height)), buffers), [])
+            ctx = next((c for c in kept if id(c) not in taken), None)
             if ctx is None:
-                ctx = self.contexts[size] = Context(*size, backend=self.backend, texgen=texgen or "vertex")
+                ctx = Context(int(width), int(height), backend=self.backend, texgen=texgen or "vertex",
+                              **dict(buffers))
+                kept.append(ctx)
             else:
                 ctx.reset(texgen=texgen or "vertex")
+            taken.add(id(ctx))
             return ctx
         return create
 
@@ -511,9 +521,10 @@ class Worker:
             renderer.ctx.make_current()
             renderer.release()
         self.renderers.clear()
-        for ctx in self.contexts.values():
+        for ctx in list(self.contexts.values()) + [c for kept in self.glut_contexts.values() for c in kept]:
             ctx.close()
         self.contexts.clear()
+        self.glut_contexts.clear()
 
 
 def _worker_main(conn, environments, backend):
