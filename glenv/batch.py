@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import collections
 import dataclasses
+import functools
 import glob
 import json
 import math
@@ -793,6 +794,8 @@ def execute(jobs, environments=None, jobs_count=0, client=None, backend=None):
     """Results of `jobs` as they finish: on `client` (dask), on `jobs_count` worker processes,
     or here (0)."""
     environments = dict(environments or {})
+    if not jobs:
+        return
     if client is not None:
         yield from _on_dask(jobs, environments, client, backend)
     elif jobs_count and jobs_count > 0:
@@ -1015,10 +1018,10 @@ def _is_batch_render(args):
     return False
 
 
-def _default_render_output(bs, frame):
+def _default_render_output(bs, frame, alone=False):
     from .render import DEFAULT_OUTPUT, _frame_path
 
-    if bs.scene.output != DEFAULT_OUTPUT:
+    if bs.scene.output != DEFAULT_OUTPUT or alone:  # one scene keeps glenv render's default name
         return _frame_path(bs.scene.output, frame, bs.frames)
     return f"{bs.name}.png" if bs.frames == 1 else f"{bs.name}_{frame:04d}.png"
 
@@ -1042,7 +1045,9 @@ def render_command(args):
     output = args.output
     if output is not None:
         check_pattern(output)
-    results = render_many(scenes, output=output or _default_render_output, jobs=args.jobs or 0,
+    if output is None:
+        output = functools.partial(_default_render_output, alone=len(scenes) == 1)
+    results = render_many(scenes, output=output, jobs=args.jobs or 0,
                           scheduler=args.scheduler, skip_existing=args.skip_existing)
     return drive(results, sum(bs.frames for bs in scenes), "render", args.report)
 
