@@ -43,7 +43,7 @@ def one_context(workload, folder):
     from glenv.imagediff import save_png
     import numpy as np
 
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     ctx = Context(16, 16)
     setup = frame_time = 0.0
     for bs in workload:
@@ -59,14 +59,15 @@ def one_context(workload, folder):
         frame_time += time.perf_counter() - t
         renderer.release()
     ctx.close()
-    return {"seconds": time.perf_counter() - start, "setup_s": setup, "frame_s": frame_time,
-            "peak_rss_mb": [batch.peak_rss_mb()]}
+    return {"seconds": time.perf_counter() - start, "cpu_s": time.process_time() - cpu, "setup_s": setup,
+            "frame_s": frame_time, "peak_rss_mb": [batch.peak_rss_mb()]}
 
 
 def batch_run(workload, folder, jobs=0, client=None):
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     first = None
-    rss = {}
+    rss, cpu_first, cpu_last, in_jobs = {}, {}, {}, 0.0
+    in_jobs_all = 0.0
     count = 0
     busy = 0.0  # seconds inside the workers' execute(), after the first result
     for result in batch.render_many(workload, output=os.path.join(folder, "{scene}", "{frame:04d}.png"),
@@ -77,9 +78,21 @@ def batch_run(workload, folder, jobs=0, client=None):
             first = time.perf_counter() - start
         else:
             busy += result.seconds
+        if result.worker in cpu_first:
+            in_jobs += result.cpu_s
+        cpu_first.setdefault(result.worker, result.worker_cpu_s)
+        cpu_last[result.worker] = result.worker_cpu_s
+        in_jobs_all += result.cpu_s
         rss[result.worker] = max(rss.get(result.worker, 0.0), result.peak_rss_mb)
         count += 1
+    parent_cpu = time.process_time() - cpu
+    here = jobs == 0 and client is None
+    # CPU of the workers between their first and last results, outside execute(): receiving
+    # jobs, sending results
+    outside = sum(cpu_last[w] - cpu_first[w] for w in cpu_last) - in_jobs
     return {"seconds": time.perf_counter() - start, "first_result_s": first, "jobs": count, "busy_s": busy,
+            "cpu_s": parent_cpu + (0.0 if here else sum(cpu_last.values())), "parent_cpu_s": parent_cpu,
+            "worker_outside_cpu_s": 0.0 if here else outside, "in_jobs_cpu_s": in_jobs_all,
             "peak_rss_mb": sorted(rss.values())}
 
 
@@ -130,26 +143,29 @@ def main(argv=None):
           f"{platform.python_version()}")
     print(f"one context: {floor['setup_s']:.2f} s of scene setup, {per_frame * 1000:.1f} ms per frame "
           "(render + PNG)\n")
-    print("| mode | seconds | frames/s | speed-up | peak RSS per worker (MiB) |")
-    print("|---|---:|---:|---:|---|")
+    print(f"load average at the end: {', '.join(f'{v:.1f}' for v in os.getloadavg())}\n")
+    print("| mode | wall s | frames/s | speed-up | CPU s (all processes) | peak RSS per worker (MiB) |")
+    print("|---|---:|---:|---:|---:|---|")
     for name, row in rows:
         rss = ", ".join(f"{v:.0f}" for v in row["peak_rss_mb"])
         print(f"| {name} | {row['seconds']:.2f} | {frames / row['seconds']:.1f} | "
-              f"{floor['seconds'] / row['seconds']:.2f}x | {rss} |")
+              f"{floor['seconds'] / row['seconds']:.2f}x | {row['cpu_s']:.1f} | {rss} |")
+    # CPU time, not wall time: the machine is shared, CPU seconds are what a job costs
+    floor_cpu_frame = floor["cpu_s"] / frames
     in_process = rows[1][1]
-    overhead = (in_process["seconds"] - floor["seconds"]) / frames
+    machinery = (in_process["cpu_s"] - floor["cpu_s"]) / frames
     one_worker = rows[2][1]
-    # a worker's wall time not spent in execute(): sending the job, the result, the parent's loop
-    overhead_ipc = (one_worker["seconds"] - one_worker["first_result_s"] - one_worker["busy_s"]) / (frames - 1)
-    print(f"\nper-job overhead (one job per frame), against {per_frame * 1000:.1f} ms per frame: "
-          f"{overhead * 1000:.2f} ms in this process ({overhead / per_frame:.1%}: the batch machinery in "
-          f"the worker), plus {overhead_ipc * 1000:.2f} ms of dispatch to a worker process "
-          f"({overhead_ipc / per_frame:.1%}); a worker's start-up (spawn, import, context) is "
-          f"{one_worker['first_result_s']:.2f} s to its first result, once")
+    dispatch = (one_worker["parent_cpu_s"] + one_worker["worker_outside_cpu_s"]) / frames
+    print(f"\nper-job overhead (one job per frame), in CPU time against {floor_cpu_frame * 1000:.1f} ms of CPU "
+          f"per frame (scene setup included; {per_frame * 1000:.0f} ms wall per frame in the loop): "
+          f"{machinery * 1000:.2f} ms for the batch machinery in this process ({machinery / floor_cpu_frame:.1%}), "
+          f"{dispatch * 1000:.2f} ms to dispatch a job to a worker process and take its result back "
+          f"({dispatch / floor_cpu_frame:.1%}); a worker's start-up (spawn, import, context) is "
+          f"{one_worker['first_result_s']:.2f} s wall to its first result, once")
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"frames": frames, "size": args.size, "per_frame_s": per_frame, "rows": dict(rows),
-                       "overhead_s": overhead, "overhead_worker_s": overhead_ipc}, f, indent=1)
+                       "machinery_cpu_s": machinery, "dispatch_cpu_s": dispatch}, f, indent=1)
 
 
 if __name__ == "__main__":

@@ -270,6 +270,8 @@ class Result:
     skipped: bool = False
     worker: int | None = None      # the worker's process id
     peak_rss_mb: float = 0.0       # the worker's peak resident memory after this job
+    cpu_s: float = 0.0             # CPU seconds of the worker process in this job (its GL threads too)
+    worker_cpu_s: float = 0.0      # the worker process's CPU seconds so far
 
     @property
     def ok(self):
@@ -435,7 +437,7 @@ class Worker:
         return renderer
 
     def execute(self, job):
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         result = Result(job.id, job.name, list(getattr(job, "frames", [])), worker=os.getpid())
         try:
             if isinstance(job, RunJob):
@@ -446,6 +448,8 @@ class Worker:
             result.error = _one_line(exc)
             result.images = []
         result.seconds = time.perf_counter() - start
+        result.worker_cpu_s = time.process_time()
+        result.cpu_s = result.worker_cpu_s - cpu
         result.peak_rss_mb = peak_rss_mb()
         self.jobs += 1
         return result
