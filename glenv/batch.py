@@ -314,10 +314,11 @@ def plan_render(scenes, output=None, skip_existing=False, workers=1, chunk=None)
         frames = list(range(bs.frames))
         outputs = None
         if output is not None:
+            # absolute: a Dask worker's folder is not ours
             if callable(output):
-                outputs = {f: os.fspath(output(bs, f)) for f in frames}
+                outputs = {f: os.path.abspath(os.fspath(output(bs, f))) for f in frames}
             else:
-                outputs = {f: format_output(output, frame=f, scene=bs.name) for f in frames}
+                outputs = {f: os.path.abspath(format_output(output, frame=f, scene=bs.name)) for f in frames}
             if len(set(outputs.values())) < len(outputs):
                 raise BatchError(f"-o {output}: scene {bs.name} has {bs.frames} frames; the pattern needs {{frame}}")
             if skip_existing:
@@ -874,7 +875,7 @@ def plan_run(programs, output=None, skip_existing=False, **options):
         name = program_name(path)
         pattern = outputs = None
         if output is not None:
-            pattern = run_output(output, name)
+            pattern = os.path.abspath(run_output(output, name))
             _check_output(pattern)
             outputs = [pattern % i for i in range(frames)] if "%" in pattern else [pattern]
             if skip_existing and all(os.path.isfile(p) for p in outputs):
