@@ -302,7 +302,7 @@ def plan_render(scenes, output=None, skip_existing=False, workers=1, chunk=None)
     from .envmap import EnvMap
 
     environments, by_id = {}, {}
-    jobs, skipped = [], []
+    jobs, skipped, claimed = [], [], {}
     if chunk is None:  # enough jobs for every worker, a scene's frames together, few lost to a kill
         chunk = max(1, min(8, math.ceil(sum(s.frames for s in scenes) / max(1, 2 * workers))))
     for bs in scenes:
@@ -321,6 +321,10 @@ def plan_render(scenes, output=None, skip_existing=False, workers=1, chunk=None)
                 outputs = {f: os.path.abspath(format_output(output, frame=f, scene=bs.name)) for f in frames}
             if len(set(outputs.values())) < len(outputs):
                 raise BatchError(f"-o {output}: scene {bs.name} has {bs.frames} frames; the pattern needs {{frame}}")
+            for path in outputs.values():
+                other = claimed.setdefault(path, bs.name)
+                if other != bs.name:
+                    raise BatchError(f"scenes {other} and {bs.name} would both write {path}")
             if skip_existing:
                 done = [f for f in frames if os.path.isfile(outputs[f])]
                 if done:

@@ -174,6 +174,12 @@ def test_frame_pattern_needed_and_bad_fields_rejected(tmp_path, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "scene 1" in err[0] and "mapping" in err[0]
     assert not list(tmp_path.glob("*.png"))
+    one, two = tmp_path / "one.toml", tmp_path / "two.toml"  # both write their scene's output
+    for scene in (one, two):
+        scene.write_text('output = "same.png"\nsize = [8, 8]\n')
+    assert cli.main(["render", str(one), str(two), "--jobs", "1"]) == 2
+    assert "would both write" in capsys.readouterr().err
+    assert not (tmp_path / "same.png").exists()
 
 
 def test_json_scene_list_and_in_memory_environment(tmp_path):
