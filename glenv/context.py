@@ -254,3 +254,8 @@ class Context:
     def __repr__(self):
         status = "closed" if self.closed else self.backend
         return f"<glenv.Context {self.width}x{self.height} {status}>"
+
+
+def release_current():
+    """No glenv context is current on this thread any more (GLFW's make_context_current(None))."""
+    _local.context = None

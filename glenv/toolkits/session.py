@@ -1,0 +1,186 @@
+"""What a headless GLFW or pygame window does: the frame count, the scripted input, the clock.
+
+One Session drives one program run (glenv.glut.HeadlessSession is GLUT's counterpart; the
+options mean the same): `frames` swaps are captured, `on_frame(index, rgba)` gets each one,
+`size` overrides the window size the program asks for, `keys` (1-char bytes), `special`
+(GLUT_KEY_* codes) and `mouse` (see MOUSE_EVENTS) are the scripted input, `fps` the
+simulated frame rate.
+
+The input script, the same for every toolkit: the program's event pumps (glfw.poll_events,
+pygame.event.get...) deliver one step each; a step is one key, pressed, or one mouse event.
+A key (or mouse button) pressed at one pump is released at the next, so it is held for one
+frame: programs that poll the key state (glfw.get_key, pygame.key.get_pressed) see it as
+well as those that handle events. Keys come first, then the special keys, then the mouse.
+
+The clock: clock_ms = swaps of the main window * 1000 / fps, plus what the program waited
+(pygame.time.delay/wait). Nothing sleeps; a run is the same frame for frame every time.
+
+The backend makes the GL context of each window and reads its frames. GlenvBackend (the
+default) gives each window a glenv.Context; glenv.toolkits.reference's gives real windows on
+Mesa's GLX, so the same toolkit code makes the reference frames.
+"""
+import threading
+
+# mouse events of the script: ("click", button, x, y) presses at one pump, releases at the
+# next; ("move", x, y) moves the pointer; ("scroll", dx, dy). Buttons: 0 left, 1 middle, 2 right
+# (GLUT's numbering); x, y in window pixels from the top left.
+MOUSE_EVENTS = ("click", "move", "scroll")
+
+# US layout: the unshifted key a shifted character is typed with
+US_SHIFTED = dict(zip('~!@#$%^&*()_+{}|:"<>?', "`1234567890-=[]\\;',./"))
+
+
+class StopProgram(BaseException):
+    """Raised in a program that goes on drawing well after its last frame: the run is over.
+
+    A BaseException so that the program's own `except Exception` does not swallow it.
+    """
+
+
+class GlenvBackend:
+    """Windows as glenv Contexts. A context belongs to the thread that first makes it
+    current (glenv contexts are per thread), so a program may render from another thread."""
+
+    def __init__(self, create_context=None):
+        self.create_context = create_context
+
+    def create(self, width, height, attributes, **window):
+        """A window's context, made when first current. attributes: the framebuffer asked for,
+        {"alpha": bits, "depth": bits, "stencil": bits, "samples": n}; window: the toolkit's
+        other arguments (title, share, flags), for backends that open real windows."""
+        return _LazyContext(width, height, attributes)
+
+    def make_current(self, native):
+        from .. import context as _context
+
+        if native is None:
+            _context.release_current()
+            return
+        if native.context is None:
+            if self.create_context is not None:
+                native.context = self.create_context(native.width, native.height, native.attributes)
+            else:
+                native.context = _context.Context(native.width, native.height)
+        else:
+            native.context.make_current()
+
+    def read_frame(self, native):
+        if native.context is None:
+            return None  # never current: nothing was drawn into it
+        if native.context.owner_thread != threading.get_ident():
+            raise RuntimeError("swap_buffers: glenv reads a window's frame in the thread its context "
+                               "is current in; swap from the rendering thread")
+        return native.context.read_pixels()
+
+    def swap(self, native):
+        pass
+
+    def pump(self):
+        pass
+
+    def destroy(self, native):
+        ctx = native.context
+        if ctx is not None and ctx.owner_thread == threading.get_ident():
+            ctx.close()
+            native.context = None
+
+    def get_proc_address(self, name):
+        from .. import context as _context
+
+        ctx = _context.current_context()
+        return (ctx.raw._load(name) or 0) if ctx is not None else 0
+
+
+class _LazyContext:
+    def __init__(self, width, height, attributes):
+        self.width, self.height, self.attributes = width, height, dict(attributes)
+        self.context = None
+
+
+def _script_steps(keys, special, mouse):
+    """The input script as steps: each a list of ("key", key, pressed) / ("special", code,
+    pressed) / ("button", b, pressed, x, y) / ("move", x, y) / ("scroll", dx, dy)."""
+    steps, release = [], []
+    items = [("key", k) for k in keys] + [("special", k) for k in special] + [tuple(m) for m in mouse]
+    for item in items:
+        step, release = release, []
+        kind = item[0]
+        if kind in ("key", "special"):
+            step.append((kind, item[1], True))
+            release = [(kind, item[1], False)]
+        elif kind == "click":
+            _, button, x, y = item
+            step += [("move", float(x), float(y)), ("button", int(button), True, float(x), float(y))]
+            release = [("button", int(button), False, float(x), float(y))]
+        elif kind == "move":
+            step.append(("move", float(item[1]), float(item[2])))
+        elif kind == "scroll":
+            step.append(("scroll", float(item[1]), float(item[2])))
+        else:
+            raise ValueError(f"unknown mouse event {item!r}: choose from {', '.join(MOUSE_EVENTS)}")
+        steps.append(step)
+    if release:
+        steps.append(release)
+    return steps
+
+
+class Session:
+    def __init__(self, frames=1, size=None, keys=(), special=(), mouse=(), fps=60.0, on_frame=None,
+                 backend=None):
+        if int(frames) < 0:
+            raise ValueError(f"frames must be >= 0, got {frames}")
+        if not fps > 0:
+            raise ValueError(f"fps must be > 0, got {fps}")
+        self.frames = int(frames)
+        self.size = None if size is None else (int(size[0]), int(size[1]))
+        self.keys = [k if isinstance(k, bytes) else str(k).encode("latin-1") for k in keys]
+        self.special = [int(k) for k in special]
+        self.mouse = [tuple(m) for m in mouse]
+        self.fps = float(fps)
+        self.on_frame = on_frame
+        self.backend = backend or GlenvBackend()
+        self.steps = _script_steps(self.keys, self.special, self.mouse)
+        self.pumps = 0
+        self.swaps = 0  # of the main window
+        self.captured = 0
+        self.waited_ms = 0.0
+        self.last_frame = None
+        self.lock = threading.Lock()  # a render thread swaps while the main thread pumps events
+
+    @property
+    def clock_ms(self):
+        return self.swaps * 1000.0 / self.fps + self.waited_ms
+
+    def wait(self, ms):
+        self.waited_ms += max(0.0, float(ms))
+
+    def next_events(self):
+        """The events of the next pump (empty once the script is done)."""
+        with self.lock:
+            index = self.pumps
+            self.pumps += 1
+        return self.steps[index] if index < len(self.steps) else []
+
+    @property
+    def script_done(self):
+        return self.pumps >= len(self.steps)
+
+    @property
+    def done(self):
+        """All frames have been shown: the window is to close."""
+        return self.swaps >= self.frames
+
+    def swapped(self, rgba):
+        """The main window showed a frame; captured while within --frames. A program that keeps
+        drawing after one more frame (time to see the close request) is stopped."""
+        with self.lock:
+            self.swaps += 1
+            index = self.swaps - 1
+        if index < self.frames:
+            if rgba is not None:
+                self.last_frame = rgba
+                self.captured += 1
+                if self.on_frame is not None:
+                    self.on_frame(index, rgba)
+        elif index > self.frames:
+            raise StopProgram(f"the program went on drawing after its {self.frames} frame(s)")
