@@ -49,7 +49,8 @@ def toolkit_modules(toolkits, session):
         if "pygame" in toolkits:
             from . import pygame_display
 
-            saved = pygame_display.prepare_environment()
+            # a backend with real windows (glenv.toolkits.reference) names its SDL driver
+            saved = pygame_display.prepare_environment(getattr(session.backend, "sdl_video_driver", None) or "dummy")
             stack.callback(pygame_display.restore_environment, saved)
             try:
                 import pygame

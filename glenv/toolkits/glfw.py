@@ -219,6 +219,7 @@ def create_window(width, height, title, monitor, share):
     if width <= 0 or height <= 0:
         _error(_C.INVALID_VALUE, f"Invalid window size {width}x{height}")
         return None
+    title.encode("utf-8")  # a str, as pyGLFW requires (bytes fail there the same way)
     window = Window(int(width), int(height), title, _state.hints, share)
     _state.windows.append(window)
     return window

@@ -217,6 +217,7 @@ def _noop(*args, **kwargs):
 # -- display -------------------------------------------------------------------------------
 
 def display_init():
+    _real["display"].init()  # SDL's video (the dummy driver's) for Surface.convert and friends
     _state.display_init = True
 
 
@@ -236,7 +237,7 @@ def set_mode(size=(0, 0), flags=0, depth=0, display=0, vsync=0):
     """The window: with OPENGL, a GL context of `size` (the session's size overriding) made
     current; the returned Surface is the dummy driver's of that size."""
     pg = _pg()
-    _state.display_init = True
+    display_init()
     size = tuple(int(v) for v in size) if size and size[0] and size[1] else (640, 480)
     size = session.size or size
     if not flags & pg.OPENGL:
@@ -514,12 +515,12 @@ def _modules():
 SUBMODULES = ("display", "event", "key", "mouse", "time")
 
 
-def prepare_environment():
+def prepare_environment(video_driver="dummy"):
     """SDL's dummy drivers for the real pygame parts (no window, no sound device), set
-    before pygame is imported; returns the previous values for restore_environment."""
+    before pygame starts its video; returns the previous values for restore_environment."""
     names = ("SDL_VIDEODRIVER", "SDL_AUDIODRIVER", "PYGAME_HIDE_SUPPORT_PROMPT")
     saved = {name: os.environ.get(name) for name in names}
-    os.environ.update(SDL_VIDEODRIVER="dummy", SDL_AUDIODRIVER="dummy", PYGAME_HIDE_SUPPORT_PROMPT="1")
+    os.environ.update(SDL_VIDEODRIVER=video_driver, SDL_AUDIODRIVER="dummy", PYGAME_HIDE_SUPPORT_PROMPT="1")
     return saved
 
 

@@ -7,7 +7,7 @@ from OpenGL.GL import *
 
 glfwInit()
 glfwWindowHint(GLFW_DEPTH_BITS, 24)
-window = glfwCreateWindow(128, 96, b"camel", None, None)
+window = glfwCreateWindow(128, 96, "camel", None, None)
 glfwMakeContextCurrent(window)
 assert glfwGetCurrentContext() == window
 mode = glfwGetVideoMode(glfwGetPrimaryMonitor())
