@@ -23,6 +23,9 @@ from .session import US_SHIFTED, Session
 from .. import enums as _E
 
 session = Session()
+# pyGLFW's own settings (its module-level switches), for programs that set them
+ERROR_REPORTING = "warn"
+NORMALIZE_GAMMA_RAMPS = True
 
 _vidmode = collections.namedtuple("GLFWvidmode", ["size", "bits", "refresh_rate"])
 _Size = collections.namedtuple("Size", ["width", "height"])
@@ -628,6 +631,7 @@ def _c_module():
     for name, value in vars(_C).items():
         if name.isupper():
             setattr(module, "GLFW_" + name, value)
+    module.GLFW_ERROR_REPORTING, module.GLFW_NORMALIZE_GAMMA_RAMPS = ERROR_REPORTING, NORMALIZE_GAMMA_RAMPS
     for name in _API:
         setattr(module, _camel(name), getattr(this, name))
     module.__all__ = [n for n in vars(module) if n.startswith(("glfw", "GLFW_"))]

@@ -252,9 +252,19 @@ def set_mode(size=(0, 0), flags=0, depth=0, display=0, vsync=0):
     _state.native = session.backend.create(*size, attributes, flags=flags)
     session.backend.make_current(_state.native)
     # a real window's surface where the backend opened one; else the dummy driver's (convert() works)
-    _state.surface = getattr(_state.native, "surface", None) or _real["display"].set_mode(size)
+    _state.surface = getattr(_state.native, "surface", None) or _dummy_surface(size)
     _state.flags = flags
     return _state.surface
+
+
+def _dummy_surface(size):
+    real = _real["display"]
+    try:
+        return real.set_mode(size)
+    except _pg().error:  # SDL keeps a stale window across pygame.quit(); a fresh video start drops it
+        real.quit()
+        real.init()
+        return real.set_mode(size)
 
 
 def get_surface():
