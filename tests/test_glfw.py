@@ -71,7 +71,8 @@ def test_keys_one_per_poll_held_for_a_frame_with_char_and_mods(headless):
 
 
 def test_mouse_script_reaches_callbacks_and_queries(headless):
-    g = headless(frames=3, mouse=[("move", 5, 6), ("click", 2, 10, 12), ("scroll", 0, -2)])
+    g = headless(frames=3, events=[("motion", 5, 6), ("mouse", 2, 0, 10, 12), ("mouse", 2, 1, 10, 12),
+                                  ("wheel", -1, 10, 12)])
     g.init()
     window = g.create_window(16, 16, "mouse", None, None)
     log = []
@@ -85,7 +86,9 @@ def test_mouse_script_reaches_callbacks_and_queries(headless):
     assert g.get_mouse_button(window, g.MOUSE_BUTTON_RIGHT) == g.PRESS
     assert g.get_cursor_pos(window) == (10.0, 12.0)
     g.poll_events()
-    assert log[3:] == [("button", g.MOUSE_BUTTON_RIGHT, g.RELEASE), ("scroll", 0.0, -2.0)]
+    assert log[3:] == [("button", g.MOUSE_BUTTON_RIGHT, g.RELEASE)]  # the pointer stayed
+    g.poll_events()
+    assert log[4:] == [("scroll", 0.0, -1.0)]
 
 
 def test_size_override_is_reported_as_a_resize(headless):
@@ -161,7 +164,7 @@ def test_camelcase_module_has_the_real_names():
 # -- our programs against the real glfw window on Mesa ------------------------------------
 
 INPUT = dict(keys="ca", special=[glenv.enums.GLUT_KEY_RIGHT],
-             mouse=[("click", 0, 40, 30), ("scroll", 0, 1)])
+             events=[("mouse", 0, 0, 40, 30), ("mouse", 0, 1, 40, 30), ("wheel", 1, 40, 30)])
 CASES = {
     "glfw_callbacks.py": (5, INPUT),
     "glfw_camelcase.py": (4, dict(keys="a", special=[glenv.enums.GLUT_KEY_LEFT, glenv.enums.GLUT_KEY_UP])),

@@ -31,7 +31,8 @@ def pg():
 
 
 def test_events_keys_mouse_then_quit(pg):
-    pygame = pg(frames=2, keys=[b"x", b"+"], special=[glenv.enums.GLUT_KEY_UP], mouse=[("click", 0, 7, 9)])
+    pygame = pg(frames=2, keys=[b"x", b"+"], special=[glenv.enums.GLUT_KEY_UP],
+                events=[("mouse", 0, 0, 7, 9), ("mouse", 0, 1, 7, 9)])
     pygame.init()
     screen = pygame.display.set_mode((40, 30), pygame.OPENGL | pygame.DOUBLEBUF)
     assert screen.get_size() == (40, 30) == pygame.display.get_surface().get_size()
@@ -52,7 +53,7 @@ def test_events_keys_mouse_then_quit(pg):
     down = [e for e in fourth if e.type == pygame.MOUSEBUTTONDOWN][0]
     assert (down.button, down.pos) == (1, (7, 9)) and pygame.mouse.get_pos() == (7, 9)
     assert pygame.mouse.get_pressed() == (True, False, False)
-    assert [e.type for e in pygame.event.get()] == [pygame.MOUSEBUTTONUP]
+    assert [e.type for e in pygame.event.get()] == [pygame.MOUSEBUTTONUP]  # the pointer stayed
     assert pygame.QUIT not in [e.type for e in pygame.event.get()]
     pygame.display.flip()
     pygame.display.flip()
@@ -113,7 +114,7 @@ def test_real_submodules_come_back(pg):
 
 CASES = {
     "keys_and_click": dict(keys="", special=[glenv.enums.GLUT_KEY_LEFT, glenv.enums.GLUT_KEY_RIGHT],
-                           mouse=[("click", 0, 120, 90)]),
+                           events=[("mouse", 0, 0, 120, 90), ("mouse", 0, 1, 120, 90)]),
 }
 
 

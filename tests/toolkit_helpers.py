@@ -23,7 +23,7 @@ def display():
         yield name
 
 
-def run_headless(name, frames, keys=(), special=(), mouse=(), size=None):
+def run_headless(name, frames, keys=(), special=(), events=(), size=None):
     """The program under glenv's toolkit modules: ({index: rgba}, the toolkit session)."""
     from glenv import glut, runner
     from glenv.toolkits import detect, toolkit_modules
@@ -32,7 +32,7 @@ def run_headless(name, frames, keys=(), special=(), mouse=(), size=None):
     path = PROGRAMS / name
     frames_seen = {}
     session = Session(frames=frames, size=size, keys=[k.encode() if isinstance(k, str) else k for k in keys],
-                      special=special, mouse=mouse, on_frame=frames_seen.__setitem__)
+                      special=special, events=events, on_frame=frames_seen.__setitem__)
     with toolkit_modules(detect(path), session):
         try:
             runner.execute_program(path, glut.HeadlessSession(), None, ())
@@ -41,11 +41,11 @@ def run_headless(name, frames, keys=(), special=(), mouse=(), size=None):
     return frames_seen, session
 
 
-def reference(display, name, frames, keys=(), special=(), mouse=(), size=None):
+def reference(display, name, frames, keys=(), special=(), events=(), size=None):
     from glenv.toolkits.reference import reference_frames
 
     return reference_frames(PROGRAMS / name, frames=frames, keys=[k.encode() if isinstance(k, str) else k for k in keys],
-                            special=special, mouse=mouse, size=size, display=display)
+                            special=special, events=events, size=size, display=display)
 
 
 def assert_same_frames(ours, mesa_frames, channels=4):

@@ -401,6 +401,8 @@ def _deliver(window, event):
         window.buttons[button] = action
         window.callback("mouse_button", button, action, mods)
     elif kind == "move":
+        if window.cursor == (event[1], event[2]):
+            return  # the pointer did not move: no event, as in a window
         window.cursor = (event[1], event[2])
         window.callback("cursor_pos", event[1], event[2])
     elif kind == "scroll":

@@ -95,6 +95,8 @@ def _pump():
                 s.mods = 0
         elif kind == "move":
             pos = (int(event[1]), int(event[2]))
+            if pos == s.mouse_pos:
+                continue  # the pointer did not move: no event, as in a window
             rel = (pos[0] - s.mouse_pos[0], pos[1] - s.mouse_pos[1])
             s.mouse_pos, s.mouse_rel = pos, rel
             _post(pg.event.Event(pg.MOUSEMOTION, pos=pos, rel=rel, buttons=tuple(s.buttons[:3]),

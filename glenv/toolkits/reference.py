@@ -64,7 +64,7 @@ def xvfb_display(screen="1024x768x24"):
             server.wait()
 
 
-def reference_frames(script, frames=1, size=None, keys=(), special=(), mouse=(), fps=60.0, argv=(),
+def reference_frames(script, frames=1, size=None, keys=(), special=(), events=(), fps=60.0, argv=(),
                      seed=0, timeout=120, display=None):
     """Run `script` in the real toolkit's window on Xvfb (or on `display`); returns Reference.
     Raises ReferenceError with one line when no frame could be made."""
@@ -72,7 +72,8 @@ def reference_frames(script, frames=1, size=None, keys=(), special=(), mouse=(),
 
     spec = {"script": os.path.abspath(script), "frames": int(frames), "size": size,
             "keys": [k.decode("latin-1") if isinstance(k, bytes) else k for k in keys],
-            "special": list(special), "mouse": [list(m) for m in mouse], "fps": fps,
+            "special": list(special), "fps": fps,
+            "events": [[e[0], e[1].decode("latin-1") if isinstance(e[1], bytes) else e[1], *e[2:]] for e in events],
             "argv": list(argv), "seed": seed}
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     with tempfile.TemporaryDirectory(prefix="glenv-ref-") as folder, contextlib.ExitStack() as stack:
@@ -240,7 +241,8 @@ def _child(spec_path, out):
         raise ReferenceError(f"{os.path.basename(script)} imports neither glfw nor pygame")
     frames = {}
     session = Session(frames=spec["frames"], size=spec["size"], keys=[k.encode("latin-1") for k in spec["keys"]],
-                      special=spec["special"], mouse=spec["mouse"], fps=spec["fps"], backend=backend,
+                      special=spec["special"], fps=spec["fps"], backend=backend,
+                      events=[(e[0], e[1].encode("latin-1") if e[0] == "key" else e[1], *e[2:]) for e in spec["events"]],
                       on_frame=lambda index, rgba: frames.__setitem__(f"frame{index}", rgba))
     random.seed(spec["seed"])
     np.random.seed(spec["seed"])

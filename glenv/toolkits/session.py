@@ -6,11 +6,14 @@ options mean the same): `frames` swaps are captured, `on_frame(index, rgba)` get
 (GLUT_KEY_* codes) and `mouse` (see MOUSE_EVENTS) are the scripted input, `fps` the
 simulated frame rate.
 
-The input script, the same for every toolkit: the program's event pumps (glfw.poll_events,
-pygame.event.get...) deliver one step each; a step is one key, pressed, or one mouse event.
-A key (or mouse button) pressed at one pump is released at the next, so it is held for one
-frame: programs that poll the key state (glfw.get_key, pygame.key.get_pressed) see it as
-well as those that handle events. Keys come first, then the special keys, then the mouse.
+The input script, the same for every toolkit: `events`, in order, as glenv.runner parses
+--keys / --special / --mouse: ("key", b"a"), ("special", GLUT_KEY_UP), ("mouse", button,
+GLUT_DOWN or GLUT_UP, x, y), ("motion", x, y), ("wheel", +1 or -1, x, y); buttons in GLUT's
+numbering (0 left, 1 middle, 2 right), x, y window pixels from the top left. (`keys` and
+`special` are shorthands for the first events.) The program's event pumps (glfw.poll_events,
+pygame.event.get...) deliver one step each; a step is one event. A key pressed at one pump is
+released at the next, so it is held for one frame: programs that poll the key state
+(glfw.get_key, pygame.key.get_pressed) see it as well as those that handle events.
 
 The clock: clock_ms = swaps of the main window * 1000 / fps, plus what the program waited
 (pygame.time.delay/wait). Nothing sleeps; a run is the same frame for frame every time.
@@ -21,10 +24,7 @@ Mesa's GLX, so the same toolkit code makes the reference frames.
 """
 import threading
 
-# mouse events of the script: ("click", button, x, y) presses at one pump, releases at the
-# next; ("move", x, y) moves the pointer; ("scroll", dx, dy). Buttons: 0 left, 1 middle, 2 right
-# (GLUT's numbering); x, y in window pixels from the top left.
-MOUSE_EVENTS = ("click", "move", "scroll")
+GLUT_DOWN, GLUT_UP = 0, 1
 
 # US layout: the unshifted key a shifted character is typed with
 US_SHIFTED = dict(zip('~!@#$%^&*()_+{}|:"<>?', "`1234567890-=[]\\;',./"))
@@ -97,27 +97,27 @@ class _LazyContext:
         self.context = None
 
 
-def _script_steps(keys, special, mouse):
-    """The input script as steps: each a list of ("key", key, pressed) / ("special", code,
-    pressed) / ("button", b, pressed, x, y) / ("move", x, y) / ("scroll", dx, dy)."""
+def script_steps(events):
+    """The input script as steps, one per event pump: each a list of ("key", key, pressed) /
+    ("special", code, pressed) / ("button", b, pressed) / ("move", x, y) / ("scroll", dx, dy)."""
     steps, release = [], []
-    items = [("key", k) for k in keys] + [("special", k) for k in special] + [tuple(m) for m in mouse]
-    for item in items:
+    for event in events:
         step, release = release, []
-        kind = item[0]
+        kind = event[0]
         if kind in ("key", "special"):
-            step.append((kind, item[1], True))
-            release = [(kind, item[1], False)]
-        elif kind == "click":
-            _, button, x, y = item
-            step += [("move", float(x), float(y)), ("button", int(button), True, float(x), float(y))]
-            release = [("button", int(button), False, float(x), float(y))]
-        elif kind == "move":
-            step.append(("move", float(item[1]), float(item[2])))
-        elif kind == "scroll":
-            step.append(("scroll", float(item[1]), float(item[2])))
+            step.append((kind, event[1], True))
+            release = [(kind, event[1], False)]
+        elif kind == "mouse":
+            _, button, state, x, y = event
+            step += [("move", float(x), float(y)), ("button", int(button), state == GLUT_DOWN)]
+        elif kind == "motion":
+            step.append(("move", float(event[1]), float(event[2])))
+        elif kind == "wheel":
+            step += [("move", float(event[2]), float(event[3])), ("scroll", 0.0, float(event[1]))]
+        elif kind == "menu":
+            raise ValueError("--menu selects GLUT menu entries; GLFW and pygame programs have no GLUT menus")
         else:
-            raise ValueError(f"unknown mouse event {item!r}: choose from {', '.join(MOUSE_EVENTS)}")
+            raise ValueError(f"unknown input event {event!r}")
         steps.append(step)
     if release:
         steps.append(release)
@@ -125,7 +125,7 @@ def _script_steps(keys, special, mouse):
 
 
 class Session:
-    def __init__(self, frames=1, size=None, keys=(), special=(), mouse=(), fps=60.0, on_frame=None,
+    def __init__(self, frames=1, size=None, keys=(), special=(), events=(), fps=60.0, on_frame=None,
                  backend=None):
         if int(frames) < 0:
             raise ValueError(f"frames must be >= 0, got {frames}")
@@ -133,13 +133,13 @@ class Session:
             raise ValueError(f"fps must be > 0, got {fps}")
         self.frames = int(frames)
         self.size = None if size is None else (int(size[0]), int(size[1]))
-        self.keys = [k if isinstance(k, bytes) else str(k).encode("latin-1") for k in keys]
-        self.special = [int(k) for k in special]
-        self.mouse = [tuple(m) for m in mouse]
+        keys = [k if isinstance(k, bytes) else str(k).encode("latin-1") for k in keys]
+        self.events = [("key", k) for k in keys] + [("special", int(k)) for k in special] + \
+            [tuple(e) for e in events]
         self.fps = float(fps)
         self.on_frame = on_frame
         self.backend = backend or GlenvBackend()
-        self.steps = _script_steps(self.keys, self.special, self.mouse)
+        self.steps = script_steps(self.events)
         self.pumps = 0
         self.swaps = 0  # of the main window
         self.captured = 0
