@@ -92,7 +92,9 @@ def test_gl_attributes_and_info(pg):
     pygame.display.gl_set_attribute(pygame.GL_DEPTH_SIZE, 24)
     screen = pygame.display.set_mode((100, 100), pygame.OPENGL | pygame.DOUBLEBUF)
     assert screen.get_size() == (50, 20)  # --size overrides
-    assert pygame.display.gl_get_attribute(pygame.GL_DEPTH_SIZE) == 24
+    # as SDL's window on Mesa's GLX: the deepest depth buffer, no stencil or alpha unless asked
+    assert [pygame.display.gl_get_attribute(a) for a in (pygame.GL_DEPTH_SIZE, pygame.GL_STENCIL_SIZE,
+                                                          pygame.GL_ALPHA_SIZE)] == [32, 0, 0]
     assert pygame.display.gl_get_attribute(pygame.GL_DOUBLEBUFFER) == 1
     info = pygame.display.Info()
     assert (info.current_w, info.current_h) == (50, 20)

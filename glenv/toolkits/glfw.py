@@ -68,6 +68,19 @@ def key_of(kind, key):
     return code, ord(ch), mods
 
 
+def buffers(hints):
+    """The buffers GLFW's window gets for these hints on Mesa's GLX (Xvfb), as glenv.Context
+    options: a stencil buffer comes with 24 depth bits whatever DEPTH_BITS says; no depth
+    buffer only where neither is asked for; alpha when ALPHA_BITS is not 0."""
+    depth, stencil = hints[_C.DEPTH_BITS], hints[_C.STENCIL_BITS]
+    if stencil:
+        depth_bits, stencil_bits = 24, 8
+    else:
+        depth_bits, stencil_bits = (0 if not depth else 24 if depth <= 24 else 32), 0
+    return {"depth_bits": depth_bits, "stencil_bits": stencil_bits, "alpha_bits": 8 if hints[_C.ALPHA_BITS] else 0,
+            "double_buffer": bool(hints[_C.DOUBLEBUFFER])}
+
+
 class Monitor:
     def __init__(self):
         self.name = b"glenv headless"
@@ -85,9 +98,7 @@ class Window:
         self.size = session.size or (width, height)
         self.title = title
         self.hints = dict(hints)
-        attributes = {"alpha": self.hints[_C.ALPHA_BITS], "depth": self.hints[_C.DEPTH_BITS],
-                      "stencil": self.hints[_C.STENCIL_BITS], "samples": self.hints[_C.SAMPLES],
-                      "glfw": self.hints}
+        attributes = dict(buffers(self.hints), glfw=self.hints)
         self.native = session.backend.create(*self.size, attributes, title=title,
                                              share=share.native if share is not None else None)
         self.callbacks = {}

@@ -36,6 +36,19 @@ _GL_DEFAULTS = {"GL_RED_SIZE": 3, "GL_GREEN_SIZE": 3, "GL_BLUE_SIZE": 2, "GL_ALP
                 "GL_MULTISAMPLEBUFFERS": 0, "GL_MULTISAMPLESAMPLES": 0}
 
 
+def buffers(asked):
+    """The buffers SDL's window gets for these GL attributes on Mesa's GLX (Xvfb), as
+    glenv.Context options: SDL takes the deepest depth buffer, 32 bits, unless a stencil
+    buffer is asked for (24 + 8 then, even with GL_DEPTH_SIZE 0); no alpha unless asked."""
+    depth, stencil = asked["GL_DEPTH_SIZE"], asked["GL_STENCIL_SIZE"]
+    if stencil:
+        depth_bits, stencil_bits = 24, 8
+    else:
+        depth_bits, stencil_bits = (32 if depth else 0), 0
+    return {"depth_bits": depth_bits, "stencil_bits": stencil_bits, "alpha_bits": 8 if asked["GL_ALPHA_SIZE"] else 0,
+            "double_buffer": bool(asked["GL_DOUBLEBUFFER"])}
+
+
 def _pg():
     return _real["pygame"]
 
@@ -48,6 +61,7 @@ class _State:
         self.flags = 0
         self.caption = ("pygame window", "pygame window")
         self.gl_attributes = {}
+        self.buffers = None
         self.queue = []
         self.pressed = set()
         self.mods = 0
@@ -247,10 +261,9 @@ def set_mode(size=(0, 0), flags=0, depth=0, display=0, vsync=0):
                           "call pygame.display.set_mode(size, pygame.OPENGL | pygame.DOUBLEBUF)")
     if _state.native is not None:
         session.backend.destroy(_state.native)
-    asked = {name: _state.gl_attributes.get(getattr(pg, name), value) for name, value in _GL_DEFAULTS.items()}
-    attributes = {"alpha": asked["GL_ALPHA_SIZE"], "depth": asked["GL_DEPTH_SIZE"],
-                  "stencil": asked["GL_STENCIL_SIZE"], "samples": asked["GL_MULTISAMPLESAMPLES"],
-                  "sdl": _state.gl_attributes}
+    _state.buffers = buffers({name: _state.gl_attributes.get(getattr(pg, name), value)
+                              for name, value in _GL_DEFAULTS.items()})
+    attributes = dict(_state.buffers, sdl=dict(_state.gl_attributes))
     _state.native = session.backend.create(*size, attributes, flags=flags)
     session.backend.make_current(_state.native)
     # a real window's surface where the backend opened one; else the dummy driver's (convert() works)
@@ -299,11 +312,13 @@ def gl_set_attribute(flag, value):
 
 
 def gl_get_attribute(flag):
-    """What the window was made with: what was asked for, at least SDL's defaults; the
-    framebuffer of a glenv context has 8-bit channels, 24 depth and 8 stencil bits."""
+    """What the window was made with (its buffers), else what was asked for."""
     pg = _pg()
-    made = {pg.GL_RED_SIZE: 8, pg.GL_GREEN_SIZE: 8, pg.GL_BLUE_SIZE: 8, pg.GL_ALPHA_SIZE: 8,
-            pg.GL_DEPTH_SIZE: 24, pg.GL_STENCIL_SIZE: 8, pg.GL_DOUBLEBUFFER: 1}
+    b = _state.buffers or buffers({name: _state.gl_attributes.get(getattr(pg, name), value)
+                                   for name, value in _GL_DEFAULTS.items()})
+    made = {pg.GL_RED_SIZE: 8, pg.GL_GREEN_SIZE: 8, pg.GL_BLUE_SIZE: 8, pg.GL_ALPHA_SIZE: b["alpha_bits"],
+            pg.GL_DEPTH_SIZE: b["depth_bits"], pg.GL_STENCIL_SIZE: b["stencil_bits"],
+            pg.GL_DOUBLEBUFFER: int(b["double_buffer"])}
     flag = int(flag)
     if flag in made:
         return made[flag]

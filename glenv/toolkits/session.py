@@ -25,6 +25,7 @@ Mesa's GLX, so the same toolkit code makes the reference frames.
 import threading
 
 GLUT_DOWN, GLUT_UP = 0, 1
+BUFFER_OPTIONS = ("depth_bits", "stencil_bits", "alpha_bits", "double_buffer")  # glenv.Context's
 
 # US layout: the unshifted key a shifted character is typed with
 US_SHIFTED = dict(zip('~!@#$%^&*()_+{}|:"<>?', "`1234567890-=[]\\;',./"))
@@ -45,9 +46,10 @@ class GlenvBackend:
         self.create_context = create_context
 
     def create(self, width, height, attributes, **window):
-        """A window's context, made when first current. attributes: the framebuffer asked for,
-        {"alpha": bits, "depth": bits, "stencil": bits, "samples": n}; window: the toolkit's
-        other arguments (title, share, flags), for backends that open real windows."""
+        """A window's context, made when first current. attributes: its buffers as glenv.Context
+        takes them (BUFFER_OPTIONS) and the toolkit's own request ("glfw": hints, "sdl": GL
+        attributes); window: the toolkit's other arguments (title, share, flags), for backends
+        that open real windows."""
         return _LazyContext(width, height, attributes)
 
     def make_current(self, native):
@@ -57,10 +59,11 @@ class GlenvBackend:
             _context.release_current()
             return
         if native.context is None:
+            options = {key: native.attributes[key] for key in BUFFER_OPTIONS}
             if self.create_context is not None:
-                native.context = self.create_context(native.width, native.height, native.attributes)
+                native.context = self.create_context(native.width, native.height, options)
             else:
-                native.context = _context.Context(native.width, native.height)
+                native.context = _context.Context(native.width, native.height, **options)
         else:
             native.context.make_current()
 
