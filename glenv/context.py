@@ -133,21 +133,46 @@ def _create_backend(backend):
     raise ContextError(f"no headless GL context could be created ({'; '.join(failures)}); install {hints}")
 
 
+# (depth_bits, stencil_bits, alpha_bits) -> colour format, depth/stencil format, its attachment
+_FORMATS = {
+    (d, s, a): (E.GL_RGBA8 if a else E.GL_RGB8, fmt, attach)
+    for (d, s), (fmt, attach) in {
+        (24, 8): (E.GL_DEPTH24_STENCIL8, E.GL_DEPTH_STENCIL_ATTACHMENT),
+        (24, 0): (E.GL_DEPTH_COMPONENT24, E.GL_DEPTH_ATTACHMENT),
+        (32, 0): (E.GL_DEPTH_COMPONENT32, E.GL_DEPTH_ATTACHMENT),
+        (0, 8): (E.GL_STENCIL_INDEX8, E.GL_STENCIL_ATTACHMENT),
+        (0, 0): (None, None),
+    }.items()
+    for a in (0, 8)
+}
+
+
 class Context:
-    """A headless GL context with an RGBA8 + depth24/stencil8 framebuffer of width × height.
+    """A headless GL context with a framebuffer of width × height: RGBA8 + depth24/stencil8 by
+    default; depth_bits (0, 24, 32), stencil_bits (0, 8), alpha_bits (0, 8) choose others (a
+    GLUT window's glutInitDisplayMode).
 
     It is made current for glenv.gl on creation; `make_current()` switches back to it.
     `texgen` is the default evaluation of sphere/reflection/normal-map texgen: "vertex" (GL's
     behaviour) or "fragment" (accurate); glHint(GLENV_TEXGEN_HINT, ...) overrides it.
     """
 
-    def __init__(self, width, height, backend=None, texgen="vertex"):
+    def __init__(self, width, height, backend=None, texgen="vertex", depth_bits=24, stencil_bits=8,
+                 alpha_bits=8, double_buffer=True):
         width, height = int(width), int(height)
         if width < 1 or height < 1:
             raise ValueError(f"context size must be positive, got {width}x{height}")
         if texgen not in ("vertex", "fragment"):
             raise ValueError(f"texgen must be 'vertex' or 'fragment', got {texgen!r}")
+        if (depth_bits, stencil_bits, alpha_bits) not in _FORMATS:
+            raise ValueError(f"unsupported buffers depth_bits={depth_bits}, stencil_bits={stencil_bits}, "
+                             f"alpha_bits={alpha_bits}: depth 0/24/32, stencil 0/8, alpha 0/8 "
+                             "(stencil 8 goes with depth 0 or 24)")
         self.width, self.height, self.texgen = width, height, texgen
+        # the window's buffers (glutInitDisplayMode): a missing depth / stencil buffer makes
+        # those tests pass everything; without alpha, destination alpha reads 1
+        self.depth_bits, self.stencil_bits, self.alpha_bits = depth_bits, stencil_bits, alpha_bits
+        self.double_buffer = bool(double_buffer)
         self.backend, (self.mgl, load, self._osmesa) = _create_backend(backend)
         self.raw = RawGL(load)
         self.owner_thread = threading.get_ident()
@@ -177,21 +202,41 @@ class Context:
 
     def _make_framebuffer(self):
         raw = self.raw
+        color, depth, attachment = _FORMATS[(self.depth_bits, self.stencil_bits, self.alpha_bits)]
+        self._formats = (color, depth)
         names = (ctypes.c_uint * 2)()
         raw.glGenRenderbuffers(2, names)
         self._renderbuffers = (names[0], names[1])
-        for name, internal_format in ((names[0], E.GL_RGBA8), (names[1], E.GL_DEPTH24_STENCIL8)):
-            raw.glBindRenderbuffer(E.GL_RENDERBUFFER, name)
-            raw.glRenderbufferStorage(E.GL_RENDERBUFFER, internal_format, self.width, self.height)
+        self._allocate()
         fbo = ctypes.c_uint()
         raw.glGenFramebuffers(1, ctypes.byref(fbo))
         self.framebuffer = fbo.value
         raw.glBindFramebuffer(E.GL_FRAMEBUFFER, self.framebuffer)
         raw.glFramebufferRenderbuffer(E.GL_FRAMEBUFFER, E.GL_COLOR_ATTACHMENT0, E.GL_RENDERBUFFER, names[0])
-        raw.glFramebufferRenderbuffer(E.GL_FRAMEBUFFER, E.GL_DEPTH_STENCIL_ATTACHMENT, E.GL_RENDERBUFFER, names[1])
+        if depth is not None:
+            raw.glFramebufferRenderbuffer(E.GL_FRAMEBUFFER, attachment, E.GL_RENDERBUFFER, names[1])
         status = raw.glCheckFramebufferStatus(E.GL_FRAMEBUFFER)
         if status != E.GL_FRAMEBUFFER_COMPLETE:
             raise ContextError(f"framebuffer incomplete (status {status:#x})")
+
+    def _allocate(self):
+        for name, internal_format in zip(self._renderbuffers, self._formats):
+            if internal_format is not None:
+                self.raw.glBindRenderbuffer(E.GL_RENDERBUFFER, name)
+                self.raw.glRenderbufferStorage(E.GL_RENDERBUFFER, internal_format, self.width, self.height)
+
+    def resize(self, width, height):
+        """New buffers of width × height (contents undefined, as a resized window's); GL state,
+        the viewport included, is kept."""
+        width, height = int(width), int(height)
+        if width < 1 or height < 1:
+            raise ValueError(f"context size must be positive, got {width}x{height}")
+        if (width, height) == (self.width, self.height):
+            return
+        if current_context() is not self:
+            self.make_current()
+        self.width, self.height = width, height
+        self._allocate()
 
     def client_enabled(self):
         """The GL client-array capabilities enabled now (texture arrays of the client-active unit)."""
