@@ -6,6 +6,7 @@ headless loop driving real PyOpenGL GL/GLU calls (freeglut needs a window; its s
 from glenv.shapes drawing through OpenGL.GL). Same callbacks, same keys, same simulated
 clock: the frames must agree within 0.5% of pixels off by more than 8 levels.
 """
+import json
 import os
 import subprocess
 import sys
@@ -15,32 +16,35 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from glenv import cli, imagediff
+from glenv import cli, imagediff, runner
 from glenv.imagediff import load_png
 
 PROGRAMS = Path(__file__).parent / "programs"
 W, H = 96, 72
 
-# name -> (frames, keys, special): each program exercised through its callbacks
+# name -> (frames, input options in command-line order): each program exercised through its callbacks
 CASES = {
-    "sphere_map_quadrics.py": (3, "", ""),
-    "skybox_reflection.py": (1, "", ""),
-    "texture_matrix_camera.py": (2, "", "LEFT,UP"),
-    "multitexture.py": (1, "", ""),
-    "display_lists_attrib.py": (4, "lf", ""),
-    "solids_keys_timer.py": (5, "+", "UP"),
+    "sphere_map_quadrics.py": (3, []),
+    "skybox_reflection.py": (1, []),
+    "texture_matrix_camera.py": (2, [("special", "LEFT,UP")]),
+    "multitexture.py": (1, []),
+    "display_lists_attrib.py": (4, [("keys", "lf")]),
+    "solids_keys_timer.py": (5, [("keys", "+"), ("special", "UP")]),
+    # a left drag, passive motion and the wheel; menu entries by value, by label, in a sub-menu
+    "mouse_menu_viewer.py": (2, [("mouse", "move 40 30, left down 10 10, move 60 40, left up 60 40"),
+                                 ("menu", "1"), ("mouse", "wheel up 5 5, right down 20 20, right up 20 20"),
+                                 ("menu", "Blue"), ("menu", "20"), ("mouse", "move 100 90")]),
+    "random_stars.py": (4, []),  # seeded generators, a 0 ms timer re-armed from itself
 }
 
 ORACLE_SHIM = textwrap.dedent("""
     import OpenGL.GL as _GL
     import glenv.shapes as _shapes
     from glenv import glut as _glut, runner as _runner
-    from glenv.runner import parse_keys, parse_special
 
     def draw():
         _shapes._gl = _GL   # freeglut's solids through Mesa's GL
-        session = _glut.HeadlessSession(frames={frames}, size=(WIDTH, HEIGHT),
-                                        keys=parse_keys({keys!r}), special=parse_special({special!r}),
+        session = _glut.HeadlessSession(frames={frames}, size=(WIDTH, HEIGHT), events={events!r},
                                         gl=_GL, create_context=lambda w, h: None,
                                         read_frame=lambda: None)
         try:
@@ -55,24 +59,26 @@ def run_cli(*args):
     return cli.main([str(a) for a in args])
 
 
-def run_on_glenv(tmp_path, name, frames, keys, special):
+def input_args(inputs):
+    return [a for option, text in inputs for a in (f"--{option}", text)]
+
+
+def run_on_glenv(tmp_path, name, frames, keys="", special="", inputs=(), size=(W, H), args=()):
     out = tmp_path / (Path(name).stem + ".png")
-    args = ["run", PROGRAMS / name, "--frames", frames, "--size", f"{W}x{H}", "-o", out]
-    if keys:
-        args += ["--keys", keys]
-    if special:
-        args += ["--special", special]
-    assert run_cli(*args) == 0
+    inputs = list(inputs) + ([("keys", keys)] if keys else []) + ([("special", special)] if special else [])
+    cli_args = ["run", PROGRAMS / name, *args, "--frames", frames, "--size", f"{size[0]}x{size[1]}", "-o", out]
+    assert run_cli(*cli_args, *input_args(inputs)) == 0
     return load_png(out)
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_program_matches_mesa(name, tmp_path, oracle):
-    frames, keys, special = CASES[name]
-    source = ORACLE_SHIM.format(frames=frames, keys=keys, special=special, path=str(PROGRAMS / name))
+    frames, inputs = CASES[name]
+    events = runner.script_events(inputs)
+    source = ORACLE_SHIM.format(frames=frames, events=events, path=str(PROGRAMS / name))
     mesa = oracle.run_oracle(source, W, H).check()
     assert mesa.records["captured"] == frames
-    ours = run_on_glenv(tmp_path, name, frames, keys, special)
+    ours = run_on_glenv(tmp_path, name, frames, inputs=inputs)
     assert ours.shape == (H, W, 4)
     # a frame with something in it: not one flat colour
     assert len(np.unique(ours[..., :3].reshape(-1, 3), axis=0)) > 20
@@ -333,3 +339,165 @@ def test_programs_import_their_own_helpers(tmp_path, capsys):
     assert tuple(load_png(tmp_path / "a" / "o.png")[0, 0]) == (255, 0, 0, 255)
     assert tuple(load_png(tmp_path / "b" / "o.png")[0, 0]) == (0, 0, 255, 255)
     assert "helper" not in sys.modules
+
+
+# -- real freeglut on Xvfb: text, display modes and queries as freeglut itself gives them ----
+#
+# REFERENCE.md §9: the program's callbacks are driven by glenv.glut's loop script, but the
+# window is a real freeglut one (GLX on a private Xvfb: Mesa's compatibility profile with the
+# visual glutInitDisplayMode picks), so its buffers are Mesa's. With TEXT="freeglut" the text
+# and query functions are libglut's own (through ctypes, on its font handles); with "glenv"
+# they are glenv.glut's, drawing through PyOpenGL's GL.
+FREEGLUT_REFERENCE = textwrap.dedent("""
+    import ctypes, json, sys
+    import numpy as np
+    import OpenGL.GL as GL
+    import OpenGL.GLUT as RG
+    from OpenGL.platform import PLATFORM
+    import glenv.shapes as shapes
+    from glenv import glut, runner
+
+    path, frames, width, height, events, text, out = sys.argv[1:8]
+    frames, width, height = int(frames), int(width), int(height)
+    RG.glutInit([b"reference"])
+    shapes._gl = GL
+
+    def create_context(w, h, options):
+        RG.glutInitDisplayMode(glut.session.display_mode)
+        RG.glutInitWindowSize(w, h)
+        RG.glutCreateWindow(b"reference")
+        RG.glutDisplayFunc(lambda: None)  # freeglut aborts without one
+        for _ in range(5):
+            RG.glutMainLoopEvent()
+        return None
+
+    def read_frame():
+        GL.glFinish()
+        GL.glReadBuffer(int(GL.glGetIntegerv(GL.GL_DRAW_BUFFER)))
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+        data = GL.glReadPixels(0, 0, width, height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+        return np.frombuffer(bytes(data), np.uint8).reshape(height, width, 4)[::-1].copy()
+
+    if text == "freeglut":
+        lib = PLATFORM.GLUT
+        symbols = {"GLUT_BITMAP_8_BY_13": "glutBitmap8By13", "GLUT_BITMAP_9_BY_15": "glutBitmap9By15",
+                   "GLUT_BITMAP_TIMES_ROMAN_10": "glutBitmapTimesRoman10",
+                   "GLUT_BITMAP_TIMES_ROMAN_24": "glutBitmapTimesRoman24",
+                   "GLUT_BITMAP_HELVETICA_10": "glutBitmapHelvetica10",
+                   "GLUT_BITMAP_HELVETICA_12": "glutBitmapHelvetica12",
+                   "GLUT_BITMAP_HELVETICA_18": "glutBitmapHelvetica18",
+                   "GLUT_STROKE_ROMAN": "glutStrokeRoman", "GLUT_STROKE_MONO_ROMAN": "glutStrokeMonoRoman"}
+        handles = {getattr(glut, n): ctypes.addressof(ctypes.c_void_p.in_dll(lib, sym)) for n, sym in symbols.items()}
+        P, I, S, F = ctypes.c_void_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_float
+        for name, args, res in (("glutBitmapCharacter", [P, I], None), ("glutBitmapString", [P, S], None),
+                                ("glutBitmapWidth", [P, I], I), ("glutBitmapLength", [P, S], I),
+                                ("glutBitmapHeight", [P], I), ("glutStrokeCharacter", [P, I], None),
+                                ("glutStrokeString", [P, S], None), ("glutStrokeWidth", [P, I], I),
+                                ("glutStrokeLength", [P, S], I), ("glutStrokeHeight", [P], F)):
+            f = getattr(lib, name)
+            f.argtypes, f.restype = args, res
+            setattr(glut, name, (lambda f: lambda font, *a: f(handles[font], *a))(f))
+        for name in ("glutGet", "glutDeviceGet", "glutLayerGet"):
+            f = getattr(lib, name)
+            f.argtypes, f.restype = [ctypes.c_uint], I
+            setattr(glut, name, (lambda f: lambda what: f(int(what)))(f))
+
+    seen = []
+    session = glut.HeadlessSession(frames=frames, size=(width, height), events=[tuple(e) for e in json.loads(events)],
+                                   gl=GL, create_context=create_context, read_frame=read_frame,
+                                   on_frame=lambda i, rgba: seen.append(rgba))
+    runner.execute_program(path, session, {"OpenGL.GLUT": glut}, sys.argv[8:])
+    np.save(out, np.stack(seen))
+""")
+
+
+@pytest.fixture(scope="module")
+def xvfb():
+    """A private Xvfb display for real freeglut windows; stopped by its own process id."""
+    import ctypes.util
+    import shutil
+
+    if shutil.which("Xvfb") is None:
+        pytest.skip("Xvfb is not installed (apt-get install xvfb): no real freeglut reference")
+    if ctypes.util.find_library("glut") is None:
+        pytest.skip("freeglut is not installed (apt-get install freeglut3-dev): no real freeglut reference")
+    pytest.importorskip("OpenGL.GLUT", reason="PyOpenGL is not installed: no real freeglut reference")
+    read, write = os.pipe()
+    proc = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
+                            pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(write)
+    try:
+        with os.fdopen(read) as pipe:
+            number = pipe.readline().strip()
+        if not number:
+            pytest.skip("Xvfb did not start")
+        yield f":{number}"
+    finally:
+        proc.terminate()
+        proc.wait(timeout=30)
+
+
+def freeglut_reference(display, tmp_path, name, frames=1, size=(W, H), inputs=(), text="freeglut", args=()):
+    """The program's frames on a real freeglut window (see FREEGLUT_REFERENCE), and its stdout."""
+    script = tmp_path / "freeglut_reference.py"
+    script.write_text(FREEGLUT_REFERENCE)
+    out = tmp_path / f"reference-{text}.npy"
+    env = {k: v for k, v in os.environ.items() if k not in ("PYOPENGL_PLATFORM", "EGL_PLATFORM")}
+    env.update(DISPLAY=display, PYTHONPATH=os.pathsep.join([str(Path(cli.__file__).parents[1]), env.get("PYTHONPATH", "")]))
+    events = [list(e) if not isinstance(e[1], bytes) else [e[0], e[1].decode("latin-1")]
+              for e in runner.script_events(inputs)]
+    done = subprocess.run([sys.executable, str(script), str(PROGRAMS / name), str(frames), str(size[0]), str(size[1]),
+                           json.dumps(events), text, str(out), *args],
+                          capture_output=True, text=True, timeout=120, env=env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    return np.load(out), done.stdout
+
+
+@pytest.mark.parametrize("name, size", [("bitmap_text.py", (200, 150)), ("stroke_text.py", (200, 180))])
+def test_text_is_freeglut_pixel_for_pixel(name, size, xvfb, tmp_path):
+    """glenv.glut's text, through Mesa's GL, draws exactly what freeglut's own functions draw."""
+    theirs, _ = freeglut_reference(xvfb, tmp_path, name, size=size, text="freeglut")
+    ours, _ = freeglut_reference(xvfb, tmp_path, name, size=size, text="glenv")
+    lit = (theirs[0, ..., :3] != theirs[0, 0, 0, :3]).any(axis=-1)
+    assert lit.mean() > 0.02  # there is text in the frame
+    assert np.array_equal(ours, theirs)
+
+
+def test_stroke_text_on_glenv_matches_freeglut(xvfb, tmp_path):
+    theirs, _ = freeglut_reference(xvfb, tmp_path, "stroke_text.py", size=(200, 180))
+    ours = run_on_glenv(tmp_path, "stroke_text.py", 1, size=(200, 180))
+    imagediff.assert_images_close(ours, theirs[0], max_bad_fraction=0.005, threshold=8, rms=2.0, name="run-stroke-text")
+
+
+def test_bitmap_text_on_glenv_matches_freeglut(xvfb, tmp_path):
+    from glenv import gl
+
+    if not hasattr(gl, "glBitmap") or not hasattr(gl, "glRasterPos2f"):
+        pytest.skip("glenv.gl has no glBitmap / glRasterPos yet: bitmap text is checked on Mesa's GL above")
+    theirs, _ = freeglut_reference(xvfb, tmp_path, "bitmap_text.py", size=(200, 150))
+    ours = run_on_glenv(tmp_path, "bitmap_text.py", 1, size=(200, 150))
+    imagediff.assert_images_close(ours, theirs[0], max_bad_fraction=0.0, threshold=0, rms=0.0, name="run-bitmap-text")
+
+
+@pytest.mark.parametrize("words", ["", "depth", "stencil", "depth stencil alpha", "alpha", "single", "single depth"])
+def test_display_mode_buffers_match_glx(words, xvfb, tmp_path):
+    """No depth buffer without GLUT_DEPTH (the far quad covers), no stencil without
+    GLUT_STENCIL (the stripe is whole), destination alpha 1 and opaque frames without
+    GLUT_ALPHA; GLUT_SINGLE draws to the front: each as Mesa's GLX visual."""
+    args = words.split()
+    theirs, _ = freeglut_reference(xvfb, tmp_path, "display_modes.py", size=(64, 48), args=args)
+    ours = run_on_glenv(tmp_path, "display_modes.py", 1, size=(64, 48), args=args)
+    assert np.array_equal(ours, theirs[0])
+    assert (ours[..., 3] == 255).all() == ("alpha" not in args)
+
+
+def test_glut_queries_match_freeglut(xvfb, tmp_path, capsys):
+    """glutGet / glutDeviceGet / glutLayerGet answers (window, display mode, screen) as freeglut's."""
+    theirs = {}
+    for words in ("", "depth stencil alpha", "accum depth"):
+        _, stdout = freeglut_reference(xvfb, tmp_path, "glut_queries.py", size=(64, 48), args=words.split())
+        theirs[words] = json.loads(stdout.strip().splitlines()[-1])
+        run_on_glenv(tmp_path, "glut_queries.py", 1, size=(64, 48), args=words.split())
+        ours = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+        assert ours == theirs[words], words
+    assert theirs[""]["GLUT_WINDOW_DEPTH_SIZE"] == 0 and theirs["depth stencil alpha"]["GLUT_WINDOW_STENCIL_SIZE"] == 8

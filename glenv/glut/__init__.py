@@ -92,12 +92,13 @@ class ScriptError(RuntimeError):
 
 def context_options(mode):
     """The buffers of a window of display mode `mode`, as Mesa's GLX visual on Xvfb gives them
-    through freeglut (measured): depth 32 with GLUT_DEPTH alone, 24 with GLUT_DEPTH |
-    GLUT_STENCIL, 0 without GLUT_DEPTH; stencil 8 only with GLUT_STENCIL; destination alpha 8
-    only with GLUT_ALPHA (otherwise it reads 1); accumulation 16 bits per channel with GLUT_ACCUM."""
+    through freeglut (measured with glGetIntegerv and glutGet): GLUT_STENCIL gives depth 24 +
+    stencil 8 (GLUT_DEPTH or not: Mesa has no stencil-only visual), GLUT_DEPTH alone depth 32,
+    neither no depth and no stencil buffer; destination alpha 8 only with GLUT_ALPHA (it reads
+    1 otherwise); accumulation 16 bits per channel (alpha too) with GLUT_ACCUM."""
     mode = int(mode)
     stencil = 8 if mode & _E.GLUT_STENCIL else 0
-    depth = (24 if stencil else 32) if mode & _E.GLUT_DEPTH else 0
+    depth = 24 if stencil else 32 if mode & _E.GLUT_DEPTH else 0
     return {"depth_bits": depth, "stencil_bits": stencil, "alpha_bits": 8 if mode & _E.GLUT_ALPHA else 0,
             "accum_bits": 16 if mode & _E.GLUT_ACCUM else 0,
             "double_buffer": bool(mode & _E.GLUT_DOUBLE)}
@@ -861,7 +862,7 @@ def _window_get(window, what):
         _E.GLUT_WINDOW_RED_SIZE: 8, _E.GLUT_WINDOW_GREEN_SIZE: 8, _E.GLUT_WINDOW_BLUE_SIZE: 8,
         _E.GLUT_WINDOW_ALPHA_SIZE: alpha, _E.GLUT_WINDOW_BUFFER_SIZE: 24 + alpha,
         _E.GLUT_WINDOW_ACCUM_RED_SIZE: accum, _E.GLUT_WINDOW_ACCUM_GREEN_SIZE: accum,
-        _E.GLUT_WINDOW_ACCUM_BLUE_SIZE: accum, _E.GLUT_WINDOW_ACCUM_ALPHA_SIZE: accum if alpha else 0,
+        _E.GLUT_WINDOW_ACCUM_BLUE_SIZE: accum, _E.GLUT_WINDOW_ACCUM_ALPHA_SIZE: accum,
         _E.GLUT_WINDOW_RGBA: 1, _E.GLUT_WINDOW_COLORMAP_SIZE: 0, _E.GLUT_WINDOW_NUM_SAMPLES: 0,
         _E.GLUT_WINDOW_STEREO: 0, GLUT_WINDOW_SRGB: 0,
         _E.GLUT_WINDOW_PARENT: window.parent,
