@@ -458,18 +458,24 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
 
     session = glut.HeadlessSession(frames=frames, size=size, keys=keys, special=special, fps=fps,
                                    on_frame=on_frame, create_context=create_context, events=events)
+    # a GLFW or pygame program: glenv.toolkits' window modules, the same options (GLUT's stay mapped)
+    from . import toolkits
+
+    toolkit = toolkits.session_for(script, frames=frames, size=size, keys=keys, special=special, fps=fps,
+                                   on_frame=on_frame, create_context=create_context, events=events)
     name = os.path.basename(script)
     failure = None
     try:
-        with watchdog(timeout):
+        with watchdog(timeout), toolkits.toolkit_modules(toolkit.toolkits, toolkit):
             execute_program(script, session, None, argv, seed=seed)
     except BaseException as exc:
-        failure = program_ended(exc, result, script, timeout, normal=(glut.ScriptDone,),
-                                bad_input=(glut.ScriptError,))
+        failure = program_ended(exc, result, script, timeout, normal=(glut.ScriptDone, toolkits.StopProgram),
+                                bad_input=(glut.ScriptError, toolkits.ScriptError))
     finally:
-        if inspect is not None and session.context is not None:
-            inspect(session.context)
-        for context in reversed(session.contexts):
+        contexts = session.contexts + toolkit.contexts
+        if inspect is not None and contexts:
+            inspect(contexts[0])
+        for context in reversed(contexts):
             if context is not None and hasattr(context, "close"):
                 try:
                     context.close()
@@ -480,6 +486,8 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
     if result.captured == 0:
         if result.message:
             raise RunError(f"{name} called sys.exit() before drawing a frame", 1)
+        if toolkit.toolkits and not session.contexts:
+            raise RunError(f"{name} drew no frame: {toolkit.no_frame()}", 1)
         if not session.contexts:
             raise RunError(f"{name} drew no frame: it never called glutCreateWindow", 1)
         raise RunError(f"{name} drew no frame: it never entered glutMainLoop "
@@ -512,6 +520,12 @@ def write_frames(output, frames, every):
     return paths
 
 
+def _toolkits_help():
+    from .toolkits import HELP
+
+    return HELP
+
+
 class _InOrder(argparse.Action):
     """--keys / --special / --mouse / --menu: kept together, in command-line order."""
 
@@ -524,7 +538,8 @@ class _InOrder(argparse.Action):
 
 def add_parser(subparsers):
     p = subparsers.add_parser(
-        "run", help="run an unmodified PyOpenGL GLUT program headlessly and save its frames",
+        "run", help="run an unmodified PyOpenGL program (a GLUT, GLFW or pygame window) headlessly "
+                    "and save its frames",
         formatter_class=argparse.RawDescriptionHelpFormatter,
         description="Run a PyOpenGL GLUT program on glenv without a window: reshape, the input "
                     "(--keys, --special, --mouse, --menu, in the order given), then --frames "
@@ -537,7 +552,8 @@ def add_parser(subparsers):
                "  X, Y: window pixels from the top left, as GLUT reports them. Example:\n"
                "  glenv run viewer.py --mouse \"left down 10 20, move 30 40, left up 30 40\"\n"
                "A press of a button the program attached a menu to opens that menu, as in freeglut; "
-               "--menu VALUE\nthen selects an entry by its value (an integer) or its label.")
+               "--menu VALUE\nthen selects an entry by its value (an integer) or its label.\n"
+               + _toolkits_help())
     p.add_argument("script", help="the program (.py)")
     p.add_argument("args", nargs="*", help="arguments passed to the program (its sys.argv[1:])")
     p.add_argument("--frames", "-n", type=int, default=1, help="display iterations (default 1)")

@@ -6,7 +6,7 @@ import pytest
 import glenv
 from glenv.toolkits import detect, glfw, toolkit_modules
 from glenv.toolkits.session import Session, StopProgram
-from toolkit_helpers import PROGRAMS, assert_same_frames, differs, display, reference, run_headless  # noqa: F401
+from toolkit_helpers import PROGRAMS, assert_same_frames, differs, display, glenv_run, reference  # noqa: F401
 
 pytest.importorskip("moderngl", reason="glenv's contexts need moderngl")
 
@@ -19,6 +19,8 @@ def headless():
         return glfw
     yield start
     glfw.end()
+    for context in glfw.session.backend.contexts:
+        context.close()
 
 
 def test_detect_reads_the_imports():
@@ -161,42 +163,39 @@ def test_camelcase_module_has_the_real_names():
     assert all(getattr(GLFW, n) == getattr(real, n) for n in names if n.startswith("GLFW_") and hasattr(GLFW, n))
 
 
-# -- our programs against the real glfw window on Mesa ------------------------------------
+# -- our programs under glenv run against the real glfw window on Mesa ------------------
 
-INPUT = dict(keys="ca", special=[glenv.enums.GLUT_KEY_RIGHT],
-             events=[("mouse", 0, 0, 40, 30), ("mouse", 0, 1, 40, 30), ("wheel", 1, 40, 30)])
 CASES = {
-    "glfw_callbacks.py": (5, INPUT),
-    "glfw_camelcase.py": (4, dict(keys="a", special=[glenv.enums.GLUT_KEY_LEFT, glenv.enums.GLUT_KEY_UP])),
-    "glfw_two_windows.py": (3, dict(keys="r")),
-    "glfw_render_thread.py": (4, {}),
+    "glfw_callbacks.py": (5, [("keys", "ca"), ("special", "RIGHT"), ("mouse", "left click 40 30, wheel up 40 30")]),
+    "glfw_camelcase.py": (4, [("keys", "a"), ("special", "LEFT,UP")]),
+    "glfw_two_windows.py": (3, [("keys", "r")]),
+    "glfw_render_thread.py": (4, []),
 }
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
-def test_program_matches_the_real_glfw_window(name, display):
+def test_program_matches_the_real_glfw_window(name, display, tmp_path):
     pytest.importorskip("glfw", reason="the reference runs the real glfw package")
-    frames, script = CASES[name]
-    ours, _ = run_headless(name, frames, **script)
-    mesa = reference(display, name, frames, **script)
+    frames, inputs = CASES[name]
+    ours = glenv_run(tmp_path, name, frames, inputs)
+    second = glfw._state.windows[-1].last_frame  # the last window's (the second of two)
+    mesa = reference(display, name, frames, inputs)
     assert not mesa.error
     assert_same_frames(ours, mesa.frames)
-    if name == "glfw_two_windows.py":  # the second window too, recoloured by the key
-        second = glfw._state.windows[1].last_frame
-        assert len(mesa.windows) == 2
-        assert_same_frames({0: second}, [(0, mesa.windows[1])])
-    if script:  # the input changed what was drawn
-        quiet, _ = run_headless(name, frames)
+    assert_same_frames({0: second}, [(0, mesa.windows[-1])])
+    if inputs:  # the input changed what was drawn (in the second window, for two windows)
+        quiet = glenv_run(tmp_path / "quiet", name, frames)
         if name == "glfw_two_windows.py":
             assert differs(glfw._state.windows[1].last_frame, second)
         else:
             assert differs(quiet[frames - 1], ours[frames - 1])
+    else:  # animated by glfw.get_time
+        assert differs(ours[0], ours[frames - 1])
 
 
-def test_render_thread_owns_its_context():
-    frames, session = run_headless("glfw_render_thread.py", 3)
-    assert sorted(frames) == [0, 1, 2] and session.captured == 3
-    assert differs(frames[0], frames[2])  # animated by glfw.get_time
+def test_size_option_overrides_the_window(tmp_path):
+    ours = glenv_run(tmp_path, "glfw_callbacks.py", 2, size=(64, 40))
+    assert ours[1].shape == (40, 64, 4)
 
 
 def test_toolkit_modules_restore_sys_modules():

@@ -7,7 +7,7 @@ import pytest
 import glenv
 from glenv.toolkits import pygame_display, toolkit_modules
 from glenv.toolkits.session import Session, StopProgram
-from toolkit_helpers import assert_same_frames, differs, display, reference, run_headless  # noqa: F401
+from toolkit_helpers import assert_same_frames, differs, display, glenv_run, reference  # noqa: F401
 
 pytest.importorskip("moderngl", reason="glenv's contexts need moderngl")
 
@@ -28,6 +28,8 @@ def pg():
     yield start
     for context in stack:
         context.__exit__(None, None, None)
+    for context in pygame_display.session.backend.contexts:
+        context.close()
 
 
 def test_events_keys_mouse_then_quit(pg):
@@ -114,22 +116,15 @@ def test_real_submodules_come_back(pg):
     assert pygame.display is real_display
 
 
-CASES = {
-    "keys_and_click": dict(keys="", special=[glenv.enums.GLUT_KEY_LEFT, glenv.enums.GLUT_KEY_RIGHT],
-                           events=[("mouse", 0, 0, 120, 90), ("mouse", 0, 1, 120, 90)]),
-}
-
-
-@pytest.mark.parametrize("case", sorted(CASES))
-def test_texture_and_font_program_matches_the_real_pygame_window(case, display):
+def test_texture_and_font_program_matches_the_real_pygame_window(display, tmp_path):
     pytest.importorskip("pygame", reason="pygame is an optional extra: pip install 'glenv[pygame]'")
-    frames, script = 4, CASES[case]
-    ours, session = run_headless("pygame_texture_font.py", frames, **script)
-    mesa = reference(display, "pygame_texture_font.py", frames, **script)
+    frames, inputs = 4, [("special", "LEFT,RIGHT"), ("mouse", "left click 120 90")]
+    ours = glenv_run(tmp_path, "pygame_texture_font.py", frames, inputs)
+    mesa = reference(display, "pygame_texture_font.py", frames, inputs)
     assert not mesa.error
-    # RGB: the real window has no alpha channel (SDL's default GL_ALPHA_SIZE is 0)
-    assert_same_frames(ours, mesa.frames, channels=3)
-    quiet, _ = run_headless("pygame_texture_font.py", frames)
+    # alpha too: neither window has an alpha buffer (SDL's default GL_ALPHA_SIZE is 0), so it reads 255
+    assert_same_frames(ours, mesa.frames)
+    quiet = glenv_run(tmp_path / "quiet", "pygame_texture_font.py", frames)
     assert differs(quiet[frames - 1], ours[frames - 1])  # the keys and the click show
     # the font's text is there: white pixels right of the painted square
     assert (ours[frames - 1][15:40, 95:150, :3] > 200).all(axis=2).sum() > 50

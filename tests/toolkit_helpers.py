@@ -1,12 +1,12 @@
-"""Shared by test_glfw.py and test_pygame.py: a program under glenv's headless toolkit and the
-same program in the real toolkit's window on Xvfb (glenv.toolkits.reference)."""
+"""Shared by test_glfw.py and test_pygame.py: a program under `glenv run` and the same program
+in the real toolkit's window on Xvfb (glenv.toolkits.reference), with the same input."""
 import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from glenv import imagediff
+from glenv import cli, imagediff, runner
 
 PROGRAMS = Path(__file__).parent / "programs"
 
@@ -23,38 +23,32 @@ def display():
         yield name
 
 
-def run_headless(name, frames, keys=(), special=(), events=(), size=None):
-    """The program under glenv's toolkit modules: ({index: rgba}, the toolkit session)."""
-    from glenv import glut, runner
-    from glenv.toolkits import detect, toolkit_modules
-    from glenv.toolkits.session import Session, StopProgram
-
-    path = PROGRAMS / name
-    frames_seen = {}
-    session = Session(frames=frames, size=size, keys=[k.encode() if isinstance(k, str) else k for k in keys],
-                      special=special, events=events, on_frame=frames_seen.__setitem__)
-    with toolkit_modules(detect(path), session):
-        try:
-            runner.execute_program(path, glut.HeadlessSession(), None, ())
-        except StopProgram:
-            pass
-    return frames_seen, session
+def glenv_run(tmp_path, name, frames, inputs=(), size=None):
+    """`glenv run` on the program, every frame kept: {index: rgba}. inputs: [(option, text)],
+    as on the command line (("keys", "ca"), ("mouse", "left click 4 5"))."""
+    args = ["run", str(PROGRAMS / name), "--frames", str(frames), "-o", str(tmp_path / "f%03d.png")]
+    for option, text in inputs:
+        args += [f"--{option}", text]
+    if size:
+        args += ["--size", f"{size[0]}x{size[1]}"]
+    assert cli.main(args) == 0
+    return {i: imagediff.load_png(tmp_path / f"f{i:03d}.png") for i in range(frames)}
 
 
-def reference(display, name, frames, keys=(), special=(), events=(), size=None):
+def reference(display, name, frames, inputs=(), size=None):
     from glenv.toolkits.reference import reference_frames
 
-    return reference_frames(PROGRAMS / name, frames=frames, keys=[k.encode() if isinstance(k, str) else k for k in keys],
-                            special=special, events=events, size=size, display=display)
+    return reference_frames(PROGRAMS / name, frames=frames, events=runner.script_events(list(inputs)),
+                            size=size, display=display)
 
 
-def assert_same_frames(ours, mesa_frames, channels=4):
+def assert_same_frames(ours, mesa_frames):
     """Every frame the reference captured, glenv captured too, within the oracle's thresholds."""
     assert sorted(ours) == [index for index, _ in mesa_frames]
     for index, mesa in mesa_frames:
         assert ours[index].shape == mesa.shape
-        imagediff.assert_images_close(ours[index][..., :channels], mesa[..., :channels], max_bad_fraction=0.005,
-                                      threshold=8, rms=2.0, name=f"frame {index}")
+        imagediff.assert_images_close(ours[index], mesa, max_bad_fraction=0.005, threshold=8, rms=2.0,
+                                      name=f"frame {index}")
 
 
 def differs(a, b):

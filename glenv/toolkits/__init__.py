@@ -8,7 +8,17 @@ scripted input and the clock are glenv.toolkits.session's, shared by all of them
 import ast
 import contextlib
 
+from .session import GlenvBackend, ScriptError, Session, StopProgram  # noqa: F401
+
 SUPPORTED = ("GLUT", "GLFW", "pygame")  # the window toolkits `glenv run` drives
+HELP = """\
+toolkits: GLUT (OpenGL.GLUT), GLFW (import glfw; glfw.GLFW too) and pygame (pygame.display.set_mode
+  with OPENGL), chosen by what the program imports. A GLFW or pygame program gets one input event
+  per event pump (glfw.poll_events, pygame.event.get...), keys held for one frame; its window
+  closes after --frames swaps (glfw.swap_buffers, pygame.display.flip: QUIT, window_should_close).
+  pygame is an optional extra: pip install 'glenv[pygame]'."""
+_FIRST_CALLS = {"glfw": ("glfw.create_window", "glfw.swap_buffers"),
+                "pygame": ("pygame.display.set_mode(size, OPENGL | DOUBLEBUF)", "pygame.display.flip")}
 _ROOTS = {"glfw": "glfw", "pygame": "pygame", "OpenGL.GLUT": "glut"}
 
 
@@ -30,6 +40,28 @@ def detect(path):
                 if name == root or name.startswith(root + "."):
                     found.add(toolkit)
     return found
+
+
+class RunSession(Session):
+    """A Session for `glenv run`: `toolkits` the program's (GLFW, pygame; empty for GLUT)."""
+
+    def __init__(self, toolkits, create_context=None, **options):
+        super().__init__(backend=GlenvBackend(create_context), **options)
+        self.toolkits = set(toolkits)
+
+    def no_frame(self):
+        """Why no frame came, in one clause."""
+        toolkit = sorted(self.toolkits)[0]
+        opened, shown = _FIRST_CALLS[toolkit]
+        if not self.contexts:
+            return f"it never opened a window ({opened}) and made its context current"
+        return f"it never showed a frame ({shown})"
+
+
+def session_for(script, create_context=None, **options):
+    """The toolkit session of the program at `script` (Session's options): its `toolkits`
+    are those of GLFW and pygame it imports, none for a GLUT program."""
+    return RunSession(detect(script) & {"glfw", "pygame"}, create_context, **options)
 
 
 @contextlib.contextmanager

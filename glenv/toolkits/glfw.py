@@ -19,7 +19,7 @@ import types
 
 from . import glfw_constants as _C
 from .glfw_constants import *  # noqa: F401,F403
-from .session import US_SHIFTED, Session
+from .session import US_SHIFTED, Session, StopProgram
 from .. import enums as _E
 
 session = Session()
@@ -150,13 +150,11 @@ def begin(new_session):
 
 
 def end():
-    """After a run: the windows' contexts are closed (those of this thread; a thread's own
-    contexts went with it)."""
+    """After a run: the windows are destroyed (their contexts are the backend's `contexts`)."""
     for window in list(_state.windows):
-        try:
-            destroy_window(window)
-        except Exception:  # a context of another thread: its GL objects go with the process
-            window.destroyed = True
+        if getattr(_state.local, "window", None) is window:
+            make_context_current(None)
+        window.destroyed = True
 
 
 def _error(code, description):
@@ -249,7 +247,7 @@ def destroy_window(window):
 
 
 def window_should_close(window):
-    return int(window.should_close or window.swaps >= session.frames)
+    return int(window.should_close or window.destroyed or window.swaps >= session.frames)
 
 
 def set_window_should_close(window, value):
@@ -372,6 +370,8 @@ def get_current_context():
 
 def swap_buffers(window):
     """Shows (captures) the frame; the first window's swaps are the run's frames."""
+    if window.destroyed:  # a thread that draws on after the run (or the window) ended
+        raise StopProgram("swap_buffers: the window was destroyed")
     rgba = session.backend.read_frame(window.native)
     window.last_frame = rgba if rgba is not None else window.last_frame
     session.backend.swap(window.native)

@@ -31,6 +31,10 @@ BUFFER_OPTIONS = ("depth_bits", "stencil_bits", "alpha_bits", "double_buffer")  
 US_SHIFTED = dict(zip('~!@#$%^&*()_+{}|:"<>?', "`1234567890-=[]\\;',./"))
 
 
+class ScriptError(ValueError):
+    """The run's input asks for what a GLFW or pygame window does not offer (a --menu entry)."""
+
+
 class StopProgram(BaseException):
     """Raised in a program that goes on drawing well after its last frame: the run is over.
 
@@ -44,6 +48,7 @@ class GlenvBackend:
 
     def __init__(self, create_context=None):
         self.create_context = create_context
+        self.contexts = []  # every window's context, in creation order (closed by the caller)
 
     def create(self, width, height, attributes, **window):
         """A window's context, made when first current. attributes: its buffers as glenv.Context
@@ -64,6 +69,7 @@ class GlenvBackend:
                 native.context = self.create_context(native.width, native.height, options)
             else:
                 native.context = _context.Context(native.width, native.height, **options)
+            self.contexts.append(native.context)
         else:
             native.context.make_current()
 
@@ -82,10 +88,12 @@ class GlenvBackend:
         pass
 
     def destroy(self, native):
-        ctx = native.context
-        if ctx is not None and ctx.owner_thread == threading.get_ident():
-            ctx.close()
-            native.context = None
+        """The window is gone; its context stays open until the run ends (`contexts`), as
+        glenv.glut's windows' do: the caller may still inspect it."""
+        from .. import context as _context
+
+        if native.context is not None and _context.current_context() is native.context:
+            _context.release_current()
 
     def get_proc_address(self, name):
         from .. import context as _context
@@ -118,9 +126,9 @@ def script_steps(events):
         elif kind == "wheel":
             step += [("move", float(event[2]), float(event[3])), ("scroll", 0.0, float(event[1]))]
         elif kind == "menu":
-            raise ValueError("--menu selects GLUT menu entries; GLFW and pygame programs have no GLUT menus")
+            raise ScriptError("--menu selects GLUT menu entries; GLFW and pygame windows have no GLUT menus")
         else:
-            raise ValueError(f"unknown input event {event!r}")
+            raise ScriptError(f"unknown input event {event!r}")
         steps.append(step)
     if release:
         steps.append(release)
@@ -142,7 +150,7 @@ class Session:
         self.fps = float(fps)
         self.on_frame = on_frame
         self.backend = backend or GlenvBackend()
-        self.steps = script_steps(self.events)
+        self._steps = None
         self.pumps = 0
         self.swaps = 0  # of the main window
         self.captured = 0
@@ -157,16 +165,25 @@ class Session:
     def wait(self, ms):
         self.waited_ms += max(0.0, float(ms))
 
+    @property
+    def steps(self):
+        """The script's steps, made at the first pump (so that a bad event is the program's
+        error, reported as the run's)."""
+        if self._steps is None:
+            self._steps = script_steps(self.events)
+        return self._steps
+
+    @property
+    def contexts(self):
+        return getattr(self.backend, "contexts", [])
+
     def next_events(self):
         """The events of the next pump (empty once the script is done)."""
+        steps = self.steps
         with self.lock:
             index = self.pumps
             self.pumps += 1
-        return self.steps[index] if index < len(self.steps) else []
-
-    @property
-    def script_done(self):
-        return self.pumps >= len(self.steps)
+        return steps[index] if index < len(steps) else []
 
     @property
     def done(self):
