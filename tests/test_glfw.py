@@ -209,3 +209,22 @@ def test_toolkit_modules_restore_sys_modules():
         from glfw.GLFW import glfwInit
         assert glfwInit is glfw.init
     assert sys.modules.get("glfw") is before
+
+
+def test_wait_events_with_nothing_left_exposes_then_closes_an_idle_program(headless):
+    g = headless(frames=2)
+    g.init()
+    window = g.create_window(8, 8, "refresh", None, None)
+    g.make_context_current(window)
+    g.set_window_refresh_callback(window, lambda w: g.swap_buffers(w))  # draws on expose
+    while not g.window_should_close(window):
+        g.wait_events()
+    assert g.session.captured == 2
+    g = headless(frames=5)
+    g.init()
+    window = g.create_window(8, 8, "idle", None, None)
+    waits = 0
+    while not g.window_should_close(window):  # never draws: closed, not blocked forever
+        g.wait_events()
+        waits += 1
+    assert waits == 4

@@ -26,7 +26,7 @@ def pg():
 
         return pygame
     yield start
-    for context in stack:
+    for context in reversed(stack):
         context.__exit__(None, None, None)
     for context in pygame_display.session.backend.contexts:
         context.close()
@@ -128,3 +128,23 @@ def test_texture_and_font_program_matches_the_real_pygame_window(display, tmp_pa
     assert differs(quiet[frames - 1], ours[frames - 1])  # the keys and the click show
     # the font's text is there: white pixels right of the painted square
     assert (ours[frames - 1][15:40, 95:150, :3] > 200).all(axis=2).sum() > 50
+
+
+def test_an_event_driven_loop_gets_its_frames_and_a_waiting_one_ends(pg):
+    pygame = pg(frames=3, keys=[b"k"])
+    pygame.display.set_mode((8, 8), pygame.OPENGL | pygame.DOUBLEBUF)
+    seen = []
+    while True:  # draws on every event, as a program blocked in event.wait does
+        event = pygame.event.wait()
+        seen.append(pygame.event.event_name(event.type))
+        if event.type == pygame.QUIT:
+            break
+        pygame.display.flip()
+    assert seen[:2] == ["KeyDown", "TextInput"] and seen[-1] == "Quit"
+    assert pygame.display.get_surface() is not None
+    waits = 0
+    pygame = pg(frames=3)
+    pygame.display.set_mode((8, 8), pygame.OPENGL | pygame.DOUBLEBUF)
+    while pygame.event.wait().type != pygame.QUIT:  # never draws: closed, not blocked forever
+        waits += 1
+    assert waits == 3

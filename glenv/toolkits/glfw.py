@@ -420,29 +420,52 @@ def _deliver(window, event):
         window.callback("scroll", event[1], event[2])
 
 
-def poll_events():
-    """Delivers the next step of the scripted input to the windows' callbacks."""
+def _pump():
+    """Delivers the next step of the scripted input; False when there was none."""
     session.backend.pump()
     window = _main_window()
     if window is None:
-        return
+        return False
     for w in _state.windows:
         if w.resize_pending and not w.destroyed:
             w.resize_pending = False
             w.callback("window_size", *w.size)
             w.callback("framebuffer_size", *w.size)
-    for event in session.next_events():
+    events = session.next_events()
+    for event in events:
         _deliver(window, event)
     if session.done:
-        for w in _state.windows:
-            if not w.destroyed and not w.close_notified:
-                w.close_notified = True  # the window is closing: as a click on its close button
-                w.callback("close")
+        _close_all()
+    return bool(events)
+
+
+def _close_all():
+    for w in _state.windows:
+        if not w.destroyed and not w.close_notified:
+            w.close_notified = True  # the window is closing: as a click on its close button
+            w.callback("close")
+
+
+def poll_events():
+    """Delivers the next step of the scripted input to the windows' callbacks."""
+    _pump()
     _time.sleep(0)  # let a rendering thread run: this loop never blocks
 
 
 def wait_events():
-    poll_events()
+    """poll_events; with nothing scripted left, an expose (the refresh callbacks) instead of
+    blocking forever, and a program that waits on without drawing has its windows closed
+    (glenv.toolkits.session). Left to the clock where another thread may be drawing."""
+    if _pump() or threading.active_count() > 1:
+        _time.sleep(0)
+        return
+    for w in _state.windows:
+        if not w.destroyed:
+            w.callback("refresh")
+    if session.waited_idle():
+        for w in _state.windows:
+            w.should_close = True
+        _close_all()
 
 
 def wait_events_timeout(timeout):

@@ -170,17 +170,21 @@ def event_poll():
 
 
 def event_wait(timeout=0):
-    """The next event; with none scripted left, QUIT (as if the window were closed) rather
-    than waiting forever."""
+    """The next event; with none scripted left, VIDEOEXPOSE (NOEVENT after `timeout` ms)
+    rather than waiting forever, and QUIT once the frames are shown or the program waits on
+    without drawing (glenv.toolkits.session)."""
     if not _state.queue:
         _pump()
-    if not _state.queue:
-        if timeout:
-            session.wait(timeout)
-            return _pg().event.Event(_pg().NOEVENT)
+    if _state.queue:
+        return _state.queue.pop(0)
+    pg = _pg()
+    if session.waited_idle():
         _state.quit_sent = True
-        return _pg().event.Event(_pg().QUIT)
-    return _state.queue.pop(0)
+        return pg.event.Event(pg.QUIT)
+    if timeout:
+        session.wait(timeout)
+        return pg.event.Event(pg.NOEVENT)
+    return pg.event.Event(pg.VIDEOEXPOSE)
 
 
 def event_pump():
@@ -563,8 +567,8 @@ def install(pygame, new_session):
     """Put the headless submodules into the real `pygame` package for a run driven by
     `new_session`; returns the sys.modules entries to map (glenv.compat.mapped_modules)."""
     global session, _state
+    uninstall()  # a run inside a run (a test's): the real modules are the ones to keep
     session, _state = new_session, _State()
-    _real.clear()
     _real["pygame"] = pygame
     modules = _modules()
     for name, module in modules.items():

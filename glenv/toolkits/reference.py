@@ -9,8 +9,8 @@ windows (RealGLFW, RealPygame below), so the same scripted input, simulated cloc
 count reach the program as under `glenv run`; each swap reads GL_BACK before the real
 swap. The result: the captured frames of the main window, and the last frame of each window.
 
-Command line (what the corpus tool can call):
-    python -m glenv.toolkits.reference PROG.py OUT.npz [--frames N] [--size WxH] [--keys K]
+Command line (what the corpus tool can call), glenv run's options and outputs:
+    python -m glenv.toolkits.reference PROG.py --frames 3 --keys c -o ref/%04d.png
 """
 import contextlib
 import json
@@ -269,27 +269,34 @@ def _child(spec_path, out):
 
 
 def main(argv=None):
+    """`python -m glenv.toolkits.reference PROGRAM.py [glenv run's options]`: the reference
+    frames, saved as `glenv run` saves its own (-o out.png, -o frames/%04d.png)."""
     import argparse
 
-    argv = sys.argv[1:] if argv is None else argv
+    from .. import runner
+
+    argv = sys.argv[1:] if argv is None else list(argv)
     if argv[:1] == ["--child"]:
         _child(argv[1], argv[2])
         return 0
-    p = argparse.ArgumentParser(prog="python -m glenv.toolkits.reference", description=__doc__.split("\n")[0])
-    p.add_argument("script")
-    p.add_argument("out", help=".npz of the frames (frameN) and each window's last frame (windowN)")
-    p.add_argument("--frames", type=int, default=1)
-    p.add_argument("--size", default=None)
-    p.add_argument("--keys", default="")
-    args = p.parse_args(argv)
-    from ..runner import parse_keys, parse_size
-    import numpy as np
-
-    result = reference_frames(args.script, frames=args.frames, keys=parse_keys(args.keys),
-                              size=parse_size(args.size) if args.size else None)
-    arrays = {f"frame{i}": rgba for i, rgba in result.frames}
-    arrays.update({f"window{i}": w for i, w in enumerate(result.windows)})
-    np.savez(args.out, **arrays)
+    parser = argparse.ArgumentParser(prog="python -m glenv.toolkits.reference")
+    runner.add_parser(parser.add_subparsers(dest="command", required=True))
+    args = parser.parse_args(["run", *argv])
+    try:
+        output = args.output or os.path.splitext(os.path.basename(args.script))[0] + "-reference.png"
+        every = "%" in output
+        result = reference_frames(runner.check_script(args.script), frames=args.frames,
+                                  size=runner.parse_size(args.size) if args.size else None,
+                                  events=runner.script_events(args.input_events or []), fps=args.fps,
+                                  argv=args.args, seed=runner.parse_seed(args.seed),
+                                  timeout=runner.parse_timeout(args.timeout))
+        if not result.frames:
+            raise ReferenceError(f"{os.path.basename(args.script)} showed no frame on Xvfb")
+        written = runner.write_frames(output, result.frames if every else result.frames[-1:], every)
+    except (ReferenceError, runner.RunError) as error:
+        print(f"glenv reference: {error}", file=sys.stderr)
+        return getattr(error, "code", 1)
+    print(f"glenv reference: wrote {len(written)} frame(s) ({output})", file=sys.stderr)
     return 0
 
 

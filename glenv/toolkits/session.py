@@ -15,6 +15,11 @@ pygame.event.get...) deliver one step each; a step is one event. A key pressed a
 released at the next, so it is held for one frame: programs that poll the key state
 (glfw.get_key, pygame.key.get_pressed) see it as well as those that handle events.
 
+A blocking wait with no scripted event left does not block (nothing would ever come): it
+reports an expose (GLFW's refresh callback, pygame's VIDEOEXPOSE), so a program that draws on
+events goes on to its --frames; one that waits on without showing a frame is closed after
+IDLE_WAITS such waits.
+
 The clock: clock_ms = swaps of the main window * 1000 / fps, plus what the program waited
 (pygame.time.delay/wait). Nothing sleeps; a run is the same frame for frame every time.
 
@@ -25,6 +30,9 @@ Mesa's GLX, so the same toolkit code makes the reference frames.
 import threading
 
 GLUT_DOWN, GLUT_UP = 0, 1
+# blocking waits (glfw.wait_events, pygame.event.wait) with nothing left to deliver get an expose
+# instead of blocking; after this many in a row without a frame shown, the window closes
+IDLE_WAITS = 3
 BUFFER_OPTIONS = ("depth_bits", "stencil_bits", "alpha_bits", "double_buffer")  # glenv.Context's
 
 # US layout: the unshifted key a shifted character is typed with
@@ -155,6 +163,7 @@ class Session:
         self.swaps = 0  # of the main window
         self.captured = 0
         self.waited_ms = 0.0
+        self.idle_waits = 0
         self.last_frame = None
         self.lock = threading.Lock()  # a render thread swaps while the main thread pumps events
 
@@ -177,6 +186,11 @@ class Session:
     def contexts(self):
         return getattr(self.backend, "contexts", [])
 
+    def waited_idle(self):
+        """A blocking wait found nothing to deliver; True when the window is to close."""
+        self.idle_waits += 1
+        return self.done or self.idle_waits > IDLE_WAITS
+
     def next_events(self):
         """The events of the next pump (empty once the script is done)."""
         steps = self.steps
@@ -195,6 +209,7 @@ class Session:
         drawing after one more frame (time to see the close request) is stopped."""
         with self.lock:
             self.swaps += 1
+            self.idle_waits = 0
             index = self.swaps - 1
         if index < self.frames:
             if rgba is not None:
