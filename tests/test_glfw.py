@@ -228,3 +228,18 @@ def test_wait_events_with_nothing_left_exposes_then_closes_an_idle_program(headl
         g.wait_events()
         waits += 1
     assert waits == 4
+
+
+def test_reference_command_writes_frames_as_glenv_run_does(display, tmp_path):
+    pytest.importorskip("glfw", reason="the reference runs the real glfw package")
+    from glenv.toolkits import reference as ref
+
+    out = tmp_path / "ref%d.png"
+    args = [str(PROGRAMS / "glfw_callbacks.py"), "--frames", "2", "--keys", "c", "-o", str(out)]
+    assert ref.main(args) == 0
+    ours = glenv_run(tmp_path, "glfw_callbacks.py", 2, [("keys", "c")])
+    from glenv import imagediff
+
+    imagediff.assert_images_close(ours[1], imagediff.load_png(tmp_path / "ref1.png"), name="reference-cli")
+    assert ref.main([str(PROGRAMS / "solids_keys_timer.py"), "-o", str(tmp_path / "x.png")]) == 1
+    assert not (tmp_path / "x.png").exists()

@@ -27,6 +27,17 @@ session = Session()
 ERROR_REPORTING = "warn"
 NORMALIZE_GAMMA_RAMPS = True
 
+
+
+class GLFWError(UserWarning):
+    """pyGLFW's error class (with ERROR_REPORTING "raise"); the headless GLFW reports errors
+    to the error callback only."""
+
+    def __init__(self, message, error_code=None):
+        super().__init__(message)
+        self.error_code = error_code
+
+
 _vidmode = collections.namedtuple("GLFWvidmode", ["size", "bits", "refresh_rate"])
 _Size = collections.namedtuple("Size", ["width", "height"])
 _Bits = collections.namedtuple("Bits", ["red", "green", "blue"])
@@ -677,5 +688,5 @@ def _c_module():
 _API = [name for name, value in list(globals().items())
         if not name.startswith("_") and callable(value) and name.islower() and name not in ("key_of", "begin", "end")
         and getattr(value, "__module__", None) == __name__]
-__all__ = [n for n in dir(_C) if n.isupper()] + _API
+__all__ = [n for n in dir(_C) if n.isupper()] + _API + ["GLFWError"]
 GLFW = _c_module()

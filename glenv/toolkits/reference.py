@@ -221,8 +221,6 @@ class RealPygame:
 
 def _child(spec_path, out):
     """In the child (DISPLAY set): run the program with the real toolkit; frames to `out`."""
-    import random
-
     import numpy as np
 
     from .. import glut, runner
@@ -244,13 +242,11 @@ def _child(spec_path, out):
                       special=spec["special"], fps=spec["fps"], backend=backend,
                       events=[(e[0], e[1].encode("latin-1") if e[0] == "key" else e[1], *e[2:]) for e in spec["events"]],
                       on_frame=lambda index, rgba: frames.__setitem__(f"frame{index}", rgba))
-    random.seed(spec["seed"])
-    np.random.seed(spec["seed"])
     error = ""
     windows = []
     with toolkit_modules(toolkits, session):
         try:
-            runner.execute_program(script, glut.HeadlessSession(), {}, spec["argv"])
+            runner.execute_program(script, glut.HeadlessSession(), {}, spec["argv"], seed=spec["seed"])
         except (StopProgram, SystemExit):
             pass
         except Exception as exc:  # frames drawn before it still count; the caller sees why
