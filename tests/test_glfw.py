@@ -243,3 +243,24 @@ def test_reference_command_writes_frames_as_glenv_run_does(display, tmp_path):
     imagediff.assert_images_close(ours[1], imagediff.load_png(tmp_path / "ref1.png"), name="reference-cli")
     assert ref.main([str(PROGRAMS / "solids_keys_timer.py"), "-o", str(tmp_path / "x.png")]) == 1
     assert not (tmp_path / "x.png").exists()
+
+
+@pytest.mark.parametrize("source, option, code, says", [
+    ("import glfw\nglfw.init()\n", [], 1, "never opened a window (glfw.create_window)"),
+    ("import glfw\nglfw.init()\nw = glfw.create_window(8, 8, 't', None, None)\nglfw.make_context_current(w)\n",
+     [], 1, "never showed a frame (glfw.swap_buffers)"),
+    ("import glfw\nglfw.init()\nw = glfw.create_window(8, 8, 't', None, None)\n"
+     "while not glfw.window_should_close(w):\n    glfw.poll_events()\n    glfw.swap_buffers(w)\n",
+     ["--menu", "1"], 2, "no GLUT menus"),
+    ("import glfw\nglfw.init()\nwhile True:\n    glfw.poll_events()\n", ["--timeout", "0.5"], 124, "did not finish"),
+])
+def test_failures_are_one_line(tmp_path, capsys, source, option, code, says):
+    from glenv import cli
+
+    program = tmp_path / "prog.py"
+    program.write_text(source)
+    out = tmp_path / "out.png"
+    assert cli.main(["run", str(program), "-o", str(out), *option]) == code
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and says in err[0], err
+    assert not out.exists()
