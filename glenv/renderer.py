@@ -16,6 +16,7 @@ from . import enums as E
 from .geometry import LINES, POINTS, TRIANGLES
 from .matrix import safe_inverse
 from .shadergen import ProgramCache, key_of
+from .state import MAX_TEXTURE_UNITS
 
 _MODES = {TRIANGLES: moderngl.TRIANGLES, LINES: moderngl.LINES, POINTS: moderngl.POINTS}
 _F32 = np.float32
@@ -328,6 +329,98 @@ class Renderer:
         u.set("u_material_specular", [m.specular for m in materials])
         u.set("u_material_emission", [m.emission for m in materials])
         u.set("u_material_shininess", [m.shininess for m in materials])
+
+    # -- pixel rectangles ---------------------------------------------------------------
+    def raster_position(self, state, position):
+        """glRasterPos's point through this state's own vertex stage, as Mesa's st_RasterPos runs
+        it through the vertex program: (clip coordinates, lit front colour, per unit the texcoords
+        after texgen and the texture matrix, the fog coordinate)."""
+        self.context.check_usable()
+        key = key_of(state, self.context.textures, "vertex")
+        key = replace(key, flat_lit=False, fragment_lighting=False, point_snap=False,
+                      units=tuple(replace(unit, fragment=False, affine=False) for unit in key.units))
+        varyings = ["gl_Position", "v_color"] + [f"v_texcoord{i}" for i in range(len(key.units))]
+        if key.fog:
+            varyings.append("v_fog_coord")
+        program = self.programs.vertex_feedback(key, varyings)
+        self._set_uniforms(state, key, program)
+        inputs = {"a_position": position, "a_normal": state.normal, "a_color": state.color,
+                  **{f"a_texcoord{i}": state.texcoords[i] for i in range(len(key.units))}}
+        buffers = [(self.mgl.buffer(np.asarray(value, _F32).tobytes()), f"{len(value)}f", name)
+                   for name, value in inputs.items() if name in program.extra["uniforms"]]
+        vao = self.mgl.vertex_array(program, buffers)
+        out = self.mgl.buffer(reserve=4 * (8 + 4 * len(key.units) + bool(key.fog)))
+        try:
+            vao.transform(out, moderngl.POINTS, vertices=1)
+            data = np.frombuffer(out.read(), _F32).astype(np.float64)
+        finally:
+            for item in (vao, out, *(buffer for buffer, _, _ in buffers)):
+                item.release()
+        clip, color = data[0:4], data[4:8]
+        texcoords = []
+        for unit in range(MAX_TEXTURE_UNITS):
+            if unit < len(key.units) and key.units[unit].target:
+                texcoords.append(tuple(data[8 + 4 * unit:12 + 4 * unit]))
+            else:  # no texture here, so no texgen code: GL still applies the texture matrix
+                matrix = np.asarray(state.texture_matrices[unit].top, np.float64)
+                texcoords.append(tuple(matrix @ np.asarray(state.texcoords[unit], np.float64)))
+        eye = np.asarray(state.modelview.top, np.float64) @ np.asarray(position, np.float64)
+        distance = float(data[-1]) if key.fog else abs(float(eye[2]))
+        return clip, tuple(float(c) for c in color), tuple(texcoords), distance
+
+    def draw_pixel_rect(self, state, kind, image, corner, zoom=(1.0, 1.0)):
+        """The fragments of a pixel rectangle through texturing, fog and the per-fragment
+        operations: `image` (h, w, 4) float32 (the mask or depth in channel 0 for bitmaps and
+        depth images), its lower-left corner at window `corner`, each texel zoomed."""
+        self.context.check_usable()
+        textures = self.context.textures
+        key = key_of(state, textures, self.context.texgen)
+        key = replace(key, lights=None, local_viewer=False, two_side=False, color_material=0,
+                      color_material_sides=0, normal_mode=0, flat_lit=False, fragment_lighting=False,
+                      point_snap=False, shininess_zero=False, pixels=kind,
+                      units=tuple(replace(unit, texgen=(0, 0, 0, 0), fragment=False, texture_matrix=False,
+                                          affine=False) for unit in key.units))
+        program = self.programs.get(key)
+        self.apply_draw_state(state)
+        # Pixel rectangles are neither culled nor offset, and not clipped to the viewport: the
+        # quad is placed in a viewport of the whole framebuffer (as Mesa's st_DrawPixels does).
+        raw, width, height = self.raw, self.context.width, self.context.height
+        raw.glViewport(0, 0, width, height)
+        raw.glDepthRange(0.0, 1.0)
+        self._enable(E.GL_CULL_FACE, False)
+        for cap in (E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT):
+            self._enable(cap, False)
+        for group in ("viewport", "depth_range", "cull", "polygon_offset"):
+            self.applied.pop(group, None)
+        self._set_uniforms(state, key, program)
+        u = _Uniforms(program)
+        u.set("u_pixel_rect", (corner[0], corner[1], zoom[0], zoom[1]))
+        u.set("u_pixels", MAX_TEXTURE_UNITS)
+        u.set("u_raster_distance", state.raster.distance)
+        for index, unit in enumerate(key.units):
+            if unit.target:
+                textures.resolve(unit.target, state.units[index].bindings[unit.target]).bind(index)
+        rows, columns = image.shape[:2]
+        x0, y0 = corner
+        x1, y1 = x0 + columns * zoom[0], y0 + rows * zoom[1]
+        z = 2.0 * state.raster.window[2] - 1.0
+        quad = np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y0), (x1, y1), (x0, y1)], np.float64)
+        ndc = quad / (width, height) * 2.0 - 1.0
+        inputs = {"a_position": np.column_stack([ndc, np.full(6, z), np.ones(6)]),
+                  "a_color": np.tile(state.raster.color, (6, 1)),
+                  **{f"a_texcoord{i}": np.tile(state.raster.texcoords[i], (6, 1)) for i in range(len(key.units))}}
+        buffers = [(self.mgl.buffer(np.ascontiguousarray(value, _F32).tobytes()), "4f", name)
+                   for name, value in inputs.items() if name in program.extra["uniforms"]]
+        texture = self.mgl.texture((columns, rows), 4, np.ascontiguousarray(image, _F32).tobytes(), dtype="f4")
+        texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        vao = self.mgl.vertex_array(program, buffers)
+        try:
+            texture.use(MAX_TEXTURE_UNITS)
+            vao.render(moderngl.TRIANGLES, vertices=6)
+            self.draw_calls += 1
+        finally:
+            for item in (vao, texture, *(buffer for buffer, _, _ in buffers)):
+                item.release()
 
     # -- framebuffer --------------------------------------------------------------------
     def clear(self, state, mask):

@@ -21,6 +21,10 @@ _SAMPLERS = {E.GL_TEXTURE_1D: "sampler1D", E.GL_TEXTURE_2D: "sampler2D", E.GL_TE
              E.GL_TEXTURE_CUBE_MAP: "samplerCube"}
 
 
+# ShaderKey.pixels: what a pixel rectangle's fragments take from its image
+PIXELS_IMAGE, PIXELS_BITMAP, PIXELS_DEPTH = 1, 2, 3
+
+
 @dataclass(frozen=True)
 class UnitKey:
     target: int  # 0 when the unit does not texture
@@ -56,6 +60,7 @@ class ShaderKey:
     fog: int = 0
     point_snap: bool = False  # drawing points: centre them as legacy (non-sprite) GL points
     shininess_zero: bool = False  # Mesa's material_shininess_is_zero: the degenerate specular term
+    pixels: int = 0  # a pixel rectangle: PIXELS_IMAGE (glDrawPixels/glCopyPixels) or PIXELS_BITMAP
 
     @property
     def fragment_eval(self):
@@ -80,6 +85,8 @@ class ShaderKey:
             parts.append(f"fog={self.fog:#x}")
         if self.alpha_func:
             parts.append(f"alpha={self.alpha_func:#x}")
+        if self.pixels:
+            parts.append({PIXELS_IMAGE: "pixel image", PIXELS_BITMAP: "bitmap", PIXELS_DEPTH: "depth image"}[self.pixels])
         return ", ".join(parts) or "plain colour"
 
 
@@ -168,6 +175,7 @@ def preamble(key):
         "ALPHA_FUNC": key.alpha_func,
         "FOG": key.fog,
         "POINT_SNAP": int(key.point_snap),
+        "PIXELS": key.pixels,
         "SHININESS_ZERO": int(key.shininess_zero),
         "LIGHTING": int(key.lights is not None),
         "ANY_OBJECT_LINEAR": int(any(1 in u.texgen for u in key.units)),
@@ -233,6 +241,7 @@ class ProgramCache:
     def __init__(self, mgl):
         self.mgl = mgl
         self.programs = {}
+        self.feedback = {}  # (ShaderKey, varyings) -> vertex-only transform-feedback program
         self.compiled = 0
         self.hits = 0
         directory = shader_dir()
@@ -253,12 +262,28 @@ class ProgramCache:
         self.compiled += 1
         return program
 
+    def vertex_feedback(self, key, varyings):
+        """The vertex stage of `key` alone, capturing `varyings` by transform feedback (glRasterPos
+        runs its point through it, as Mesa's st_RasterPos runs the vertex program)."""
+        cache_key = (key, tuple(varyings))
+        program = self.feedback.get(cache_key)
+        if program is None:
+            head = self.VERSION + preamble(key)
+            program = self.mgl.program(vertex_shader=head + self._vertex, varyings=list(varyings))
+            program.extra = {"uniforms": {name for name in program}, "key": key}
+            self.feedback[cache_key] = program
+            self.compiled += 1
+        else:
+            self.hits += 1
+        return program
+
     @property
     def stats(self):
         return {"programs": len(self.programs), "compiled": self.compiled, "hits": self.hits}
 
     def release(self):
-        for program in self.programs.values():
+        for program in (*self.programs.values(), *self.feedback.values()):
             program.release()
         self.programs.clear()
+        self.feedback.clear()
 

@@ -105,6 +105,28 @@ class TextureUnit:
     texgen: list = field(default_factory=_default_texgen)
 
 
+@dataclass(frozen=True)
+class RasterPos:
+    """The current raster position (GL 1.x §2.13): window coordinates, clip w, validity and the
+    attributes glRasterPos latched from the vertex stage (lit colour, transformed texcoords)."""
+    window: tuple = (0.0, 0.0, 0.0)
+    clip_w: float = 1.0
+    valid: bool = True
+    color: tuple = (1.0, 1.0, 1.0, 1.0)
+    texcoords: tuple = ((0.0, 0.0, 0.0, 1.0),) * MAX_TEXTURE_UNITS
+    distance: float = 0.0  # the fog coordinate of the raster position
+
+
+# glPixelTransfer's scale and bias parameters and their initial values
+PIXEL_TRANSFER_DEFAULTS = {
+    E.GL_RED_SCALE: 1.0, E.GL_GREEN_SCALE: 1.0, E.GL_BLUE_SCALE: 1.0, E.GL_ALPHA_SCALE: 1.0,
+    E.GL_DEPTH_SCALE: 1.0, E.GL_RED_BIAS: 0.0, E.GL_GREEN_BIAS: 0.0, E.GL_BLUE_BIAS: 0.0,
+    E.GL_ALPHA_BIAS: 0.0, E.GL_DEPTH_BIAS: 0.0, E.GL_INDEX_SHIFT: 0, E.GL_INDEX_OFFSET: 0,
+    E.GL_MAP_COLOR: False, E.GL_MAP_STENCIL: False,
+}
+PIXEL_MAPS = tuple(range(E.GL_PIXEL_MAP_I_TO_I, E.GL_PIXEL_MAP_I_TO_I + 10))  # I_TO_I … A_TO_A
+
+
 @dataclass
 class State:
     enables: dict = field(default_factory=dict)
@@ -162,6 +184,11 @@ class State:
     fog_end: float = 1.0
     fog_color: tuple = (0.0, 0.0, 0.0, 0.0)
     hints: dict = field(default_factory=dict)
+    # pixel rectangles
+    raster: RasterPos = field(default_factory=RasterPos)
+    pixel_zoom: tuple = (1.0, 1.0)
+    pixel_transfer: dict = field(default_factory=lambda: dict(PIXEL_TRANSFER_DEFAULTS))
+    pixel_maps: dict = field(default_factory=lambda: {name: (0.0,) for name in PIXEL_MAPS})
     # glPushAttrib's stack of (mask, saved fields)
     attrib_stack: list = field(default_factory=list)
 
@@ -173,7 +200,7 @@ _LIGHTING_CAPS = (E.GL_LIGHTING, E.GL_COLOR_MATERIAL) + tuple(E.GL_LIGHT0 + i fo
 
 # mask bit -> (State fields, global enable caps, whether per-unit enables belong to it)
 ATTRIB_GROUPS = {
-    E.GL_CURRENT_BIT: (("color", "normal", "texcoords"), (), False),
+    E.GL_CURRENT_BIT: (("color", "normal", "texcoords", "raster"), (), False),
     E.GL_ENABLE_BIT: ((), tuple(GLOBAL_CAPS), True),
     E.GL_LIGHTING_BIT: (("lights", "front_material", "back_material", "light_model_ambient",
                          "light_model_local_viewer", "light_model_two_side", "color_material_face",
@@ -195,6 +222,7 @@ ATTRIB_GROUPS = {
     E.GL_LINE_BIT: (("line_width",), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE), False),
     E.GL_POINT_BIT: (("point_size",), (E.GL_POINT_SMOOTH,), False),
     E.GL_HINT_BIT: (("hints",), (), False),
+    E.GL_PIXEL_MODE_BIT: (("pixel_zoom", "pixel_transfer"), (), False),
 }
 
 

@@ -60,6 +60,11 @@ uniform UNIT3_SAMPLER u_sampler3;
 #endif
 #endif
 
+#if PIXELS
+uniform sampler2D u_pixels;  // the rectangle's RGBA image, its bitmap mask or depth in .r
+uniform vec4 u_pixel_rect;   // window x, y of the image's corner; zoom x, y
+#endif
+
 out vec4 out_color;
 
 // Per-fragment texgen (GLENV_TEXGEN_HINT = NICEST) for the coordinates the vertex stage left,
@@ -88,7 +93,19 @@ void main() {
     fragment_normal = len2 > 0.0 ? fragment_normal * inversesqrt(len2) : fragment_normal;
 #endif
 #endif
-#if FRAGMENT_LIGHTING
+#if PIXELS
+    // the image texel whose zoomed rectangle holds this fragment's centre (GL 1.x §3.6.4)
+    vec4 texel = texelFetch(u_pixels, ivec2(floor((gl_FragCoord.xy - u_pixel_rect.xy) / u_pixel_rect.zw)), 0);
+#if PIXELS == 2
+    if (texel.r < 0.5) discard;  // a bitmap's 0 bits make no fragment
+    vec4 color = v_color;
+#elif PIXELS == 3
+    gl_FragDepth = texel.r;
+    vec4 color = v_color;
+#else
+    vec4 color = texel;
+#endif
+#elif FRAGMENT_LIGHTING
 #if TWO_SIDE
     vec4 color = gl_FrontFacing ? light(v_eye.xyz, fragment_normal, v_vertex_color, 0)
                                 : light(v_eye.xyz, -fragment_normal, v_vertex_color, 1);

@@ -28,6 +28,10 @@ uniform mat3 u_normal_matrix;  // upper 3x3 of the inverse-transpose modelview
 uniform float u_normal_rescale;
 #endif
 
+#if PIXELS && FOG
+uniform float u_raster_distance;
+#endif
+
 #if POINT_SNAP
 uniform vec4 u_viewport;  // x, y, width, height
 uniform float u_point_snap;  // 0.5: odd point size, 0.0: even
@@ -79,6 +83,27 @@ vec3 eye_normal(vec3 n_obj) {
                  : texgen(attribute, vertex_modes, unit, a_position, eye, n))
 
 void main() {
+#if PIXELS
+    // A pixel rectangle's window-aligned quad, already in clip coordinates; its fragments take
+    // the attributes glRasterPos latched (colour, texcoords after the texture matrix, fog).
+    gl_Position = a_position;
+    v_color = a_color;
+#if FOG
+    v_fog_coord = u_raster_distance;
+#endif
+#if NUM_UNITS > 0
+    v_texcoord0 = a_texcoord0;
+#endif
+#if NUM_UNITS > 1
+    v_texcoord1 = a_texcoord1;
+#endif
+#if NUM_UNITS > 2
+    v_texcoord2 = a_texcoord2;
+#endif
+#if NUM_UNITS > 3
+    v_texcoord3 = a_texcoord3;
+#endif
+#else
     vec4 eye = u_modelview * a_position;
     gl_Position = u_projection * eye;
 #if POINT_SNAP
@@ -136,4 +161,5 @@ void main() {
 #if NUM_UNITS > 3
     v_texcoord3 = UNIT_TEXCOORD(3, a_texcoord3, UNIT3_VERTEX_TEXGEN, !UNIT3_FRAGMENT);
 #endif
+#endif  // PIXELS
 }

@@ -6,7 +6,8 @@ import numpy as np
 
 from .. import enums as E
 from ..context import current
-from ._entry import _entry, _enum, _fail, _outside_begin
+from ..state import PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS
+from ._entry import _entry, _enum, _fail, _outside_begin, _recorded
 
 
 # pixel formats: components and how they become RGBA (index into the group, or a constant)
@@ -202,3 +203,116 @@ glReadPixelsub = glReadPixels
 
 def glReadPixelsf(x, y, width, height, format):
     return glReadPixels(x, y, width, height, format, E.GL_FLOAT)
+
+
+# -- pixel zoom, transfer and maps (Mesa's pixel.c) ------------------------------------------
+MAX_PIXEL_MAP_TABLE = 256  # Mesa's MAX_PIXEL_MAP_TABLE
+_INDEX_MAPS = (E.GL_PIXEL_MAP_I_TO_I, E.GL_PIXEL_MAP_S_TO_S, E.GL_PIXEL_MAP_I_TO_R, E.GL_PIXEL_MAP_I_TO_G,
+               E.GL_PIXEL_MAP_I_TO_B, E.GL_PIXEL_MAP_I_TO_A)
+
+
+@_recorded
+def glPixelZoom(ctx, xfactor, yfactor):
+    ctx.state.pixel_zoom = (float(xfactor), float(yfactor))
+
+
+@_recorded
+def _pixel_transfer(ctx, pname, param):
+    pname = int(pname)
+    if pname not in PIXEL_TRANSFER_DEFAULTS:
+        _fail(E.GL_INVALID_ENUM, "glPixelTransfer", f"{pname:#x} is not a pixel-transfer parameter")
+    default = PIXEL_TRANSFER_DEFAULTS[pname]
+    value = bool(param) if isinstance(default, bool) else type(default)(param)
+    ctx.state.pixel_transfer = {**ctx.state.pixel_transfer, pname: value}
+
+
+def glPixelTransferf(pname, param):
+    _pixel_transfer(pname, float(param))
+
+
+def glPixelTransferi(pname, param):
+    _pixel_transfer(pname, int(param))
+
+
+glPixelTransfer = glPixelTransferf
+
+
+@_recorded
+def _pixel_map(ctx, map_name, values):
+    map_name = int(map_name)
+    if map_name not in PIXEL_MAPS:
+        _fail(E.GL_INVALID_ENUM, "glPixelMap", f"{map_name:#x} is not a pixel map")
+    size = len(values)
+    if not 1 <= size <= MAX_PIXEL_MAP_TABLE:
+        _fail(E.GL_INVALID_VALUE, "glPixelMap", f"map size {size} is not in 1..{MAX_PIXEL_MAP_TABLE}")
+    if map_name in _INDEX_MAPS and size & (size - 1):
+        _fail(E.GL_INVALID_VALUE, "glPixelMap", f"an index map's size must be a power of two, got {size}")
+    ctx.state.pixel_maps = {**ctx.state.pixel_maps, map_name: values}
+
+
+def _map_values(function, mapsize, values, scale):
+    if values is None:  # PyOpenGL's two-argument form: glPixelMapfv(map, values)
+        values, mapsize = mapsize, None
+    array = np.asarray(values, np.float64).ravel()
+    count = array.size if mapsize is None else int(mapsize)
+    if count > array.size:
+        raise TypeError(f"{function}: mapsize {count} but only {array.size} values")
+    return tuple(float(v) / scale for v in array[:count])
+
+
+def glPixelMapfv(map, mapsize, values=None):
+    """glPixelMapfv(map, mapsize, values), or PyOpenGL's glPixelMapfv(map, values)."""
+    _pixel_map(map, _map_values("glPixelMapfv", mapsize, values, 1.0))
+
+
+def glPixelMapuiv(map, mapsize, values=None):
+    # colour maps read unsigned ints as fractions of 2^32 - 1; index maps keep integers
+    scale = 1.0 if int(map) in (E.GL_PIXEL_MAP_I_TO_I, E.GL_PIXEL_MAP_S_TO_S) else 4294967295.0
+    _pixel_map(map, _map_values("glPixelMapuiv", mapsize, values, scale))
+
+
+def glPixelMapusv(map, mapsize, values=None):
+    scale = 1.0 if int(map) in (E.GL_PIXEL_MAP_I_TO_I, E.GL_PIXEL_MAP_S_TO_S) else 65535.0
+    _pixel_map(map, _map_values("glPixelMapusv", mapsize, values, scale))
+
+
+@_entry
+def glGetPixelMapfv(map):
+    ctx = current()
+    _outside_begin(ctx, "glGetPixelMapfv")
+    values = ctx.state.pixel_maps.get(int(map))
+    if values is None:
+        _fail(E.GL_INVALID_ENUM, "glGetPixelMap", f"{int(map):#x} is not a pixel map")
+    return np.asarray(values, np.float32)
+
+
+@_entry
+def glGetPixelMapuiv(map):
+    values = glGetPixelMapfv(map)
+    if values is None:
+        return None
+    if int(map) in (E.GL_PIXEL_MAP_I_TO_I, E.GL_PIXEL_MAP_S_TO_S):
+        return values.astype(np.uint32)
+    return np.rint(np.clip(values, 0.0, 1.0) * 4294967295.0).astype(np.uint32)
+
+
+def pixel_transfer(state, rgba):
+    """glPixelTransfer's scale and bias, clamp, then the colour maps under GL_MAP_COLOR: the
+    transfer every colour pixel rectangle goes through (GL 1.x §3.6.5). (h, w, 4) float."""
+    t = state.pixel_transfer
+    scale = np.array([t[E.GL_RED_SCALE], t[E.GL_GREEN_SCALE], t[E.GL_BLUE_SCALE], t[E.GL_ALPHA_SCALE]])
+    bias = np.array([t[E.GL_RED_BIAS], t[E.GL_GREEN_BIAS], t[E.GL_BLUE_BIAS], t[E.GL_ALPHA_BIAS]])
+    if (scale != 1.0).any() or (bias != 0.0).any():
+        rgba = rgba * scale + bias
+    rgba = np.clip(rgba, 0.0, 1.0)
+    if t[E.GL_MAP_COLOR]:
+        rgba = rgba.copy()
+        for channel in range(4):
+            table = np.asarray(state.pixel_maps[E.GL_PIXEL_MAP_R_TO_R + channel])
+            rgba[..., channel] = table[np.rint(rgba[..., channel] * (len(table) - 1)).astype(np.intp)]
+    return rgba
+
+
+def depth_transfer(state, depth):
+    t = state.pixel_transfer
+    return np.clip(depth * t[E.GL_DEPTH_SCALE] + t[E.GL_DEPTH_BIAS], 0.0, 1.0)
