@@ -334,14 +334,12 @@ class Renderer:
     def raster_position(self, state, position):
         """glRasterPos's point through this state's own vertex stage, as Mesa's st_RasterPos runs
         it through the vertex program: (clip coordinates, lit front colour, per unit the texcoords
-        after texgen and the texture matrix, the fog coordinate)."""
+        after texgen and the texture matrix, the raster distance)."""
         self.context.check_usable()
         key = key_of(state, self.context.textures, "vertex")
         key = replace(key, flat_lit=False, fragment_lighting=False, point_snap=False,
                       units=tuple(replace(unit, fragment=False, affine=False) for unit in key.units))
         varyings = ["gl_Position", "v_color"] + [f"v_texcoord{i}" for i in range(len(key.units))]
-        if key.fog:
-            varyings.append("v_fog_coord")
         program = self.programs.vertex_feedback(key, varyings)
         self._set_uniforms(state, key, program)
         inputs = {"a_position": position, "a_normal": state.normal, "a_color": state.color,
@@ -349,7 +347,7 @@ class Renderer:
         buffers = [(self.mgl.buffer(np.asarray(value, _F32).tobytes()), f"{len(value)}f", name)
                    for name, value in inputs.items() if name in program.extra["uniforms"]]
         vao = self.mgl.vertex_array(program, buffers)
-        out = self.mgl.buffer(reserve=4 * (8 + 4 * len(key.units) + bool(key.fog)))
+        out = self.mgl.buffer(reserve=4 * (8 + 4 * len(key.units)))
         try:
             vao.transform(out, moderngl.POINTS, vertices=1)
             data = np.frombuffer(out.read(), _F32).astype(np.float64)
@@ -360,12 +358,13 @@ class Renderer:
         texcoords = []
         for unit in range(MAX_TEXTURE_UNITS):
             if unit < len(key.units) and key.units[unit].target:
-                texcoords.append(tuple(data[8 + 4 * unit:12 + 4 * unit]))
+                texcoords.append(tuple(float(c) for c in data[8 + 4 * unit:12 + 4 * unit]))
             else:  # no texture here, so no texgen code: GL still applies the texture matrix
                 matrix = np.asarray(state.texture_matrices[unit].top, np.float64)
-                texcoords.append(tuple(matrix @ np.asarray(state.texcoords[unit], np.float64)))
+                texcoords.append(tuple(float(c) for c in matrix @ np.asarray(state.texcoords[unit], np.float64)))
+        # Mesa's rastpos.c: the raster distance is the eye position's length (not fog's |z|)
         eye = np.asarray(state.modelview.top, np.float64) @ np.asarray(position, np.float64)
-        distance = float(data[-1]) if key.fog else abs(float(eye[2]))
+        distance = float(np.linalg.norm(eye[:3]))
         return clip, tuple(float(c) for c in color), tuple(texcoords), distance
 
     def draw_pixel_rect(self, state, kind, image, corner, zoom=(1.0, 1.0)):
@@ -396,7 +395,6 @@ class Renderer:
         u = _Uniforms(program)
         u.set("u_pixel_rect", (corner[0], corner[1], zoom[0], zoom[1]))
         u.set("u_pixels", MAX_TEXTURE_UNITS)
-        u.set("u_raster_distance", state.raster.distance)
         for index, unit in enumerate(key.units):
             if unit.target:
                 textures.resolve(unit.target, state.units[index].bindings[unit.target]).bind(index)

@@ -95,7 +95,9 @@ void main() {
 #endif
 #if PIXELS
     // the image texel whose zoomed rectangle holds this fragment's centre (GL 1.x §3.6.4)
-    vec4 texel = texelFetch(u_pixels, ivec2(floor((gl_FragCoord.xy - u_pixel_rect.xy) / u_pixel_rect.zw)), 0);
+    // (clamped: a centre on the far edge takes the last texel, as Mesa's nearest, clamped lookup)
+    ivec2 index = ivec2(floor((gl_FragCoord.xy - u_pixel_rect.xy) / u_pixel_rect.zw));
+    vec4 texel = texelFetch(u_pixels, clamp(index, ivec2(0), textureSize(u_pixels, 0) - 1), 0);
 #if PIXELS == 2
     if (texel.r < 0.5) discard;  // a bitmap's 0 bits make no fragment
     vec4 color = v_color;

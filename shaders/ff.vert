@@ -28,10 +28,6 @@ uniform mat3 u_normal_matrix;  // upper 3x3 of the inverse-transpose modelview
 uniform float u_normal_rescale;
 #endif
 
-#if PIXELS && FOG
-uniform float u_raster_distance;
-#endif
-
 #if POINT_SNAP
 uniform vec4 u_viewport;  // x, y, width, height
 uniform float u_point_snap;  // 0.5: odd point size, 0.0: even
@@ -89,7 +85,7 @@ void main() {
     gl_Position = a_position;
     v_color = a_color;
 #if FOG
-    v_fog_coord = u_raster_distance;
+    v_fog_coord = 0.0;  // as Mesa's st_DrawPixels/st_Bitmap: their pass-through vertex shader has no fog coordinate
 #endif
 #if NUM_UNITS > 0
     v_texcoord0 = a_texcoord0;

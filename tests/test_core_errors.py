@@ -28,7 +28,8 @@ PNAMES = [GL_MATRIX_MODE, GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_MODELVIE
           GL_SHADE_MODEL, GL_POLYGON_MODE, GL_CULL_FACE_MODE, GL_FRONT_FACE, GL_FOG_MODE, GL_FOG_DENSITY,
           GL_VIEWPORT, GL_SCISSOR_BOX, GL_LINE_WIDTH, GL_POINT_SIZE, GL_ALPHA_TEST_FUNC, GL_ALPHA_TEST_REF,
           GL_COLOR_MATERIAL_PARAMETER, GL_LIST_BASE, GL_FOG_HINT, GL_CURRENT_COLOR, GL_DEPTH_TEST, GL_LIGHTING,
-          GL_LIGHT_MODEL_AMBIENT]
+          GL_LIGHT_MODEL_AMBIENT, GL_CURRENT_RASTER_POSITION, GL_CURRENT_RASTER_COLOR, GL_ZOOM_X, GL_RED_SCALE,
+          GL_MAP_COLOR]
 
 def snap(tag):
     state = [np.asarray(glGetFloatv(p), dtype=np.float64).ravel() for p in PNAMES]
@@ -110,6 +111,14 @@ CASES = [
     ("vertexpointer-stride", "", "glVertexPointer(3, GL_FLOAT, -4, DATA)", INVALID_VALUE),
     ("clientstate-cap", "", "glEnableClientState(GL_LIGHTING)", INVALID_ENUM),
     ("interleaved-format", "", "glInterleavedArrays(0x1234, 0, DATA)", INVALID_ENUM),
+    ("bitmap-negative", "glRasterPos2f(0.1, 0.2)", "glBitmap(-1, 2, 0, 0, 5, 5, bytes(8))", INVALID_VALUE),
+    ("drawpixels-negative", "glRasterPos2f(0.1, 0.2)", "glDrawPixels(2, -1, GL_RGB, GL_FLOAT, DATA)", INVALID_VALUE),
+    ("drawpixels-format", "", "glDrawPixels(2, 2, 0x1234, GL_FLOAT, DATA)", INVALID_ENUM),
+    ("copypixels-type", "", "glCopyPixels(0, 0, 2, 2, GL_RGB)", INVALID_ENUM),
+    ("copypixels-negative", "", "glCopyPixels(0, 0, -2, 2, GL_COLOR)", INVALID_VALUE),
+    ("pixeltransfer-pname", "glPixelTransferf(GL_RED_SCALE, 2.0)", "glPixelTransferf(GL_LIGHTING, 1.0)", INVALID_ENUM),
+    ("pixelmap-size", "", "glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, (0.1, 0.2, 0.3))", INVALID_VALUE),
+    ("pixelmap-name", "", "glPixelMapfv(GL_LIGHTING, 2, (0.1, 0.2))", INVALID_ENUM),
 ]
 
 # Calls GL forbids between glBegin and glEnd: INVALID_OPERATION, and no effect.
@@ -117,7 +126,9 @@ INSIDE_BEGIN = ["glBegin(GL_LINES)", "glEnable(GL_DEPTH_TEST)", "glMatrixMode(GL
                 "glLoadIdentity()", "glTranslatef(1, 2, 3)", "glViewport(0, 0, 5, 5)", "glShadeModel(GL_FLAT)",
                 "glDepthFunc(GL_ALWAYS)", "glPushAttrib(GL_ALL_ATTRIB_BITS)", "glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 30)",
                 "glPointSize(4.0)", "glNewList(1, GL_COMPILE)", "glGenLists(1)", "glClear(GL_COLOR_BUFFER_BIT)",
-                "glFogi(GL_FOG_MODE, GL_LINEAR)", "glFrustum(-1, 1, -1, 1, 1, 10)", "glEnableClientState(GL_VERTEX_ARRAY)"]
+                "glFogi(GL_FOG_MODE, GL_LINEAR)", "glFrustum(-1, 1, -1, 1, 1, 10)", "glEnableClientState(GL_VERTEX_ARRAY)",
+                "glRasterPos2f(0.5, 0.5)", "glWindowPos2f(3, 4)", "glPixelZoom(2, 2)",
+                "glBitmap(8, 1, 0, 0, 1, 1, bytes(1))"]
 CASES += [(f"inside-begin-{call.split('(')[0]}", "glBegin(GL_TRIANGLES)", call, INVALID_OPERATION)
           for call in INSIDE_BEGIN]
 

@@ -4,7 +4,7 @@ import numpy as np
 from .. import enums as E
 from .. import matrix as M
 from ..context import current
-from ..state import (CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_CLIENT_ATTRIB_DEPTH, MAX_LIGHTS,
+from ..state import (PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS, CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_CLIENT_ATTRIB_DEPTH, MAX_LIGHTS,
                      MAX_LIST_NESTING, MAX_TEXTURE_UNITS, UNIT_CAPS)
 from ._entry import _entry, _entry_zero, _enum, _fail, _outside_begin
 from .arrays import _TYPES
@@ -141,6 +141,16 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_MAX_TEXTURE_IMAGE_UNITS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
     E.GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
     E.GL_RGBA_MODE: lambda ctx, state: (1,), E.GL_INDEX_MODE: lambda ctx, state: (0,), E.GL_DOUBLEBUFFER: lambda ctx, state: (0,),
+    E.GL_CURRENT_RASTER_POSITION: lambda ctx, state: state.raster.window + (state.raster.clip_w,),
+    E.GL_CURRENT_RASTER_POSITION_VALID: lambda ctx, state: (int(state.raster.valid),),
+    E.GL_CURRENT_RASTER_COLOR: lambda ctx, state: state.raster.color,
+    E.GL_CURRENT_RASTER_TEXTURE_COORDS: lambda ctx, state: state.raster.texcoords[state.active_texture],
+    E.GL_CURRENT_RASTER_DISTANCE: lambda ctx, state: (state.raster.distance,),
+    E.GL_ZOOM_X: lambda ctx, state: state.pixel_zoom[:1], E.GL_ZOOM_Y: lambda ctx, state: state.pixel_zoom[1:],
+    **{pname: (lambda ctx, state, pname=pname: (state.pixel_transfer[pname],)) for pname in PIXEL_TRANSFER_DEFAULTS},
+    **{size: (lambda ctx, state, name=name: (len(state.pixel_maps[name]),))
+       for name, size in zip(PIXEL_MAPS, range(E.GL_PIXEL_MAP_I_TO_I_SIZE, E.GL_PIXEL_MAP_I_TO_I_SIZE + 10))},
+    E.GL_MAX_PIXEL_MAP_TABLE: lambda ctx, state: (256,),
     E.GL_RENDER_MODE: lambda ctx, state: (E.GL_RENDER,), E.GL_SAMPLE_BUFFERS: lambda ctx, state: (0,), E.GL_AUX_BUFFERS: lambda ctx, state: (0,),
 }
 
@@ -196,7 +206,7 @@ def _get(pname, function, dtype, convert):
 
 
 # glGet values of normalized type (Mesa's TYPE_FLOATN / DOUBLEN)
-_NORMALIZED = frozenset({E.GL_CURRENT_COLOR, E.GL_COLOR_CLEAR_VALUE, E.GL_FOG_COLOR, E.GL_LIGHT_MODEL_AMBIENT,
+_NORMALIZED = frozenset({E.GL_CURRENT_COLOR, E.GL_CURRENT_RASTER_COLOR, E.GL_COLOR_CLEAR_VALUE, E.GL_FOG_COLOR, E.GL_LIGHT_MODEL_AMBIENT,
                          E.GL_DEPTH_RANGE, E.GL_DEPTH_CLEAR_VALUE, E.GL_ALPHA_TEST_REF, E.GL_CURRENT_NORMAL})
 
 
