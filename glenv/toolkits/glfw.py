@@ -50,6 +50,9 @@ _DEFAULT_HINTS = {
     _C.CLIENT_API: _C.OPENGL_API, _C.OPENGL_PROFILE: _C.OPENGL_ANY_PROFILE,
 }
 
+_CONTEXT_ATTRIBS = {_C.CONTEXT_VERSION_MAJOR: 1, _C.CONTEXT_VERSION_MINOR: 5, _C.CONTEXT_REVISION: 0,
+                    _C.OPENGL_PROFILE: _C.OPENGL_ANY_PROFILE, _C.CLIENT_API: _C.OPENGL_API}
+
 _SPECIAL = {
     _E.GLUT_KEY_UP: _C.KEY_UP, _E.GLUT_KEY_DOWN: _C.KEY_DOWN, _E.GLUT_KEY_LEFT: _C.KEY_LEFT,
     _E.GLUT_KEY_RIGHT: _C.KEY_RIGHT, _E.GLUT_KEY_PAGE_UP: _C.KEY_PAGE_UP,
@@ -315,6 +318,8 @@ def get_window_attrib(window, attrib):
         return 1
     if attrib in (_C.ICONIFIED, _C.MAXIMIZED):
         return 0
+    if attrib in _CONTEXT_ATTRIBS:  # the context glenv gives, whatever was asked (glGetString(GL_VERSION))
+        return _CONTEXT_ATTRIBS[attrib]
     return window.hints.get(attrib, 0)
 
 
