@@ -9,7 +9,9 @@ wait_events_timeout) deliver the session's scripted input, one step per call, to
 callbacks and to get_key / get_mouse_button / get_cursor_pos. When the window is not of the
 size the program asked for, the first pump reports the new size (window-size and
 framebuffer-size callbacks), as a window manager's resize would. get_time reads the
-simulated clock. The current context is per thread, as in GLFW.
+simulated clock. The current context is per thread, as in GLFW; a glenv context belongs to
+the thread that first makes it current, so a window's context cannot move to another thread
+later (glenv.ContextError says so).
 """
 import collections
 import sys as _sys

@@ -2,9 +2,8 @@
 
 One Session drives one program run (glenv.glut.HeadlessSession is GLUT's counterpart; the
 options mean the same): `frames` swaps are captured, `on_frame(index, rgba)` gets each one,
-`size` overrides the window size the program asks for, `keys` (1-char bytes), `special`
-(GLUT_KEY_* codes) and `mouse` (see MOUSE_EVENTS) are the scripted input, `fps` the
-simulated frame rate.
+`size` overrides the window size the program asks for, `events` are the scripted input, `fps`
+the simulated frame rate.
 
 The input script, the same for every toolkit: `events`, in order, as glenv.runner parses
 --keys / --special / --mouse: ("key", b"a"), ("special", GLUT_KEY_UP), ("mouse", button,
@@ -29,7 +28,8 @@ Mesa's GLX, so the same toolkit code makes the reference frames.
 """
 import threading
 
-GLUT_DOWN, GLUT_UP = 0, 1
+from ..enums import GLUT_DOWN
+
 # blocking waits (glfw.wait_events, pygame.event.wait) with nothing left to deliver get an expose
 # instead of blocking; after this many in a row without a frame shown, the window closes
 IDLE_WAITS = 3
