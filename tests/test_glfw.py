@@ -170,6 +170,7 @@ CASES = {
     "glfw_camelcase.py": (4, [("keys", "a"), ("special", "LEFT,UP")]),
     "glfw_two_windows.py": (3, [("keys", "r")]),
     "glfw_render_thread.py": (4, []),
+    "glfw_resize.py": (3, [("keys", "r")]),
 }
 
 
@@ -191,6 +192,14 @@ def test_program_matches_the_real_glfw_window(name, display, tmp_path):
             assert differs(quiet[frames - 1], ours[frames - 1])
     else:  # animated by glfw.get_time
         assert differs(ours[0], ours[frames - 1])
+
+
+def test_a_resized_window_keeps_its_context(tmp_path):
+    ours = glenv_run(tmp_path, "glfw_resize.py", 2, [("keys", "r")])  # resized at the first poll
+    assert ours[0].shape == ours[1].shape == (64, 96, 4)
+    assert glenv_run(tmp_path / "quiet", "glfw_resize.py", 1)[0].shape == (48, 64, 4)
+    yellow = (ours[1][..., :3] == (255, 200, 0)).all(axis=2)
+    assert yellow.sum() > 200  # the texture made before the resize
 
 
 def test_size_option_overrides_the_window(tmp_path):

@@ -148,3 +148,13 @@ def test_an_event_driven_loop_gets_its_frames_and_a_waiting_one_ends(pg):
     while pygame.event.wait().type != pygame.QUIT:  # never draws: closed, not blocked forever
         waits += 1
     assert waits == 3
+
+
+def test_set_mode_again_keeps_the_context(pg):
+    pygame = pg(frames=2)
+    pygame.display.set_mode((20, 10), pygame.OPENGL | pygame.DOUBLEBUF)
+    context = glenv.current_context()
+    screen = pygame.display.set_mode((30, 16), pygame.OPENGL | pygame.DOUBLEBUF)  # a resize, as SDL's
+    assert glenv.current_context() is context and (context.width, context.height) == (30, 16)
+    assert screen.get_size() == (30, 16) and pygame.display.Info().current_w == 30
+    assert pygame.display.set_mode((0, 0), pygame.OPENGL).get_size() == pygame.display.get_desktop_sizes()[0]

@@ -52,4 +52,4 @@ def assert_same_frames(ours, mesa_frames):
 
 
 def differs(a, b):
-    return bool((np.abs(a.astype(int) - b.astype(int)) > 8).any())
+    return a.shape != b.shape or bool((np.abs(a.astype(int) - b.astype(int)) > 8).any())

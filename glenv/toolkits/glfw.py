@@ -295,7 +295,13 @@ def get_window_content_scale(window):
 
 
 def set_window_size(window, width, height):
-    pass  # the headless window keeps its size (the saved frames all have one size)
+    """Resizes the window (not under --size, which fixes it): the size callbacks come at the
+    next event pump, as from the window system."""
+    if session.size is not None or (int(width), int(height)) == window.size:
+        return
+    window.size = (int(width), int(height))
+    session.backend.resize(window.native, *window.size)
+    window.resize_pending = True
 
 
 def set_window_size_limits(window, minwidth, minheight, maxwidth, maxheight):

@@ -254,17 +254,20 @@ def display_get_init():
 
 
 def set_mode(size=(0, 0), flags=0, depth=0, display=0, vsync=0):
-    """The window: with OPENGL, a GL context of `size` (the session's size overriding) made
-    current; the returned Surface is the dummy driver's of that size."""
+    """The window: with OPENGL, a GL context of `size` (the session's size overriding; (0, 0)
+    the desktop's) made current; the returned Surface is the dummy driver's of that size. Called
+    again, the window (and its GL context, textures and all) stays, resized, as SDL's does."""
     pg = _pg()
     display_init()
-    size = tuple(int(v) for v in size) if size and size[0] and size[1] else (640, 480)
+    size = tuple(int(v) for v in size) if size and size[0] and size[1] else get_desktop_sizes()[0]
     size = session.size or size
     if not flags & pg.OPENGL:
         raise _pg().error("glenv runs pygame programs that draw with OpenGL: "
                           "call pygame.display.set_mode(size, pygame.OPENGL | pygame.DOUBLEBUF)")
     if _state.native is not None:
-        session.backend.destroy(_state.native)
+        session.backend.resize(_state.native, *size)
+        _state.surface = getattr(_state.native, "surface", None) or _dummy_surface(size)
+        return _state.surface
     _state.buffers = buffers({name: _state.gl_attributes.get(getattr(pg, name), value)
                               for name, value in _GL_DEFAULTS.items()})
     attributes = dict(_state.buffers, sdl=dict(_state.gl_attributes))

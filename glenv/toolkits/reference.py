@@ -166,6 +166,15 @@ class RealGLFW:
     def swap(self, native):
         self.glfw.swap_buffers(native)
 
+    def resize(self, native, width, height):
+        g = self.glfw
+        g.set_window_size(native, width, height)
+        while g.get_window_size(native) != (width, height):  # a round trip: the server has it
+            g.poll_events()
+        # Mesa's software GLX picks up a drawable's new size after a swap; one here, between
+        # the program's frames, so that the next frame is drawn at the new size as glenv's is
+        g.swap_buffers(native)
+
     def pump(self):
         if threading.current_thread() is threading.main_thread():
             self.glfw.poll_events()  # GLFW's events belong to the main thread
@@ -178,8 +187,8 @@ class RealGLFW:
 
 
 class _PygameWindow:
-    def __init__(self, surface, size):
-        self.surface, self.size = surface, size
+    def __init__(self, surface, size, flags):
+        self.surface, self.size, self.flags = surface, size, flags
 
 
 class RealPygame:
@@ -198,7 +207,7 @@ class RealPygame:
             self.display.gl_set_attribute(flag, value)
         surface = self.display.set_mode((width, height), flags)
         self.event.pump()
-        return _PygameWindow(surface, (width, height))
+        return _PygameWindow(surface, (width, height), flags)
 
     def make_current(self, native):
         pass  # set_mode made it current
@@ -208,6 +217,10 @@ class RealPygame:
 
     def swap(self, native):
         self.display.flip()
+
+    def resize(self, native, width, height):
+        native.surface = self.display.set_mode((width, height), native.flags)
+        native.size = (width, height)
 
     def pump(self):
         self.event.pump()  # keeps the window alive; its events are not the program's

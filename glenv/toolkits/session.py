@@ -92,6 +92,12 @@ class GlenvBackend:
     def swap(self, native):
         pass
 
+    def resize(self, native, width, height):
+        """The window has a new size; its context keeps its GL state."""
+        native.width, native.height = width, height
+        if native.context is not None:
+            native.context.resize(width, height)
+
     def pump(self):
         pass
 
