@@ -1,5 +1,8 @@
 """GLFW (snake_case): key, char, mouse-button, cursor, scroll and framebuffer-size callbacks
-steer what is drawn; the rotation follows glfw.get_time()."""
+steer what is drawn; the rotation follows glfw.get_time(); the background is random (seeded
+by glenv run, and by the reference the same way)."""
+import random
+
 import glfw
 from OpenGL.GL import *
 
@@ -48,10 +51,11 @@ def main():
     width, height = glfw.get_framebuffer_size(window)
     glViewport(0, 0, width, height)
     glEnable(GL_DEPTH_TEST)
+    background = [0.3 * random.random() for _ in range(3)]
     while not glfw.window_should_close(window):
         glfw.poll_events()
         width, height = glfw.get_window_size(window)
-        glClearColor(0.1, 0.1, 0.15, 1.0)
+        glClearColor(*background, 1.0)
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
         glMatrixMode(GL_PROJECTION)
         glLoadIdentity()
