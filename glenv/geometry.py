@@ -85,6 +85,29 @@ def decompose(mode, n, indexed=False):
     return TRIANGLES, tris.reshape(-1, 3), provoking
 
 
+def unfilled_decomposition(mode, n, indexed=False):
+    """(triangles, edge flags) as Mesa's draw module splits the primitive when a polygon mode is
+    not GL_FILL (it then gets QUADS, QUAD_STRIP and POLYGON whole: draw_decompose_tmp.h with the
+    last vertex provoking), or None where that is the decomposition `decompose` already gives.
+    The provoking vertices stay those of `decompose`."""
+    if mode == E.GL_QUADS and not indexed:
+        tris, _ = _indexed_quad_triangles(n)
+        return tris, edge_flags(mode, n, indexed=True)
+    if mode == E.GL_QUAD_STRIP:
+        k = np.arange(max(n // 2 - 1, 0)) * 2
+        tris = np.stack([np.stack([k + 2, k, k + 3], 1), np.stack([k, k + 1, k + 3], 1)], 1).reshape(-1, 3)
+        return tris, np.tile(np.array([[1, 0, 1], [1, 1, 0]], dtype=bool), (len(k), 1))
+    if mode == E.GL_POLYGON:
+        i = np.arange(max(n - 2, 0))
+        tris = np.stack([i + 1, i + 2, np.zeros_like(i)], axis=1)
+        flags = np.zeros((len(i), 3), dtype=bool)
+        flags[:, 0] = True
+        if len(i):
+            flags[0, 2] = flags[-1, 1] = True
+        return tris, flags
+    return None
+
+
 def edge_flags(mode, n, indexed=False):
     """Which edges (v0-v1, v1-v2, v2-v0) of each decomposed triangle are edges of the GL primitive.
 
@@ -114,9 +137,10 @@ class Batch:
     """
 
     __slots__ = ("kind", "positions", "normals", "colors", "texcoords", "indices", "provoking", "gpu",
-                 "edges", "__weakref__")
+                 "edges", "unfilled_split", "__weakref__")
 
-    def __init__(self, kind, positions, normals, colors, texcoords, indices, provoking, edges=None):
+    def __init__(self, kind, positions, normals, colors, texcoords, indices, provoking, edges=None,
+                 unfilled_split=None):
         self.kind = kind
         self.positions = np.ascontiguousarray(positions, dtype=np.float32)
         self.normals = np.ascontiguousarray(normals, dtype=np.float32)
@@ -126,13 +150,27 @@ class Batch:
         self.indices = np.ascontiguousarray(indices, dtype=np.int32)
         self.provoking = np.ascontiguousarray(provoking, dtype=np.int32)
         self.edges = edges  # (triangles, 3) bool from edge_flags, or None: every edge is real
+        # (triangles, edges) under a polygon mode other than GL_FILL, where Mesa splits otherwise
+        self.unfilled_split = unfilled_split
         self.gpu = {}
 
     @classmethod
     def from_primitive(cls, mode, positions, normals, colors, texcoords, indexed=False):
         kind, indices, provoking = decompose(mode, len(positions), indexed)
         edges = edge_flags(mode, len(positions), indexed) if kind == TRIANGLES else None
-        return cls(kind, positions, normals, colors, texcoords, indices, provoking, edges)
+        split = unfilled_decomposition(mode, len(positions), indexed) if kind == TRIANGLES else None
+        return cls(kind, positions, normals, colors, texcoords, indices, provoking, edges, split)
+
+    def split_for_unfilled(self):
+        """This batch as Mesa's draw module splits it under a non-GL_FILL polygon mode."""
+        if self.unfilled_split is None:
+            return self
+        indices, edges = self.unfilled_split
+        return Batch(self.kind, self.positions, self.normals, self.colors, self.texcoords, indices,
+                     self.provoking, edges)
+
+    def _unfilled_parts(self):
+        return self.unfilled_split or (self.indices, self.edge_mask())
 
     @property
     def empty(self):
@@ -152,7 +190,8 @@ class Batch:
                      np.concatenate([self.indices, other.indices + offset]),
                      np.concatenate([self.provoking, other.provoking + offset]),
                      None if self.edges is None and other.edges is None else
-                     np.concatenate([self.edge_mask(), other.edge_mask()]))
+                     np.concatenate([self.edge_mask(), other.edge_mask()]),
+                     _joined_splits([self, other], [0, offset]))
 
     @classmethod
     def concatenate(cls, batches):
@@ -170,7 +209,7 @@ class Batch:
                    np.concatenate([b.texcoords for b in batches], axis=1),
                    np.concatenate([b.indices + o for b, o in zip(batches, offsets)]),
                    np.concatenate([b.provoking + o for b, o in zip(batches, offsets)]),
-                   edges)
+                   edges, _joined_splits(batches, offsets))
 
     def welded(self):
         """The same primitives with identical vertices stored once (a display list's meshes
@@ -186,8 +225,9 @@ class Batch:
         if len(first) == n:
             return self
         remap = remap.ravel().astype(np.int32)
+        split = None if self.unfilled_split is None else (remap[self.unfilled_split[0]], self.unfilled_split[1])
         return Batch(self.kind, self.positions[first], self.normals[first], self.colors[first],
-                     self.texcoords[:, first], remap[self.indices], remap[self.provoking], self.edges)
+                     self.texcoords[:, first], remap[self.indices], remap[self.provoking], self.edges, split)
 
     def edge_mask(self):
         return self.edges if self.edges is not None else np.ones(self.indices.shape, dtype=bool)
@@ -205,8 +245,11 @@ class Batch:
             if mode == E.GL_FILL:
                 kind, indices, prov = TRIANGLES, tris, provoking
             elif mode == E.GL_LINE:
-                pairs = np.stack([tris, np.roll(tris, -1, axis=1)], axis=2)  # (t, 3, 2)
-                keep = edges[chosen]
+                # per triangle the edges v2->v0, v0->v1, v1->v2: the order of Mesa's unfilled
+                # stage (draw_pipe_unfilled.c), so that depth ties between edges resolve alike
+                order = [2, 0, 1]
+                pairs = np.stack([tris, np.roll(tris, -1, axis=1)], axis=2)[:, order]  # (t, 3, 2)
+                keep = edges[chosen][:, order]
                 kind, indices = LINES, pairs[keep]
                 prov = np.broadcast_to(provoking[:, None], keep.shape)[keep]
             else:
@@ -221,6 +264,14 @@ class Batch:
         for gpu in self.gpu.values():
             gpu.release()
         self.gpu.clear()
+
+
+def _joined_splits(batches, offsets):
+    if all(b.unfilled_split is None for b in batches):
+        return None
+    parts = [b._unfilled_parts() for b in batches]
+    return (np.concatenate([indices + o for (indices, _), o in zip(parts, offsets)]),
+            np.concatenate([edges for _, edges in parts]))
 
 
 class Immediate:

@@ -184,7 +184,9 @@ class Renderer:
         if batch.empty:
             return
         if batch.kind == TRIANGLES and state.polygon_mode != (E.GL_FILL, E.GL_FILL):
-            # core GL has one polygon mode for both faces and no edge flags: decompose here
+            # core GL has one polygon mode for both faces and no edge flags: decompose here,
+            # splitting quads and polygons as Mesa's draw module does in this case
+            batch = batch.split_for_unfilled()
             for part in batch.unfilled(self._polygon_modes(state, batch)):
                 self._draw(state, part)
                 part.release()
