@@ -217,6 +217,7 @@ class Renderer:
             key = self._affine_key(key, batch)
         program = self.programs.get(key)
         self.apply_draw_state(state)
+        self._apply_clip_planes(key.clip_planes)
         self._set_uniforms(state, key, program)
         for index, unit in enumerate(key.units):
             if unit.target:
@@ -229,6 +230,11 @@ class Renderer:
             gpu = batch.gpu[flat] = GpuBatch(self.mgl, batch, flat)
         gpu.vao(program).render(_MODES[batch.kind], vertices=gpu.count)
         self.draw_calls += 1
+
+    def _apply_clip_planes(self, mask):
+        """GL_CLIP_DISTANCEi on for the planes the program writes (and off for the others)."""
+        self._apply("clip_planes", mask,
+                    lambda m: [self._enable(E.GL_CLIP_DISTANCE0 + i, m >> i & 1) for i in range(8)])
 
     def _affine_key(self, key, batch):
         """`key` with `affine` set on the units whose q is exactly 1 at every vertex of `batch`
@@ -295,6 +301,8 @@ class Renderer:
             u.set("u_fog_params", (state.fog_density, state.fog_end, scale))
         if key.alpha_func:
             u.set("u_alpha_ref", state.alpha_func[1])
+        if key.clip_planes:
+            u.set("u_clip_planes", state.clip_planes)
         if key.point_snap:
             u.set("u_viewport", state.viewport)
             u.set("u_point_snap", 0.5 if max(1, round(state.point_size)) % 2 else 0.0)
@@ -378,11 +386,12 @@ class Renderer:
         key = key_of(state, textures, self.context.texgen)
         key = replace(key, lights=None, local_viewer=False, two_side=False, color_material=0,
                       color_material_sides=0, normal_mode=0, flat_lit=False, fragment_lighting=False,
-                      point_snap=False, shininess_zero=False, pixels=kind,
+                      point_snap=False, shininess_zero=False, pixels=kind, clip_planes=0,
                       units=tuple(replace(unit, texgen=(0, 0, 0, 0), fragment=False, texture_matrix=False,
                                           affine=False) for unit in key.units))
         program = self.programs.get(key)
         self.apply_draw_state(state)
+        self._apply_clip_planes(0)
         # Pixel rectangles are neither culled nor offset, and not clipped to the viewport: the
         # quad is placed in a viewport of the whole framebuffer (as Mesa's st_DrawPixels does).
         raw, width, height = self.raw, self.context.width, self.context.height

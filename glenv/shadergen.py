@@ -9,7 +9,7 @@ import pathlib
 from dataclasses import dataclass
 
 from . import enums as E
-from .state import COMBINE_ORDER, GLENV_TEXGEN_HINT, MAX_TEXTURE_UNITS, combine_state
+from .state import COMBINE_ORDER, GLENV_TEXGEN_HINT, MAX_CLIP_PLANES, MAX_TEXTURE_UNITS, combine_state
 
 TEXGEN_CODES = {E.GL_OBJECT_LINEAR: 1, E.GL_EYE_LINEAR: 2, E.GL_SPHERE_MAP: 3, E.GL_REFLECTION_MAP: 4,
                 E.GL_NORMAL_MAP: 5}
@@ -60,6 +60,7 @@ class ShaderKey:
     fog: int = 0
     point_snap: bool = False  # drawing points: centre them as legacy (non-sprite) GL points
     shininess_zero: bool = False  # Mesa's material_shininess_is_zero: the degenerate specular term
+    clip_planes: int = 0  # bit i: GL_CLIP_PLANEi is enabled (gl_ClipDistance[i] is written)
     pixels: int = 0  # a pixel rectangle: PIXELS_IMAGE (glDrawPixels/glCopyPixels) or PIXELS_BITMAP
 
     @property
@@ -85,6 +86,8 @@ class ShaderKey:
             parts.append(f"fog={self.fog:#x}")
         if self.alpha_func:
             parts.append(f"alpha={self.alpha_func:#x}")
+        if self.clip_planes:
+            parts.append(f"clip-planes={self.clip_planes:#x}")
         if self.pixels:
             parts.append({PIXELS_IMAGE: "pixel image", PIXELS_BITMAP: "bitmap", PIXELS_DEPTH: "depth image"}[self.pixels])
         return ", ".join(parts) or "plain colour"
@@ -154,7 +157,8 @@ def key_of(state, textures, default_texgen="vertex"):
         color_material_sides=color_material_sides, normal_mode=normal_mode, flat_lit=flat_lit,
         fragment_lighting=lights is not None and per_fragment and state.shade_model != E.GL_FLAT,
         units=units, alpha_func=alpha_func, fog=state.fog_mode if state.enables.get(E.GL_FOG) else 0,
-        shininess_zero=shininess_zero)
+        shininess_zero=shininess_zero,
+        clip_planes=sum(1 << i for i in range(MAX_CLIP_PLANES) if state.enables.get(E.GL_CLIP_PLANE0 + i)))
 
 
 def _glsl_bools(values):
@@ -176,6 +180,7 @@ def preamble(key):
         "FOG": key.fog,
         "POINT_SNAP": int(key.point_snap),
         "PIXELS": key.pixels,
+        "CLIP_PLANES": key.clip_planes,
         "SHININESS_ZERO": int(key.shininess_zero),
         "LIGHTING": int(key.lights is not None),
         "ANY_OBJECT_LINEAR": int(any(1 in u.texgen for u in key.units)),

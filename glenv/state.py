@@ -19,6 +19,7 @@ MAX_TEXTURE_DEPTH = 10
 MAX_ATTRIB_DEPTH = 16
 MAX_CLIENT_ATTRIB_DEPTH = 16
 MAX_LIST_NESTING = 64
+MAX_CLIP_PLANES = 8
 
 # Capabilities stored per texture unit: enables dict keys are (cap, unit) for these.
 UNIT_CAPS = frozenset({
@@ -184,6 +185,8 @@ class State:
     fog_end: float = 1.0
     fog_color: tuple = (0.0, 0.0, 0.0, 0.0)
     hints: dict = field(default_factory=dict)
+    # user clip planes in eye space (glClipPlane transforms them by the modelview's inverse)
+    clip_planes: tuple = ((0.0, 0.0, 0.0, 0.0),) * MAX_CLIP_PLANES
     # pixel rectangles
     raster: RasterPos = field(default_factory=RasterPos)
     pixel_zoom: tuple = (1.0, 1.0)
@@ -208,7 +211,7 @@ ATTRIB_GROUPS = {
     E.GL_DEPTH_BUFFER_BIT: (("depth_func", "depth_mask", "clear_depth"), (E.GL_DEPTH_TEST,), False),
     E.GL_COLOR_BUFFER_BIT: (("alpha_func", "blend_func", "color_mask", "clear_color"),
                             (E.GL_ALPHA_TEST, E.GL_BLEND, E.GL_DITHER, E.GL_COLOR_LOGIC_OP), False),
-    E.GL_TRANSFORM_BIT: (("matrix_mode",), (E.GL_NORMALIZE, E.GL_RESCALE_NORMAL) +
+    E.GL_TRANSFORM_BIT: (("matrix_mode", "clip_planes"), (E.GL_NORMALIZE, E.GL_RESCALE_NORMAL) +
                          tuple(E.GL_CLIP_PLANE0 + i for i in range(8)), False),
     E.GL_VIEWPORT_BIT: (("viewport", "depth_range"), (), False),
     E.GL_POLYGON_BIT: (("cull_face_mode", "front_face", "polygon_mode", "polygon_offset"),

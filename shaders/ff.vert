@@ -28,6 +28,11 @@ uniform mat3 u_normal_matrix;  // upper 3x3 of the inverse-transpose modelview
 uniform float u_normal_rescale;
 #endif
 
+#if CLIP_PLANES
+uniform vec4 u_clip_planes[8];  // eye space
+out float gl_ClipDistance[8];
+#endif
+
 #if POINT_SNAP
 uniform vec4 u_viewport;  // x, y, width, height
 uniform float u_point_snap;  // 0.5: odd point size, 0.0: even
@@ -102,6 +107,12 @@ void main() {
 #else
     vec4 eye = u_modelview * a_position;
     gl_Position = u_projection * eye;
+#if CLIP_PLANES
+    // user clip planes: only the enabled ones are written, and only those are enabled in GL
+    for (int i = 0; i < 8; i++) {
+        if ((CLIP_PLANES & (1 << i)) != 0) gl_ClipDistance[i] = dot(eye, u_clip_planes[i]);
+    }
+#endif
 #if POINT_SNAP
     // Legacy GL points (compat profile, no sprites) are squares centred at floor(xw) + 1/2
     // for odd sizes and at floor(xw + 1/2) for even ones; core points centre at xw itself.

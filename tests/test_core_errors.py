@@ -119,6 +119,9 @@ CASES = [
     ("pixeltransfer-pname", "glPixelTransferf(GL_RED_SCALE, 2.0)", "glPixelTransferf(GL_LIGHTING, 1.0)", INVALID_ENUM),
     ("pixelmap-size", "", "glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, (0.1, 0.2, 0.3))", INVALID_VALUE),
     ("pixelmap-name", "", "glPixelMapfv(GL_LIGHTING, 2, (0.1, 0.2))", INVALID_ENUM),
+    ("clipplane-name", "glClipPlane(GL_CLIP_PLANE0, (1, 0, 0, 0))", "glClipPlane(GL_CLIP_PLANE0 + 8, (1, 0, 0, 0))",
+     INVALID_ENUM),
+    ("getclipplane-name", "", "glGetClipPlane(GL_LIGHT0)", INVALID_ENUM),
 ]
 
 # Calls GL forbids between glBegin and glEnd: INVALID_OPERATION, and no effect.
@@ -128,7 +131,7 @@ INSIDE_BEGIN = ["glBegin(GL_LINES)", "glEnable(GL_DEPTH_TEST)", "glMatrixMode(GL
                 "glPointSize(4.0)", "glNewList(1, GL_COMPILE)", "glGenLists(1)", "glClear(GL_COLOR_BUFFER_BIT)",
                 "glFogi(GL_FOG_MODE, GL_LINEAR)", "glFrustum(-1, 1, -1, 1, 1, 10)", "glEnableClientState(GL_VERTEX_ARRAY)",
                 "glRasterPos2f(0.5, 0.5)", "glWindowPos2f(3, 4)", "glPixelZoom(2, 2)",
-                "glBitmap(8, 1, 0, 0, 1, 1, bytes(1))"]
+                "glBitmap(8, 1, 0, 0, 1, 1, bytes(1))", "glClipPlane(GL_CLIP_PLANE1, (0, 1, 0, 0))"]
 CASES += [(f"inside-begin-{call.split('(')[0]}", "glBegin(GL_TRIANGLES)", call, INVALID_OPERATION)
           for call in INSIDE_BEGIN]
 

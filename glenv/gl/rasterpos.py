@@ -11,6 +11,7 @@ import numpy as np
 
 from ..state import RasterPos
 from ._entry import _floats, _recorded
+from .clip import clipped_by_planes
 
 
 @_recorded
@@ -18,8 +19,9 @@ def _raster_pos(ctx, x, y, z, w):
     state = ctx.state
     clip, color, texcoords, distance = ctx.renderer.raster_position(state, (x, y, z, w))
     cw = clip[3]
-    # inside the clip volume -w <= x, y, z <= w (w > 0); Mesa's cliptest, user planes aside
-    if not (cw > 0.0 and np.all(np.abs(clip[:3]) <= cw)):
+    eye = np.asarray(state.modelview.top, np.float64) @ np.array((x, y, z, w))
+    # inside the view volume -w <= x, y, z <= w (w > 0) and every enabled user clip plane
+    if not (cw > 0.0 and np.all(np.abs(clip[:3]) <= cw)) or clipped_by_planes(state, eye):
         state.raster = RasterPos(state.raster.window, state.raster.clip_w, False, state.raster.color,
                                  state.raster.texcoords, state.raster.distance)
         return
