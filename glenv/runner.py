@@ -1,4 +1,5 @@
-"""`glenv run SCRIPT.py`: an unmodified PyOpenGL GLUT program, headless, frames to PNG.
+"""`glenv run SCRIPT.py`: an unmodified PyOpenGL GLUT program, headless, frames to PNG
+(GLFW and pygame programs too: glenv.toolkits, chosen by the program's imports).
 
     glenv run teapot.py --frames 30 -o frames/%04d.png --size 320x240 --keys "ab" --special UP
     glenv run viewer.py --mouse "left down 10 20, move 30 40, left up 30 40" --menu 2 --seed 1
@@ -520,12 +521,6 @@ def write_frames(output, frames, every):
     return paths
 
 
-def _toolkits_help():
-    from .toolkits import HELP
-
-    return HELP
-
-
 class _InOrder(argparse.Action):
     """--keys / --special / --mouse / --menu: kept together, in command-line order."""
 
@@ -537,6 +532,8 @@ class _InOrder(argparse.Action):
 
 
 def add_parser(subparsers):
+    from .toolkits import HELP as toolkits_help
+
     p = subparsers.add_parser(
         "run", help="run an unmodified PyOpenGL program (a GLUT, GLFW or pygame window) headlessly "
                     "and save its frames",
@@ -553,7 +550,7 @@ def add_parser(subparsers):
                "  glenv run viewer.py --mouse \"left down 10 20, move 30 40, left up 30 40\"\n"
                "A press of a button the program attached a menu to opens that menu, as in freeglut; "
                "--menu VALUE\nthen selects an entry by its value (an integer) or its label.\n"
-               + _toolkits_help())
+               + toolkits_help)
     p.add_argument("script", help="the program (.py)")
     p.add_argument("args", nargs="*", help="arguments passed to the program (its sys.argv[1:])")
     p.add_argument("--frames", "-n", type=int, default=1, help="display iterations (default 1)")
