@@ -71,11 +71,13 @@ def test_time_is_simulated_and_never_sleeps(pg):
     clock = pygame.time.Clock()
     assert pygame.time.get_ticks() == 0 and clock.tick(30) == 0
     pygame.display.flip()
-    assert pygame.time.get_ticks() == 20 and clock.tick(30) == 20
-    assert pygame.time.delay(1000) == 1000  # returns at once, the clock moves on
-    assert pygame.time.get_ticks() == 1020
+    assert pygame.time.get_ticks() == 20 and clock.tick() == 20  # a frame at --fps 50
     pygame.display.flip()
-    assert clock.tick() == 1020 and clock.get_fps() == pytest.approx(2000 / 1040 * 1000 / 1000, rel=0.01)
+    assert clock.tick(25) == 40 and pygame.time.get_ticks() == 60  # capped at 25 fps: 40 ms a frame
+    assert pygame.time.delay(1000) == 1000  # returns at once, the clock moves on
+    assert pygame.time.get_ticks() == 1060
+    pygame.display.flip()
+    assert clock.tick() == 1020 and clock.get_fps() == pytest.approx(3000 / 1080, rel=0.01)
 
 
 def test_timer_events_follow_the_clock(pg):

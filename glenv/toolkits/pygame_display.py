@@ -470,7 +470,8 @@ def set_timer(event, millis, loops=0):
 
 class Clock:
     """pygame.time.Clock on the simulated clock: tick() returns the simulated milliseconds
-    since the last tick and never sleeps (a frame rate cap only shapes what tick returns)."""
+    since the last tick. tick(framerate) caps the frame rate as pygame's does, by moving the
+    simulated clock on to 1000 / framerate ms after the last tick instead of sleeping."""
 
     def __init__(self):
         self._last = None
@@ -479,6 +480,9 @@ class Clock:
 
     def tick(self, framerate=0):
         now = session.clock_ms
+        if framerate and self._last is not None and now - self._last < 1000.0 / framerate:
+            session.wait(1000.0 / framerate - (now - self._last))
+            now = session.clock_ms
         self._time = int(now - self._last) if self._last is not None else 0
         self._last = now
         if self._time:
