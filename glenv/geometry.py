@@ -85,11 +85,12 @@ def decompose(mode, n, indexed=False):
     return TRIANGLES, tris.reshape(-1, 3), provoking
 
 
-def unfilled_decomposition(mode, n, indexed=False):
-    """(triangles, edge flags) as Mesa's draw module splits the primitive when a polygon mode is
-    not GL_FILL (it then gets QUADS, QUAD_STRIP and POLYGON whole: draw_decompose_tmp.h with the
-    last vertex provoking), or None where that is the decomposition `decompose` already gives.
-    The provoking vertices stay those of `decompose`."""
+def pipeline_decomposition(mode, n, indexed=False):
+    """(triangles, edge flags) as Mesa's draw pipeline splits the primitive, or None where that is
+    the decomposition `decompose` already gives. Mesa hands QUADS, QUAD_STRIP and POLYGON to its
+    draw module whole when a pipeline stage is needed (a polygon mode other than GL_FILL, polygon
+    stipple), which splits them as draw_decompose_tmp.h does with the last vertex provoking; the
+    provoking vertices stay those of `decompose`."""
     if mode == E.GL_QUADS and not indexed:
         tris, _ = _indexed_quad_triangles(n)
         return tris, edge_flags(mode, n, indexed=True)
@@ -137,10 +138,10 @@ class Batch:
     """
 
     __slots__ = ("kind", "positions", "normals", "colors", "texcoords", "indices", "provoking", "gpu",
-                 "edges", "unfilled_split", "__weakref__")
+                 "edges", "pipeline_split", "_pipeline_batch", "__weakref__")
 
     def __init__(self, kind, positions, normals, colors, texcoords, indices, provoking, edges=None,
-                 unfilled_split=None):
+                 pipeline_split=None):
         self.kind = kind
         self.positions = np.ascontiguousarray(positions, dtype=np.float32)
         self.normals = np.ascontiguousarray(normals, dtype=np.float32)
@@ -150,27 +151,30 @@ class Batch:
         self.indices = np.ascontiguousarray(indices, dtype=np.int32)
         self.provoking = np.ascontiguousarray(provoking, dtype=np.int32)
         self.edges = edges  # (triangles, 3) bool from edge_flags, or None: every edge is real
-        # (triangles, edges) under a polygon mode other than GL_FILL, where Mesa splits otherwise
-        self.unfilled_split = unfilled_split
+        # (triangles, edges) where Mesa's draw pipeline splits otherwise (pipeline_decomposition)
+        self.pipeline_split = pipeline_split
+        self._pipeline_batch = None
         self.gpu = {}
 
     @classmethod
     def from_primitive(cls, mode, positions, normals, colors, texcoords, indexed=False):
         kind, indices, provoking = decompose(mode, len(positions), indexed)
         edges = edge_flags(mode, len(positions), indexed) if kind == TRIANGLES else None
-        split = unfilled_decomposition(mode, len(positions), indexed) if kind == TRIANGLES else None
+        split = pipeline_decomposition(mode, len(positions), indexed) if kind == TRIANGLES else None
         return cls(kind, positions, normals, colors, texcoords, indices, provoking, edges, split)
 
-    def split_for_unfilled(self):
-        """This batch as Mesa's draw module splits it under a non-GL_FILL polygon mode."""
-        if self.unfilled_split is None:
+    def split_for_pipeline(self):
+        """This batch as Mesa's draw pipeline splits it (made once, released with this one)."""
+        if self.pipeline_split is None:
             return self
-        indices, edges = self.unfilled_split
-        return Batch(self.kind, self.positions, self.normals, self.colors, self.texcoords, indices,
-                     self.provoking, edges)
+        if self._pipeline_batch is None:
+            indices, edges = self.pipeline_split
+            self._pipeline_batch = Batch(self.kind, self.positions, self.normals, self.colors, self.texcoords,
+                                         indices, self.provoking, edges)
+        return self._pipeline_batch
 
-    def _unfilled_parts(self):
-        return self.unfilled_split or (self.indices, self.edge_mask())
+    def _pipeline_parts(self):
+        return self.pipeline_split or (self.indices, self.edge_mask())
 
     @property
     def empty(self):
@@ -225,7 +229,7 @@ class Batch:
         if len(first) == n:
             return self
         remap = remap.ravel().astype(np.int32)
-        split = None if self.unfilled_split is None else (remap[self.unfilled_split[0]], self.unfilled_split[1])
+        split = None if self.pipeline_split is None else (remap[self.pipeline_split[0]], self.pipeline_split[1])
         return Batch(self.kind, self.positions[first], self.normals[first], self.colors[first],
                      self.texcoords[:, first], remap[self.indices], remap[self.provoking], self.edges, split)
 
@@ -264,12 +268,14 @@ class Batch:
         for gpu in self.gpu.values():
             gpu.release()
         self.gpu.clear()
+        if self._pipeline_batch is not None:
+            self._pipeline_batch.release()
 
 
 def _joined_splits(batches, offsets):
-    if all(b.unfilled_split is None for b in batches):
+    if all(b.pipeline_split is None for b in batches):
         return None
-    parts = [b._unfilled_parts() for b in batches]
+    parts = [b._pipeline_parts() for b in batches]
     return (np.concatenate([indices + o for (indices, _), o in zip(parts, offsets)]),
             np.concatenate([edges for _, edges in parts]))
 

@@ -13,7 +13,7 @@ import moderngl
 import numpy as np
 
 from . import enums as E
-from .geometry import LINES, POINTS, TRIANGLES
+from .geometry import LINES, POINTS, TRIANGLES, Batch
 from .matrix import safe_inverse
 from .shadergen import ProgramCache, key_of
 from .state import MAX_TEXTURE_UNITS
@@ -92,7 +92,8 @@ class _Uniforms:
         if name not in self.present:
             return
         uniform = self.program[name]
-        data = np.asarray(values, dtype=_F32 if uniform.fmt[-1] == "f" else np.int32).ravel()
+        dtype = {"f": _F32, "I": np.uint32}.get(uniform.fmt[-1], np.int32)
+        data = np.asarray(values, dtype=dtype).ravel()
         self.program[name].write(data[:uniform.array_length * uniform.dimension].tobytes())
 
     def matrix(self, name, m):
@@ -112,6 +113,66 @@ def _lighting_fingerprint(state):
                    for i, l in enumerate(state.lights) if enables.get(E.GL_LIGHT0 + i))
     return (lights, state.light_model_ambient, _material_values(state.front_material),
             _material_values(state.back_material))
+
+
+def _stippled_lines(state, batch):
+    """The "on" runs of a stippled LINES batch as lines of their own, split as Mesa's stipple
+    stage (draw_pipe_stipple.c) splits them: the counter steps once per pixel along the major
+    axis (ceil(length) per segment), continues along a strip or loop (a segment that starts
+    where the previous one ended) and restarts at every other segment; pixel k is on when bit
+    (counter / factor) mod 16 of the pattern is set. Runs are cut in window space; attributes
+    are interpolated at the matching point of the object-space segment."""
+    factor, pattern = state.line_stipple
+    segments = batch.indices
+    # Window coordinates in float32 the way Mesa gets them (float32 matrices multiplied in
+    # float32, the vertex transform as a chain of multiply-adds, then the viewport): a length
+    # a hair over an integer steps the counter once more, shifting every later segment's phase.
+    f32 = _F32
+    mvp = state.projection.top.astype(f32) @ state.modelview.top.astype(f32)
+    p = batch.positions.astype(f32)
+    clip = p[:, 0:1] * mvp[:, 0] + p[:, 1:2] * mvp[:, 1] + p[:, 2:3] * mvp[:, 2] + p[:, 3:4] * mvp[:, 3]
+    w = clip[:, 3].astype(np.float64)
+    x, y, width, height = state.viewport
+    half = np.array([width, height], f32) * f32(0.5)
+    inverse_w = f32(1.0) / np.where(clip[:, 3] > 0.0, clip[:, 3], f32(1.0))
+    window = (clip[:, :2] * inverse_w[:, None] * half + (np.array([x, y], f32) + half)).astype(np.float64)
+    starts, ends, sources = [], [], []
+    counter = 0
+    for k, (a, b) in enumerate(segments):
+        if k == 0 or a != segments[k - 1, 1]:
+            counter = 0
+        length = float(np.abs(window[b] - window[a]).max()) if w[a] > 0.0 and w[b] > 0.0 else 0.0
+        steps = int(math.ceil(length)) if math.isfinite(length) else 0
+        on = (pattern >> (((counter + np.arange(steps)) // factor) & 15)) & 1
+        counter += steps
+        if not on.any():
+            continue
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], on, [0]])))
+        for run_start, run_end in edges.reshape(-1, 2):
+            t0, t1 = run_start / length, min(run_end / length, 1.0)
+            for t, out in ((t0, starts), (t1, ends)):
+                # the object-space parameter whose projection is window-space parameter t
+                out.append(t * w[a] / ((1.0 - t) * w[b] + t * w[a]))
+            sources.append(k)
+    if not sources:
+        return Batch(LINES, batch.positions[:0], batch.normals[:0], batch.colors[:0], batch.texcoords[:, :0],
+                     np.zeros((0, 2), np.int32), np.zeros(0, np.int32))
+    sources = np.asarray(sources)
+    a, b = segments[sources, 0], segments[sources, 1]
+    s0, s1 = np.asarray(starts)[:, None], np.asarray(ends)[:, None]
+    provoking = batch.provoking[sources]
+
+    def runs(values):  # per run: its start, its end, and the provoking vertex's value (GL_FLAT)
+        values = np.asarray(values, np.float64)
+        first = values[a] + s0 * (values[b] - values[a])
+        last = values[a] + s1 * (values[b] - values[a])
+        return np.stack([first, last, values[provoking]], axis=1).reshape(-1, values.shape[-1])
+
+    texcoords = np.stack([runs(unit) for unit in batch.texcoords]) if batch.texcoords.shape[0] else \
+        np.zeros((0, 3 * len(sources), 4))
+    triples = np.arange(3 * len(sources), dtype=np.int32).reshape(-1, 3)
+    return Batch(LINES, runs(batch.positions), runs(batch.normals), runs(batch.colors), texcoords,
+                 triples[:, :2], triples[:, 2])
 
 
 def _bool(value):
@@ -185,8 +246,8 @@ class Renderer:
             return
         if batch.kind == TRIANGLES and state.polygon_mode != (E.GL_FILL, E.GL_FILL):
             # core GL has one polygon mode for both faces and no edge flags: decompose here,
-            # splitting quads and polygons as Mesa's draw module does in this case
-            batch = batch.split_for_unfilled()
+            # splitting quads and polygons as Mesa's draw pipeline does in this case
+            batch = batch.split_for_pipeline()
             for part in batch.unfilled(self._polygon_modes(state, batch)):
                 self._draw(state, part)
                 part.release()
@@ -213,6 +274,11 @@ class Renderer:
         key = key_of(state, textures, self.context.texgen)
         if batch.kind == POINTS:
             key = self._point_keys.get(key) or self._point_keys.setdefault(key, replace(key, point_snap=True))
+        elif batch.kind == LINES and state.enables.get(E.GL_LINE_STIPPLE):
+            batch = _stippled_lines(state, batch)
+        elif batch.kind == TRIANGLES and state.enables.get(E.GL_POLYGON_STIPPLE):
+            key = replace(key, polygon_stipple=True)
+            batch = batch.split_for_pipeline()  # stipple is a draw-pipeline stage on Mesa
         if key.units:
             key = self._affine_key(key, batch)
         program = self.programs.get(key)
@@ -230,6 +296,8 @@ class Renderer:
             gpu = batch.gpu[flat] = GpuBatch(self.mgl, batch, flat)
         gpu.vao(program).render(_MODES[batch.kind], vertices=gpu.count)
         self.draw_calls += 1
+        if state.enables.get(E.GL_LINE_STIPPLE) and batch.kind == LINES:  # runs cut for this transform only
+            batch.release()
 
     def _apply_clip_planes(self, mask):
         """GL_CLIP_DISTANCEi on for the planes the program writes (and off for the others)."""
@@ -303,6 +371,8 @@ class Renderer:
             u.set("u_alpha_ref", state.alpha_func[1])
         if key.clip_planes:
             u.set("u_clip_planes", state.clip_planes)
+        if key.polygon_stipple:
+            u.set("u_polygon_stipple", state.polygon_stipple)
         if key.point_snap:
             u.set("u_viewport", state.viewport)
             u.set("u_point_snap", 0.5 if max(1, round(state.point_size)) % 2 else 0.0)

@@ -60,6 +60,7 @@ class ShaderKey:
     fog: int = 0
     point_snap: bool = False  # drawing points: centre them as legacy (non-sprite) GL points
     shininess_zero: bool = False  # Mesa's material_shininess_is_zero: the degenerate specular term
+    polygon_stipple: bool = False  # a stippled polygon draw (set by the renderer for TRIANGLES batches)
     clip_planes: int = 0  # bit i: GL_CLIP_PLANEi is enabled (gl_ClipDistance[i] is written)
     pixels: int = 0  # a pixel rectangle: PIXELS_IMAGE (glDrawPixels/glCopyPixels) or PIXELS_BITMAP
 
@@ -86,6 +87,8 @@ class ShaderKey:
             parts.append(f"fog={self.fog:#x}")
         if self.alpha_func:
             parts.append(f"alpha={self.alpha_func:#x}")
+        if self.polygon_stipple:
+            parts.append("polygon-stipple")
         if self.clip_planes:
             parts.append(f"clip-planes={self.clip_planes:#x}")
         if self.pixels:
@@ -181,6 +184,7 @@ def preamble(key):
         "POINT_SNAP": int(key.point_snap),
         "PIXELS": key.pixels,
         "CLIP_PLANES": key.clip_planes,
+        "POLYGON_STIPPLE": int(key.polygon_stipple),
         "SHININESS_ZERO": int(key.shininess_zero),
         "LIGHTING": int(key.lights is not None),
         "ANY_OBJECT_LINEAR": int(any(1 in u.texgen for u in key.units)),

@@ -185,6 +185,9 @@ class State:
     fog_end: float = 1.0
     fog_color: tuple = (0.0, 0.0, 0.0, 0.0)
     hints: dict = field(default_factory=dict)
+    # stipple: (repeat factor, 16-bit pattern); 32 rows of 32 bits, bottom row first, bit 31 = x 0
+    line_stipple: tuple = (1, 0xFFFF)
+    polygon_stipple: tuple = (0xFFFFFFFF,) * 32
     # user clip planes in eye space (glClipPlane transforms them by the modelview's inverse)
     clip_planes: tuple = ((0.0, 0.0, 0.0, 0.0),) * MAX_CLIP_PLANES
     # pixel rectangles
@@ -222,7 +225,8 @@ ATTRIB_GROUPS = {
     E.GL_STENCIL_BUFFER_BIT: (("stencil_func", "stencil_op", "stencil_writemask", "clear_stencil"),
                               (E.GL_STENCIL_TEST,), False),
     E.GL_SCISSOR_BIT: (("scissor_box",), (E.GL_SCISSOR_TEST,), False),
-    E.GL_LINE_BIT: (("line_width",), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE), False),
+    E.GL_LINE_BIT: (("line_width", "line_stipple"), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE), False),
+    E.GL_POLYGON_STIPPLE_BIT: (("polygon_stipple",), (), False),
     E.GL_POINT_BIT: (("point_size",), (E.GL_POINT_SMOOTH,), False),
     E.GL_HINT_BIT: (("hints",), (), False),
     E.GL_PIXEL_MODE_BIT: (("pixel_zoom", "pixel_transfer"), (), False),

@@ -65,6 +65,10 @@ uniform sampler2D u_pixels;  // the rectangle's RGBA image, its bitmap mask or d
 uniform vec4 u_pixel_rect;   // window x, y of the image's corner; zoom x, y
 #endif
 
+#if POLYGON_STIPPLE
+uniform uint u_polygon_stipple[32];  // bottom row first; bit 31 is x = 0 (mod 32)
+#endif
+
 out vec4 out_color;
 
 // Per-fragment texgen (GLENV_TEXGEN_HINT = NICEST) for the coordinates the vertex stage left,
@@ -86,6 +90,11 @@ out vec4 out_color;
                                  clamp_mask), u_env_color[unit], mode, format)
 
 void main() {
+#if POLYGON_STIPPLE
+    // window-aligned: the pattern repeats every 32 pixels from the window's lower-left corner
+    ivec2 cell = ivec2(gl_FragCoord.xy) & 31;
+    if (((u_polygon_stipple[cell.y] >> uint(31 - cell.x)) & 1u) == 0u) discard;
+#endif
 #if FRAGMENT_EVAL
     vec3 fragment_normal = v_normal;
 #if NORMALIZE || RESCALE_NORMAL

@@ -29,7 +29,7 @@ PNAMES = [GL_MATRIX_MODE, GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_MODELVIE
           GL_VIEWPORT, GL_SCISSOR_BOX, GL_LINE_WIDTH, GL_POINT_SIZE, GL_ALPHA_TEST_FUNC, GL_ALPHA_TEST_REF,
           GL_COLOR_MATERIAL_PARAMETER, GL_LIST_BASE, GL_FOG_HINT, GL_CURRENT_COLOR, GL_DEPTH_TEST, GL_LIGHTING,
           GL_LIGHT_MODEL_AMBIENT, GL_CURRENT_RASTER_POSITION, GL_CURRENT_RASTER_COLOR, GL_ZOOM_X, GL_RED_SCALE,
-          GL_MAP_COLOR]
+          GL_MAP_COLOR, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT]
 
 def snap(tag):
     state = [np.asarray(glGetFloatv(p), dtype=np.float64).ravel() for p in PNAMES]
@@ -131,7 +131,8 @@ INSIDE_BEGIN = ["glBegin(GL_LINES)", "glEnable(GL_DEPTH_TEST)", "glMatrixMode(GL
                 "glPointSize(4.0)", "glNewList(1, GL_COMPILE)", "glGenLists(1)", "glClear(GL_COLOR_BUFFER_BIT)",
                 "glFogi(GL_FOG_MODE, GL_LINEAR)", "glFrustum(-1, 1, -1, 1, 1, 10)", "glEnableClientState(GL_VERTEX_ARRAY)",
                 "glRasterPos2f(0.5, 0.5)", "glWindowPos2f(3, 4)", "glPixelZoom(2, 2)",
-                "glBitmap(8, 1, 0, 0, 1, 1, bytes(1))", "glClipPlane(GL_CLIP_PLANE1, (0, 1, 0, 0))"]
+                "glBitmap(8, 1, 0, 0, 1, 1, bytes(1))", "glClipPlane(GL_CLIP_PLANE1, (0, 1, 0, 0))",
+                "glLineStipple(2, 0x0F0F)", "glPolygonStipple(bytes(128))"]
 CASES += [(f"inside-begin-{call.split('(')[0]}", "glBegin(GL_TRIANGLES)", call, INVALID_OPERATION)
           for call in INSIDE_BEGIN]
 

@@ -126,6 +126,8 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_MAX_ELEMENTS_INDICES: lambda ctx, state: (3000,),
     E.GL_MAX_EVAL_ORDER: lambda ctx, state: (30,),
     E.GL_MAX_PIXEL_MAP_TABLE: lambda ctx, state: (256,),
+    E.GL_LINE_STIPPLE_REPEAT: lambda ctx, state: state.line_stipple[:1],
+    E.GL_LINE_STIPPLE_PATTERN: lambda ctx, state: state.line_stipple[1:],
     E.GL_MAX_NAME_STACK_DEPTH: lambda ctx, state: (64,),
     E.GL_SUBPIXEL_BITS: lambda ctx, state: (8,),
     E.GL_POINT_SIZE_RANGE: lambda ctx, state: (1.0, 255.0),
@@ -151,6 +153,8 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     **{size: (lambda ctx, state, name=name: (len(state.pixel_maps[name]),))
        for name, size in zip(PIXEL_MAPS, range(E.GL_PIXEL_MAP_I_TO_I_SIZE, E.GL_PIXEL_MAP_I_TO_I_SIZE + 10))},
     E.GL_MAX_PIXEL_MAP_TABLE: lambda ctx, state: (256,),
+    E.GL_LINE_STIPPLE_REPEAT: lambda ctx, state: state.line_stipple[:1],
+    E.GL_LINE_STIPPLE_PATTERN: lambda ctx, state: state.line_stipple[1:],
     E.GL_RENDER_MODE: lambda ctx, state: (E.GL_RENDER,), E.GL_SAMPLE_BUFFERS: lambda ctx, state: (0,), E.GL_AUX_BUFFERS: lambda ctx, state: (0,),
 }
 
