@@ -36,6 +36,7 @@ _SIGNATURES = {
     "glPolygonOffset": (None, [_f, _f]),
     "glLineWidth": (None, [_f]),
     "glPointSize": (None, [_f]),
+    "glPointParameteri": (None, [_u, _i]),
     "glProvokingVertex": (None, [_u]),
     "glReadPixels": (None, [_i, _i, _i, _i, _u, _u, _p]),
     "glPixelStorei": (None, [_u, _i]),

@@ -175,6 +175,15 @@ def _stippled_lines(state, batch):
                  triples[:, :2], triples[:, 2])
 
 
+def _raster_point_size(state):
+    """The size points rasterize at without attenuation: glPointSize clamped to GL_POINT_SIZE_MIN
+    and _MAX; a smooth point is Mesa's aapoint quad of radius 1, or half the size above 2."""
+    size = min(max(state.point_size, state.point_size_min), state.point_size_max)
+    if state.enables.get(E.GL_POINT_SMOOTH) and not state.enables.get(E.GL_POINT_SPRITE):
+        size = max(size, 2.0)
+    return size
+
+
 def _bool(value):
     return 1 if value else 0
 
@@ -236,7 +245,9 @@ class Renderer:
                     lambda v: ([self._enable(c, on) for c, on in zip(offset_caps, v[0])],
                                raw.glPolygonOffset(*v[1])))
         self._apply("line_width", state.line_width, raw.glLineWidth)
-        self._apply("point_size", state.point_size, raw.glPointSize)
+        self._apply("point_size", _raster_point_size(state), raw.glPointSize)
+        self._apply("sprite_origin", state.point_sprite_origin,
+                    lambda origin: raw.glPointParameteri(E.GL_POINT_SPRITE_COORD_ORIGIN, origin))
         self._apply("seamless", _bool(enabled(E.GL_TEXTURE_CUBE_MAP_SEAMLESS)),
                     lambda v: self._enable(E.GL_TEXTURE_CUBE_MAP_SEAMLESS, v))
 
@@ -273,7 +284,7 @@ class Renderer:
         textures = self.context.textures
         key = key_of(state, textures, self.context.texgen)
         if batch.kind == POINTS:
-            key = self._point_keys.get(key) or self._point_keys.setdefault(key, replace(key, point_snap=True))
+            key = self._point_key(state, key)
         elif batch.kind == LINES and state.enables.get(E.GL_LINE_STIPPLE):
             batch = _stippled_lines(state, batch)
         elif batch.kind == TRIANGLES and state.enables.get(E.GL_POLYGON_STIPPLE):
@@ -298,6 +309,24 @@ class Renderer:
         self.draw_calls += 1
         if state.enables.get(E.GL_LINE_STIPPLE) and batch.kind == LINES:  # runs cut for this transform only
             batch.release()
+
+    def _point_key(self, state, key):
+        """`key` for a point draw: legacy snapped squares, Mesa's smooth discs or sprites, and
+        a size per vertex under distance attenuation."""
+        enabled = state.enables.get
+        sprite = bool(enabled(E.GL_POINT_SPRITE))
+        smooth = bool(enabled(E.GL_POINT_SMOOTH)) and not sprite
+        attenuated = tuple(state.point_attenuation) != (1.0, 0.0, 0.0)
+        sprite_units = sum(1 << i for i, unit in enumerate(state.units[:len(key.units)])
+                           if sprite and unit.coord_replace and key.units[i].target)
+        wanted = (key, sprite, smooth, attenuated, sprite_units)
+        cached = self._point_keys.get(wanted)
+        if cached is None:
+            cached = self._point_keys[wanted] = replace(
+                key, point_snap=not (sprite or smooth), point_smooth=smooth, point_attenuated=attenuated,
+                sprite_units=sprite_units)
+        self._apply("program_point_size", attenuated, lambda on: self._enable(E.GL_PROGRAM_POINT_SIZE, on))
+        return cached
 
     def _apply_clip_planes(self, mask):
         """GL_CLIP_DISTANCEi on for the planes the program writes (and off for the others)."""
@@ -375,7 +404,12 @@ class Renderer:
             u.set("u_polygon_stipple", state.polygon_stipple)
         if key.point_snap:
             u.set("u_viewport", state.viewport)
-            u.set("u_point_snap", 0.5 if max(1, round(state.point_size)) % 2 else 0.0)
+            u.set("u_point_snap", 0.5 if max(1, round(_raster_point_size(state))) % 2 else 0.0)
+        if key.point_attenuated:
+            u.set("u_point_size", (state.point_size, state.point_size_min, state.point_size_max))
+            u.set("u_point_attenuation", state.point_attenuation)
+        elif key.point_smooth:
+            u.set("u_point_radius", 0.5 * _raster_point_size(state))
 
     def _set_lighting(self, state, u):
         lights = [light for i, light in enumerate(state.lights) if state.enables.get(E.GL_LIGHT0 + i)]

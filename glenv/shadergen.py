@@ -59,6 +59,9 @@ class ShaderKey:
     alpha_func: int = 0
     fog: int = 0
     point_snap: bool = False  # drawing points: centre them as legacy (non-sprite) GL points
+    point_smooth: bool = False  # GL_POINT_SMOOTH points: Mesa's aapoint discs
+    point_attenuated: bool = False  # glPointParameter distance attenuation: a size per vertex
+    sprite_units: int = 0  # GL_POINT_SPRITE: bit i when unit i's coordinates are replaced
     shininess_zero: bool = False  # Mesa's material_shininess_is_zero: the degenerate specular term
     polygon_stipple: bool = False  # a stippled polygon draw (set by the renderer for TRIANGLES batches)
     clip_planes: int = 0  # bit i: GL_CLIP_PLANEi is enabled (gl_ClipDistance[i] is written)
@@ -89,6 +92,10 @@ class ShaderKey:
             parts.append(f"alpha={self.alpha_func:#x}")
         if self.polygon_stipple:
             parts.append("polygon-stipple")
+        if self.point_smooth or self.point_attenuated or self.sprite_units:
+            parts.append("points:" + "/".join(name for name, on in (
+                ("smooth", self.point_smooth), ("attenuated", self.point_attenuated),
+                (f"sprite={self.sprite_units:#x}", self.sprite_units)) if on))
         if self.clip_planes:
             parts.append(f"clip-planes={self.clip_planes:#x}")
         if self.pixels:
@@ -182,6 +189,9 @@ def preamble(key):
         "ALPHA_FUNC": key.alpha_func,
         "FOG": key.fog,
         "POINT_SNAP": int(key.point_snap),
+        "POINT_SMOOTH": int(key.point_smooth),
+        "POINT_ATTENUATED": int(key.point_attenuated),
+        "SPRITE_UNITS": key.sprite_units,
         "PIXELS": key.pixels,
         "CLIP_PLANES": key.clip_planes,
         "POLYGON_STIPPLE": int(key.polygon_stipple),

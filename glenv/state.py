@@ -35,7 +35,7 @@ GLOBAL_CAPS = frozenset({
     E.GL_TEXTURE_CUBE_MAP_SEAMLESS, E.GL_AUTO_NORMAL, E.GL_CLIP_PLANE0, E.GL_CLIP_PLANE1,
     E.GL_CLIP_PLANE2, E.GL_CLIP_PLANE3, E.GL_CLIP_PLANE4, E.GL_CLIP_PLANE5, E.GL_CLIP_PLANE0 + 6,
     E.GL_CLIP_PLANE0 + 7,
-    E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_COVERAGE, E.GL_MAP2_VERTEX_3,
+    E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_COVERAGE, E.GL_MAP2_VERTEX_3, E.GL_POINT_SPRITE,
 }) | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)}
 DEFAULT_ON = frozenset({E.GL_DITHER, E.GL_MULTISAMPLE})
 # client-array capabilities -> the array they enable (glEnableClientState)
@@ -104,6 +104,7 @@ class TextureUnit:
     env_mode: int = E.GL_MODULATE
     env_color: tuple = (0.0, 0.0, 0.0, 0.0)
     texgen: list = field(default_factory=_default_texgen)
+    coord_replace: bool = False  # glTexEnv(GL_POINT_SPRITE, GL_COORD_REPLACE): sprites take gl_PointCoord
 
 
 @dataclass(frozen=True)
@@ -179,6 +180,12 @@ class State:
     polygon_offset: tuple = (0.0, 0.0)
     line_width: float = 1.0
     point_size: float = 1.0
+    # glPointParameter: size clamp, distance attenuation (constant, linear, quadratic), fade
+    point_size_min: float = 0.0
+    point_size_max: float = 255.0  # llvmpipe's GL_POINT_SIZE_RANGE maximum
+    point_fade_threshold: float = 1.0
+    point_attenuation: tuple = (1.0, 0.0, 0.0)
+    point_sprite_origin: int = E.GL_UPPER_LEFT
     fog_mode: int = E.GL_EXP
     fog_density: float = 1.0
     fog_start: float = 0.0
@@ -227,7 +234,8 @@ ATTRIB_GROUPS = {
     E.GL_SCISSOR_BIT: (("scissor_box",), (E.GL_SCISSOR_TEST,), False),
     E.GL_LINE_BIT: (("line_width", "line_stipple"), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE), False),
     E.GL_POLYGON_STIPPLE_BIT: (("polygon_stipple",), (), False),
-    E.GL_POINT_BIT: (("point_size",), (E.GL_POINT_SMOOTH,), False),
+    E.GL_POINT_BIT: (("point_size", "point_size_min", "point_size_max", "point_fade_threshold",
+                      "point_attenuation", "point_sprite_origin"), (E.GL_POINT_SMOOTH, E.GL_POINT_SPRITE), False),
     E.GL_HINT_BIT: (("hints",), (), False),
     E.GL_PIXEL_MODE_BIT: (("pixel_zoom", "pixel_transfer"), (), False),
 }

@@ -26,7 +26,9 @@ uniform vec4 u_env_color[NUM_UNITS];
 #if UNIT0_TARGET
 in vec4 v_texcoord0;
 uniform UNIT0_SAMPLER u_sampler0;
-#if UNIT0_AFFINE
+#if SPRITE_UNITS & 1
+#define TEXCOORD0 vec4(gl_PointCoord, 0.0, 1.0)  // GL_COORD_REPLACE
+#elif UNIT0_AFFINE
 #define TEXCOORD0 vec4(v_texcoord0.xyz, 1.0)  // q is 1 at every vertex: no division
 #else
 #define TEXCOORD0 v_texcoord0
@@ -35,7 +37,9 @@ uniform UNIT0_SAMPLER u_sampler0;
 #if UNIT1_TARGET
 in vec4 v_texcoord1;
 uniform UNIT1_SAMPLER u_sampler1;
-#if UNIT1_AFFINE
+#if SPRITE_UNITS & 2
+#define TEXCOORD1 vec4(gl_PointCoord, 0.0, 1.0)  // GL_COORD_REPLACE
+#elif UNIT1_AFFINE
 #define TEXCOORD1 vec4(v_texcoord1.xyz, 1.0)  // q is 1 at every vertex: no division
 #else
 #define TEXCOORD1 v_texcoord1
@@ -44,7 +48,9 @@ uniform UNIT1_SAMPLER u_sampler1;
 #if UNIT2_TARGET
 in vec4 v_texcoord2;
 uniform UNIT2_SAMPLER u_sampler2;
-#if UNIT2_AFFINE
+#if SPRITE_UNITS & 4
+#define TEXCOORD2 vec4(gl_PointCoord, 0.0, 1.0)  // GL_COORD_REPLACE
+#elif UNIT2_AFFINE
 #define TEXCOORD2 vec4(v_texcoord2.xyz, 1.0)  // q is 1 at every vertex: no division
 #else
 #define TEXCOORD2 v_texcoord2
@@ -53,7 +59,9 @@ uniform UNIT2_SAMPLER u_sampler2;
 #if UNIT3_TARGET
 in vec4 v_texcoord3;
 uniform UNIT3_SAMPLER u_sampler3;
-#if UNIT3_AFFINE
+#if SPRITE_UNITS & 8
+#define TEXCOORD3 vec4(gl_PointCoord, 0.0, 1.0)  // GL_COORD_REPLACE
+#elif UNIT3_AFFINE
 #define TEXCOORD3 vec4(v_texcoord3.xyz, 1.0)  // q is 1 at every vertex: no division
 #else
 #define TEXCOORD3 v_texcoord3
@@ -65,6 +73,13 @@ uniform sampler2D u_pixels;  // the rectangle's RGBA image, its bitmap mask or d
 uniform vec4 u_pixel_rect;   // window x, y of the image's corner; zoom x, y
 #endif
 
+#if POINT_SMOOTH && POINT_ATTENUATED
+flat in float v_point_radius;
+#define POINT_RADIUS v_point_radius
+#elif POINT_SMOOTH
+uniform float u_point_radius;
+#define POINT_RADIUS u_point_radius
+#endif
 #if POLYGON_STIPPLE
 uniform uint u_polygon_stipple[32];  // bottom row first; bit 31 is x = 0 (mod 32)
 #endif
@@ -180,6 +195,16 @@ void main() {
     fog_factor = exp(-(u_fog_params.x * v_fog_coord) * (u_fog_params.x * v_fog_coord));
 #endif
     color.rgb = mix(u_fog_color.rgb, color.rgb, clamp(fog_factor, 0.0, 1.0));
+#endif
+#if POINT_SMOOTH
+    // Mesa's aapoint stage (nir_lower_aapoint_fs): a disc of the point's radius; its "coverage"
+    // (1 - d) / (1 - k) is selected where k >= d, i.e. it scales alpha up (then clamped) inside
+    // and leaves it alone near the rim, so smooth points look like hard-edged discs
+    vec2 disc = gl_PointCoord * 2.0 - 1.0;
+    float dist = dot(disc, disc);
+    if (dist > 1.0) discard;
+    float k = (1.0 - 1.0 / POINT_RADIUS) * (1.0 - 1.0 / POINT_RADIUS);
+    color.a *= k >= dist ? (1.0 - dist) / (1.0 - k) : 1.0;
 #endif
 #if ALPHA_FUNC
     // llvmpipe (lp_build_alpha_test) compares alpha and reference in the colour buffer's

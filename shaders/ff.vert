@@ -33,6 +33,14 @@ uniform vec4 u_clip_planes[8];  // eye space
 out float gl_ClipDistance[8];
 #endif
 
+#if POINT_ATTENUATED
+uniform vec3 u_point_size;  // glPointSize, GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX
+uniform vec3 u_point_attenuation;  // GL_POINT_DISTANCE_ATTENUATION
+#if POINT_SMOOTH
+flat out float v_point_radius;
+#endif
+#endif
+
 #if POINT_SNAP
 uniform vec4 u_viewport;  // x, y, width, height
 uniform float u_point_snap;  // 0.5: odd point size, 0.0: even
@@ -113,13 +121,28 @@ void main() {
         if ((CLIP_PLANES & (1 << i)) != 0) gl_ClipDistance[i] = dot(eye, u_clip_planes[i]);
     }
 #endif
+#if POINT_ATTENUATED
+    // Mesa's ffvertex build_atten_pointsize: size / sqrt(a + b d + c d^2), d = |eye z|, clamped
+    float eye_distance = abs(eye.z);
+    float point_size = clamp(u_point_size.x * inversesqrt(dot(u_point_attenuation,
+                             vec3(1.0, eye_distance, eye_distance * eye_distance))), u_point_size.y, u_point_size.z);
+    gl_PointSize = point_size;
+#if POINT_SMOOTH
+    v_point_radius = 0.5 * point_size;  // the aapoint stage's radius for a per-vertex size
+#endif
+#endif
 #if POINT_SNAP
     // Legacy GL points (compat profile, no sprites) are squares centred at floor(xw) + 1/2
     // for odd sizes and at floor(xw + 1/2) for even ones; core points centre at xw itself.
     if (gl_Position.w > 0.0) {
         vec2 half_size = 0.5 * u_viewport.zw;  // Mesa's viewport transform: ndc * half + (origin + half)
         vec2 window = gl_Position.xy * (1.0 / gl_Position.w) * half_size + (u_viewport.xy + half_size);
-        window = u_point_snap > 0.25 ? floor(window) + 0.5 : floor(window + 0.5);
+#if POINT_ATTENUATED
+        bool odd = mod(max(1.0, floor(point_size + 0.5)), 2.0) == 1.0;
+#else
+        bool odd = u_point_snap > 0.25;
+#endif
+        window = odd ? floor(window) + 0.5 : floor(window + 0.5);
         gl_Position.xy = ((window - u_viewport.xy) / u_viewport.zw * 2.0 - 1.0) * gl_Position.w;
     }
 #endif

@@ -29,7 +29,7 @@ PNAMES = [GL_MATRIX_MODE, GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_MODELVIE
           GL_VIEWPORT, GL_SCISSOR_BOX, GL_LINE_WIDTH, GL_POINT_SIZE, GL_ALPHA_TEST_FUNC, GL_ALPHA_TEST_REF,
           GL_COLOR_MATERIAL_PARAMETER, GL_LIST_BASE, GL_FOG_HINT, GL_CURRENT_COLOR, GL_DEPTH_TEST, GL_LIGHTING,
           GL_LIGHT_MODEL_AMBIENT, GL_CURRENT_RASTER_POSITION, GL_CURRENT_RASTER_COLOR, GL_ZOOM_X, GL_RED_SCALE,
-          GL_MAP_COLOR, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT]
+          GL_MAP_COLOR, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT, GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX]
 
 def snap(tag):
     state = [np.asarray(glGetFloatv(p), dtype=np.float64).ravel() for p in PNAMES]
@@ -122,6 +122,9 @@ CASES = [
     ("clipplane-name", "glClipPlane(GL_CLIP_PLANE0, (1, 0, 0, 0))", "glClipPlane(GL_CLIP_PLANE0 + 8, (1, 0, 0, 0))",
      INVALID_ENUM),
     ("getclipplane-name", "", "glGetClipPlane(GL_LIGHT0)", INVALID_ENUM),
+    ("pointparameter-pname", "", "glPointParameterf(GL_LIGHTING, 1.0)", INVALID_ENUM),
+    ("pointparameter-negative", "glPointParameterf(GL_POINT_SIZE_MIN, 2.0)", "glPointParameterf(GL_POINT_SIZE_MIN, -1.0)",
+     INVALID_VALUE),
 ]
 
 # Calls GL forbids between glBegin and glEnd: INVALID_OPERATION, and no effect.
@@ -132,7 +135,7 @@ INSIDE_BEGIN = ["glBegin(GL_LINES)", "glEnable(GL_DEPTH_TEST)", "glMatrixMode(GL
                 "glFogi(GL_FOG_MODE, GL_LINEAR)", "glFrustum(-1, 1, -1, 1, 1, 10)", "glEnableClientState(GL_VERTEX_ARRAY)",
                 "glRasterPos2f(0.5, 0.5)", "glWindowPos2f(3, 4)", "glPixelZoom(2, 2)",
                 "glBitmap(8, 1, 0, 0, 1, 1, bytes(1))", "glClipPlane(GL_CLIP_PLANE1, (0, 1, 0, 0))",
-                "glLineStipple(2, 0x0F0F)", "glPolygonStipple(bytes(128))"]
+                "glLineStipple(2, 0x0F0F)", "glPolygonStipple(bytes(128))", "glPointParameterf(GL_POINT_SIZE_MAX, 9.0)"]
 CASES += [(f"inside-begin-{call.split('(')[0]}", "glBegin(GL_TRIANGLES)", call, INVALID_OPERATION)
           for call in INSIDE_BEGIN]
 

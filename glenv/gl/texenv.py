@@ -111,7 +111,7 @@ def _get_tex_env(function, target, pname):
     if target == E.GL_TEXTURE_FILTER_CONTROL and pname == E.GL_TEXTURE_LOD_BIAS:
         return getattr(unit, "lod_bias", 0.0)
     if target == E.GL_POINT_SPRITE and pname == E.GL_COORD_REPLACE:
-        return int(getattr(unit, "coord_replace", False))
+        return int(unit.coord_replace)
     _fail(E.GL_INVALID_ENUM, function, f"{target:#x}/{pname:#x} is not a texture environment query")
 
 
