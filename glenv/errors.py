@@ -1,4 +1,4 @@
-"""GLError: the exception every GL entry point raises, shaped like PyOpenGL's."""
+"""GLError: the exception every GL entry point raises, shaped like PyOpenGL's (OpenGL.error)."""
 from . import enums
 
 _DESCRIPTIONS = {
@@ -22,7 +22,11 @@ ERROR_NAMES = {
 }
 
 
-class GLError(Exception):
+class Error(Exception):
+    """The base of glenv's GL exceptions, as PyOpenGL's OpenGL.error.Error."""
+
+
+class GLError(Error):
     """A GL error. `.err` is the GL code (as glGetError would give), like PyOpenGL's GLError."""
 
     def __init__(self, err, function="", message=""):
@@ -32,6 +36,11 @@ class GLError(Exception):
         self.description = _DESCRIPTIONS.get(err, "unknown error").encode()
         self.baseOperation = function
         super().__init__(f"{function}: {ERROR_NAMES.get(err, hex(err))}: {message}")
+
+
+class NullFunctionError(Error, NotImplementedError):
+    """A GL entry point glenv does not emulate was called (PyOpenGL raises this for a function
+    the driver lacks); the message names the missing feature."""
 
 
 class ContextError(RuntimeError):

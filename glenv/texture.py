@@ -106,6 +106,7 @@ class TextureObject:
         self.lod_bias = 0.0
         self.generate_mipmap = False
         self.priority = 1.0
+        self.max_anisotropy = 1.0  # EXT_texture_filter_anisotropic
         self.glo = 0
         self._dirty = True
         self._applied_bias = 0.0
@@ -274,6 +275,7 @@ class TextureObject:
         raw.glTexParameteri(target, E.GL_TEXTURE_BASE_LEVEL, self.base_level)
         raw.glTexParameteri(target, E.GL_TEXTURE_MAX_LEVEL, self.max_level)
         raw.glTexParameterf(target, E.GL_TEXTURE_LOD_BIAS, self.lod_bias)
+        raw.glTexParameterf(target, E.GL_TEXTURE_MAX_ANISOTROPY, self.max_anisotropy)
         self._applied_bias = self.lod_bias
         self._dirty = False
 
@@ -282,7 +284,7 @@ class TextureObject:
 
     # what glPushAttrib(GL_TEXTURE_BIT) saves of a texture object
     SAVED_PARAMETERS = ("min_filter", "mag_filter", "wrap", "border_color", "min_lod", "max_lod",
-                        "base_level", "max_level", "lod_bias", "generate_mipmap", "priority")
+                        "base_level", "max_level", "lod_bias", "generate_mipmap", "priority", "max_anisotropy")
 
     def parameters(self):
         return {name: copy.copy(getattr(self, name)) for name in self.SAVED_PARAMETERS}

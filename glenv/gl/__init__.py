@@ -30,6 +30,16 @@ from .pixels import *  # noqa: F401,F403
 from .texture import *  # noqa: F401,F403
 from .texenv import *  # noqa: F401,F403
 from .texgen import *  # noqa: F401,F403
+from .datatypes import ArrayDatatype, GLenumArray, GLintArray  # noqa: F401 (PyOpenGL's GL has these)
+
+# Every other GL 1.0-2.0 entry point PyOpenGL has is a null function, as PyOpenGL's are on a
+# driver without it: false in a test, and a call raises NullFunctionError naming it.
+from .extensions import VERSIONS as _VERSIONS  # noqa: E402
+
+for _version, _names in _VERSIONS.items():
+    for _name in _names.split():
+        if _name not in globals():
+            globals()[_name] = _entry.NullFunction(_name, f"GL {_version[3]}.{_version[5]}")
 
 # What `import *` exports: every public name, but not the chapter modules themselves (a
 # program's own `texture` or `lists` variable must not meet them).

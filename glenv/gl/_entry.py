@@ -12,7 +12,7 @@ import numpy as np
 
 from .. import enums as E
 from ..context import current
-from ..errors import GLError
+from ..errors import GLError, NullFunctionError
 from ..state import MAX_TEXTURE_UNITS
 
 # ctypes GL types, as PyOpenGL exports them
@@ -21,7 +21,19 @@ GLshort, GLushort, GLint, GLuint = ctypes.c_short, ctypes.c_ushort, ctypes.c_int
 GLsizei, GLenum, GLbitfield = ctypes.c_int, ctypes.c_uint, ctypes.c_uint
 GLfloat, GLclampf, GLdouble, GLclampd = ctypes.c_float, ctypes.c_float, ctypes.c_double, ctypes.c_double
 GLvoid = None
-GLchar = ctypes.c_char
+GLchar = GLcharARB = ctypes.c_char
+GLint64, GLuint64, GLintptr, GLsizeiptr = ctypes.c_int64, ctypes.c_uint64, ctypes.c_ssize_t, ctypes.c_size_t
+GLhandleARB, GLfixed, GLclampx, GLhalfNV, GLulong = (ctypes.c_uint, ctypes.c_int32, ctypes.c_int32, ctypes.c_ushort,
+                                                      ctypes.c_ulong)
+GLvoidp = ctypes.c_void_p
+# PyOpenGL's fixed-size ctypes arrays (OpenGL.raw.GL._types)
+GLfloat_2, GLfloat_3, GLfloat_4 = GLfloat * 2, GLfloat * 3, GLfloat * 4
+GLdouble_2, GLdouble_3, GLdouble_4 = GLdouble * 2, GLdouble * 3, GLdouble * 4
+GLubyte_3 = GLubyte * 3
+CTYPES = ("GLboolean", "GLbyte", "GLubyte", "GLshort", "GLushort", "GLint", "GLuint", "GLsizei", "GLenum",
+          "GLbitfield", "GLfloat", "GLclampf", "GLdouble", "GLclampd", "GLvoid", "GLchar", "GLcharARB", "GLint64",
+          "GLuint64", "GLintptr", "GLsizeiptr", "GLhandleARB", "GLfixed", "GLclampx", "GLhalfNV", "GLulong",
+          "GLvoidp", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3", "GLdouble_4", "GLubyte_3")
 
 error_checking = True  # False: errors are kept for glGetError, as plain GL does
 
@@ -153,3 +165,22 @@ def _unit(ctx):
 
 
 _FACES = (E.GL_FRONT, E.GL_BACK, E.GL_FRONT_AND_BACK)
+
+
+class NullFunction:
+    """A GL entry point glenv does not emulate, as PyOpenGL's null functions: false in a test
+    (`if glCreateShader:`), and a call raises NullFunctionError naming what is missing."""
+
+    def __init__(self, name, feature):
+        self.__name__ = self.__qualname__ = name
+        self.feature = feature
+
+    def __bool__(self):
+        return False
+
+    def __call__(self, *args, **named):
+        raise NullFunctionError(f"{self.__name__}: not emulated by glenv ({self.feature})")
+
+    def __repr__(self):
+        return f"<NullFunction {self.__name__}: not emulated ({self.feature})>"
+

@@ -181,6 +181,15 @@ def glDrawElements(mode, count, type, indices):
     _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order), indexed=True))
 
 
+@_entry
+def glDrawRangeElements(mode, start, end, count, type, indices):
+    """glDrawElements with the index range promised (GL 1.2, EXT_draw_range_elements)."""
+    _outside_begin(current(), "glDrawRangeElements")
+    if int(end) < int(start):  # checked first, as Mesa's _mesa_validate_DrawRangeElements
+        _fail(E.GL_INVALID_VALUE, "glDrawRangeElements", "end < start")
+    glDrawElements(mode, count, type, indices)
+
+
 def _draw_elements_typed(gl_type, dtype):
     def draw(mode, indices):
         array = np.asarray(indices, dtype=dtype).ravel()

@@ -409,3 +409,19 @@ glMultiTexCoord4d = glMultiTexCoord4f
 glMultiTexCoord2dv = glMultiTexCoord2fv
 glMultiTexCoord3dv = glMultiTexCoord3fv
 glMultiTexCoord4dv = glMultiTexCoord4fv
+
+
+def glMultiTexCoord1fv(target, v):
+    glMultiTexCoord4f(target, v[0], 0.0, 0.0, 1.0)
+
+
+glMultiTexCoord1dv = glMultiTexCoord1fv
+# integer texture coordinates are plain numbers (not normalized), as glTexCoord*i
+glMultiTexCoord1i = glMultiTexCoord1s = glMultiTexCoord1f
+glMultiTexCoord2i = glMultiTexCoord2s = glMultiTexCoord2f
+glMultiTexCoord3i = glMultiTexCoord3s = glMultiTexCoord3f
+glMultiTexCoord4i = glMultiTexCoord4s = glMultiTexCoord4f
+glMultiTexCoord1iv = glMultiTexCoord1sv = glMultiTexCoord1fv
+glMultiTexCoord2iv = glMultiTexCoord2sv = glMultiTexCoord2fv
+glMultiTexCoord3iv = glMultiTexCoord3sv = glMultiTexCoord3fv
+glMultiTexCoord4iv = glMultiTexCoord4sv = glMultiTexCoord4fv

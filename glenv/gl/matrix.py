@@ -56,6 +56,23 @@ def glMultMatrixd(m):
 glLoadMatrix, glMultMatrix = glLoadMatrixd, glMultMatrixd
 
 
+# ARB_transpose_matrix (GL 1.3): the same matrices given row-major
+def glLoadTransposeMatrixf(m):
+    _load_matrix(M.from_gl(np.asarray(m, dtype=np.float32).reshape(4, 4).T))
+
+
+def glLoadTransposeMatrixd(m):
+    _load_matrix(M.from_gl(np.asarray(m, dtype=np.float64).reshape(4, 4).T))
+
+
+def glMultTransposeMatrixf(m):
+    _mult_matrix(M.from_gl(np.asarray(m, dtype=np.float32).reshape(4, 4).T))
+
+
+def glMultTransposeMatrixd(m):
+    _mult_matrix(M.from_gl(np.asarray(m, dtype=np.float64).reshape(4, 4).T))
+
+
 @_recorded
 def glPushMatrix(ctx):
     stack = _stack(ctx)

@@ -9,6 +9,7 @@ from ..state import (CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, MAX_ATTRIB_DEPTH,
 from ._entry import _entry, _entry_zero, _enum, _fail, _outside_begin
 from .arrays import _TYPES
 from .enable import _cap_key
+from .extensions import VERSION, extension_string
 from .raster import _HINT_TARGETS
 from .texture import MAX_TEXTURE_SIZE, texture_query
 
@@ -35,9 +36,8 @@ def glGetError():
     return code
 
 
-_STRINGS = {E.GL_VENDOR: b"glenv", E.GL_RENDERER: None, E.GL_VERSION: b"1.5 glenv",
-            E.GL_EXTENSIONS: b"GL_ARB_texture_cube_map GL_ARB_multitexture GL_EXT_texture_env_add "
-                             b"GL_ARB_texture_env_combine GL_ARB_texture_mirrored_repeat GL_SGIS_generate_mipmap",
+_STRINGS = {E.GL_VENDOR: b"glenv", E.GL_RENDERER: None, E.GL_VERSION: b"%d.%d glenv" % VERSION,
+            E.GL_EXTENSIONS: extension_string(),  # exactly what OpenGL.GL.ARB/EXT/SGIS emulate
             E.GL_SHADING_LANGUAGE_VERSION: b"1.10"}
 
 
@@ -55,6 +55,10 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_MODELVIEW_MATRIX: lambda ctx, state: M.to_gl(state.modelview.top),
     E.GL_PROJECTION_MATRIX: lambda ctx, state: M.to_gl(state.projection.top),
     E.GL_TEXTURE_MATRIX: lambda ctx, state: M.to_gl(state.texture_matrices[state.active_texture].top),
+    # ARB_transpose_matrix: the same matrices row-major
+    E.GL_TRANSPOSE_MODELVIEW_MATRIX: lambda ctx, state: np.ascontiguousarray(state.modelview.top),
+    E.GL_TRANSPOSE_PROJECTION_MATRIX: lambda ctx, state: np.ascontiguousarray(state.projection.top),
+    E.GL_TRANSPOSE_TEXTURE_MATRIX: lambda ctx, state: np.ascontiguousarray(state.texture_matrices[state.active_texture].top),
     E.GL_MODELVIEW_STACK_DEPTH: lambda ctx, state: (state.modelview.depth,),
     E.GL_PROJECTION_STACK_DEPTH: lambda ctx, state: (state.projection.depth,),
     E.GL_TEXTURE_STACK_DEPTH: lambda ctx, state: (state.texture_matrices[state.active_texture].depth,),

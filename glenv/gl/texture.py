@@ -17,6 +17,7 @@ from ._entry import _entry, _enum, _fail, _outside_begin, _recorded, _scalar_or_
 from .pixels import _FORMATS, _PIXEL_STORE, _TYPES, _check_format_type, _pack, decode_pixels
 
 MAX_TEXTURE_SIZE = 16384
+MAX_ANISOTROPY = 16.0  # as llvmpipe
 
 MAX_TEXTURE_LEVELS = 15  # 16384 = 2^14, as llvmpipe
 MAX_SIZE = 1 << (MAX_TEXTURE_LEVELS - 1)
@@ -112,7 +113,8 @@ def texture_query(ctx, pname):
     if which is not None:
         group, field = which
         return (int(getattr(ctx.textures, group)[field]),)
-    limits = {E.GL_MAX_3D_TEXTURE_SIZE: 1 << (MAX_3D_LEVELS - 1), E.GL_MAX_TEXTURE_LOD_BIAS: 16.0}
+    limits = {E.GL_MAX_3D_TEXTURE_SIZE: 1 << (MAX_3D_LEVELS - 1), E.GL_MAX_TEXTURE_LOD_BIAS: 16.0,
+              E.GL_MAX_TEXTURE_MAX_ANISOTROPY: MAX_ANISOTROPY}
     value = limits.get(int(pname))
     return None if value is None else (value,)
 
@@ -586,7 +588,8 @@ glGetTexLevelParameterf = glGetTexLevelParameterfv
 _WRAP_PNAMES = {E.GL_TEXTURE_WRAP_S: 0, E.GL_TEXTURE_WRAP_T: 1, E.GL_TEXTURE_WRAP_R: 2}
 _SCALAR_PNAMES = (E.GL_TEXTURE_MIN_FILTER, E.GL_TEXTURE_MAG_FILTER, E.GL_TEXTURE_WRAP_S, E.GL_TEXTURE_WRAP_T,
                   E.GL_TEXTURE_WRAP_R, E.GL_TEXTURE_MIN_LOD, E.GL_TEXTURE_MAX_LOD, E.GL_TEXTURE_BASE_LEVEL,
-                  E.GL_TEXTURE_MAX_LEVEL, E.GL_GENERATE_MIPMAP, E.GL_TEXTURE_PRIORITY, E.GL_TEXTURE_LOD_BIAS)
+                  E.GL_TEXTURE_MAX_LEVEL, E.GL_GENERATE_MIPMAP, E.GL_TEXTURE_PRIORITY, E.GL_TEXTURE_LOD_BIAS,
+                  E.GL_TEXTURE_MAX_ANISOTROPY)
 
 
 @_recorded
@@ -620,6 +623,10 @@ def _tex_parameter(ctx, function, target, pname, values, vector, integer):
             setting = ("lod_bias", float(value))
         elif pname == E.GL_GENERATE_MIPMAP:
             setting = ("generate_mipmap", bool(value))
+        elif pname == E.GL_TEXTURE_MAX_ANISOTROPY:
+            if value < 1.0:  # as Mesa's set_tex_parameterf
+                _fail(E.GL_INVALID_VALUE, function, "GL_TEXTURE_MAX_ANISOTROPY must be at least 1")
+            setting = ("max_anisotropy", min(float(value), MAX_ANISOTROPY))
         else:
             setting = ("priority", min(max(float(value), 0.0), 1.0))
     else:
@@ -670,7 +677,7 @@ def _get_tex_parameter(function, target, pname):
         E.GL_TEXTURE_MAX_LOD: obj.max_lod, E.GL_TEXTURE_BASE_LEVEL: obj.base_level,
         E.GL_TEXTURE_MAX_LEVEL: obj.max_level, E.GL_GENERATE_MIPMAP: int(obj.generate_mipmap),
         E.GL_TEXTURE_PRIORITY: obj.priority, E.GL_TEXTURE_LOD_BIAS: obj.lod_bias,
-        E.GL_TEXTURE_RESIDENT: 1,
+        E.GL_TEXTURE_RESIDENT: 1, E.GL_TEXTURE_MAX_ANISOTROPY: obj.max_anisotropy,
     }
     if pname not in table:
         _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texture parameter")

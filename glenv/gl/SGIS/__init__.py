@@ -1,0 +1,6 @@
+"""OpenGL.GL.SGIS: PyOpenGL's SGIS modules, made from glenv.gl.extensions' tables."""
+import glenv.gl as _api
+
+from ..extensions import install
+
+install(__name__, _api)
