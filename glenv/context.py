@@ -167,6 +167,7 @@ class Context:
         self.list_base = 0
         self.client_arrays = {}
         self.client_enables = set()
+        self.buffers = None  # buffer objects (glenv.gl.buffers), made on first use
         self._make_framebuffer()
         from .renderer import Renderer  # the renderer needs a live context to exist
         from .texture import TextureRegistry

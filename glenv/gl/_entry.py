@@ -7,6 +7,7 @@ glGetError, as plain GL does.
 """
 import ctypes
 import functools
+import inspect
 
 import numpy as np
 
@@ -119,6 +120,94 @@ def _floats(values, count, function):
     if array.size < count:
         raise TypeError(f"{function}: expected {count} values, got {array.size}")
     return tuple(float(v) for v in array[:count])
+
+
+# -- PyOpenGL's call conventions, one helper each -------------------------------------------
+def _into(out, value):
+    """PyOpenGL's output-array argument (glGetFloatv(pname, params) and the like): `value`
+    copied into `out` (a numpy array, a ctypes array or scalar, or a list), which is returned;
+    without `out`, `value` itself."""
+    if out is None:
+        return value
+    flat = (np.frombuffer(value, np.uint8) if isinstance(value, (bytes, bytearray)) else np.asarray(value)).ravel()
+    if isinstance(out, ctypes._SimpleCData):
+        out.value = flat[0].item()
+    elif isinstance(out, ctypes.Array):
+        target = np.ctypeslib.as_array(out).reshape(-1)
+        target[:flat.size] = flat[:target.size]
+    elif isinstance(out, np.ndarray):
+        count = min(out.size, flat.size)
+        out.flat[:count] = flat[:count]
+    elif isinstance(out, list):
+        out[:flat.size] = flat.tolist()
+    else:
+        raise TypeError(f"cannot write GL output into {type(out).__name__}")
+    return out
+
+
+def _output(fn):
+    """A query taking PyOpenGL's optional output array as one more last argument
+    (glGetFloatv(pname, params)): the values go into it, and it is returned."""
+    arity = len(inspect.signature(fn).parameters)
+
+    @functools.wraps(fn)
+    def query(*args):
+        if len(args) == arity + 1:
+            value = fn(*args[:-1])
+            return args[-1] if value is None else _into(args[-1], value)  # None: a kept GL error
+        return fn(*args)
+    return query
+
+
+def _gen_names(names, out=None):
+    """glGen*'s result as PyOpenGL gives it: one name as an int, several as a uint32 array,
+    or written into the caller's array `out` (which is returned)."""
+    if out is not None:
+        target = np.asarray(out) if not isinstance(out, ctypes.Array) else None
+        if target is None:
+            for i, name in enumerate(names):
+                out[i] = name
+        else:
+            target.ravel()[:len(names)] = names
+        return out
+    if len(names) == 1:
+        return names[0]
+    return np.asarray(names, dtype=np.uint32)
+
+
+def _names(args, function):
+    """glDelete*'s names: (n, names) as GL, or (names) as PyOpenGL."""
+    if len(args) == 2:
+        count, names = int(args[0]), args[1]
+        if count < 0:
+            _fail(E.GL_INVALID_VALUE, function, "negative count")
+        return [int(v) for v in np.asarray(names).ravel()[:count]]
+    if len(args) != 1:
+        raise TypeError(f"{function}(textures) or {function}(n, textures)")
+    names = args[0]
+    if isinstance(names, ctypes.Array):
+        names = list(names)
+    return [int(v) for v in np.atleast_1d(np.asarray(names)).ravel()]
+
+
+def _padded(params, default, function):
+    """Short vectors where GL reads more (glLightfv(GL_LIGHT0, GL_AMBIENT, (r, g, b))): the
+    missing components are the parameter's GL default (PyOpenGL hands Mesa the shorter array
+    and Mesa reads past it; glenv reads the default instead)."""
+    if len(params) == 0:
+        raise TypeError(f"{function}: expected {len(default)} values, got none")
+    return tuple(params[:len(default)]) + tuple(default[len(params):])
+
+
+def _typed(pointer, dtype):
+    """The typed pointer variants' data (glVertexPointerf(array) and the like): a contiguous
+    numpy array of `dtype`, its last axis the size."""
+    return np.ascontiguousarray(pointer, dtype=dtype)
+
+
+def _text(value):
+    """Strings as PyOpenGL takes them: bytes, or str (encoded as UTF-8)."""
+    return value.encode("utf-8") if isinstance(value, str) else bytes(value)
 
 
 def _scalar_or_vector(params):

@@ -8,7 +8,8 @@ from .. import enums as E
 from ..context import current
 from ..geometry import Batch
 from ..state import MAX_TEXTURE_UNITS
-from ._entry import _compile_fail, _entry, _fail, _outside_begin, _unit_of
+from ._entry import _compile_fail, _entry, _fail, _outside_begin, _typed, _unit_of
+from .buffers import BufferOffset, bound_pointer
 from .immediate import _PRIMITIVES, _submit, _texcoord, glColor4f, glNormal3f, glVertex4f
 
 
@@ -19,10 +20,11 @@ _TYPES = {E.GL_BYTE: np.int8, E.GL_UNSIGNED_BYTE: np.uint8, E.GL_SHORT: np.int16
 class ClientArray:
     """A glXxxPointer: data converted to an (n, size) float array when drawn."""
 
-    __slots__ = ("size", "dtype", "stride", "data")
+    __slots__ = ("size", "dtype", "stride", "data", "buffer_name")
 
-    def __init__(self, size, dtype, stride, data):
+    def __init__(self, size, dtype, stride, data, buffer_name=0):
         self.size, self.dtype, self.stride, self.data = size, dtype, stride, data
+        self.buffer_name = buffer_name  # the GL_ARRAY_BUFFER it reads from (glGet*_ARRAY_BUFFER_BINDING)
 
     def rows(self, normalized=False):
         itemsize = np.dtype(self.dtype).itemsize
@@ -38,6 +40,8 @@ class ClientArray:
 
 
 def _as_bytes(data, dtype):
+    if isinstance(data, BufferOffset):  # a buffer object's bytes as they are now
+        return data.tobytes()
     if isinstance(data, (bytes, bytearray, memoryview)):
         return bytes(data)
     if isinstance(data, ctypes.Array):
@@ -60,7 +64,9 @@ def _pointer(kind, size, type_, stride, data, function, sizes, types):
     if int(size) not in sizes:
         _fail(E.GL_INVALID_VALUE, function, f"size {size} is not one of {sizes}")
     key = kind if kind != "texcoord" else ("texcoord", ctx.state.client_active_texture)
-    ctx.client_arrays[key] = ClientArray(int(size), dtype, int(stride), data)
+    data = bound_pointer(ctx, E.GL_ARRAY_BUFFER, data)  # an offset while a buffer is bound
+    name = data.buffer.name if isinstance(data, BufferOffset) else 0
+    ctx.client_arrays[key] = ClientArray(int(size), dtype, int(stride), data, name)
 
 
 _FLOATISH = (E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE)
@@ -86,27 +92,42 @@ def glTexCoordPointer(size, type, stride, pointer):
     _pointer("texcoord", size, type, stride, pointer, "glTexCoordPointer", (1, 2, 3, 4), _FLOATISH)
 
 
-def glVertexPointerf(pointer):
-    a = np.asarray(pointer, dtype=np.float32)
-    glVertexPointer(a.shape[-1], E.GL_FLOAT, 0, a)
+# PyOpenGL's typed variants (glVertexPointerf(array), glColorPointerub(array)…): the type from
+# the suffix, the size from the array's last axis, stride 0
+_SUFFIXES = {"b": E.GL_BYTE, "ub": E.GL_UNSIGNED_BYTE, "s": E.GL_SHORT, "us": E.GL_UNSIGNED_SHORT, "i": E.GL_INT,
+             "ui": E.GL_UNSIGNED_INT, "f": E.GL_FLOAT, "d": E.GL_DOUBLE}
 
 
-def glNormalPointerf(pointer):
-    glNormalPointer(E.GL_FLOAT, 0, np.asarray(pointer, dtype=np.float32))
+def _typed_pointer(function, gl_type, sized):
+    def pointer_variant(pointer):
+        vbo = getattr(pointer, "vbo", pointer)  # a PyOpenGL VBO (or offset into one): read from the buffer
+        if hasattr(vbo, "bind") and hasattr(vbo, "buffers"):
+            shape = np.shape(vbo.data)
+            if sized:
+                function(shape[-1] if shape else 1, gl_type, 0, pointer)
+            else:
+                function(gl_type, 0, pointer)
+            return
+        data = _typed(pointer, _TYPES[gl_type])
+        if sized:
+            function(data.shape[-1] if data.ndim else 1, gl_type, 0, data)
+        else:
+            function(gl_type, 0, data)
+    pointer_variant.__name__ = pointer_variant.__qualname__ = function.__name__ + next(
+        suffix for suffix, value in _SUFFIXES.items() if value == gl_type)
+    return pointer_variant
 
 
-def glColorPointerf(pointer):
-    a = np.asarray(pointer, dtype=np.float32)
-    glColorPointer(a.shape[-1], E.GL_FLOAT, 0, a)
-
-
-def glTexCoordPointerf(pointer):
-    a = np.asarray(pointer, dtype=np.float32)
-    glTexCoordPointer(a.shape[-1], E.GL_FLOAT, 0, a)
-
-
-glVertexPointerd, glNormalPointerd, glColorPointerd, glTexCoordPointerd = (
-    glVertexPointerf, glNormalPointerf, glColorPointerf, glTexCoordPointerf)
+glVertexPointerd, glVertexPointerf, glVertexPointeri, glVertexPointers = (
+    _typed_pointer(glVertexPointer, t, True) for t in (E.GL_DOUBLE, E.GL_FLOAT, E.GL_INT, E.GL_SHORT))
+glTexCoordPointerd, glTexCoordPointerf, glTexCoordPointeri, glTexCoordPointers = (
+    _typed_pointer(glTexCoordPointer, t, True) for t in (E.GL_DOUBLE, E.GL_FLOAT, E.GL_INT, E.GL_SHORT))
+glNormalPointerb, glNormalPointerd, glNormalPointerf, glNormalPointeri, glNormalPointers = (
+    _typed_pointer(glNormalPointer, t, False) for t in (E.GL_BYTE, E.GL_DOUBLE, E.GL_FLOAT, E.GL_INT, E.GL_SHORT))
+(glColorPointerb, glColorPointerd, glColorPointerf, glColorPointeri, glColorPointers, glColorPointerub,
+ glColorPointerui, glColorPointerus) = (
+    _typed_pointer(glColorPointer, t, True) for t in (E.GL_BYTE, E.GL_DOUBLE, E.GL_FLOAT, E.GL_INT, E.GL_SHORT,
+                                                      E.GL_UNSIGNED_BYTE, E.GL_UNSIGNED_INT, E.GL_UNSIGNED_SHORT))
 
 
 @_entry
@@ -177,6 +198,7 @@ def glDrawElements(mode, count, type, indices):
         _fail(E.GL_INVALID_ENUM, "glDrawElements", f"{int(type):#x} is not an index type")
     if "vertex" not in ctx.client_enables or int(count) == 0:
         return
+    indices = bound_pointer(ctx, E.GL_ELEMENT_ARRAY_BUFFER, indices)  # an offset while a buffer is bound
     order = np.frombuffer(_as_bytes(indices, dtype), dtype=dtype)[:int(count)].astype(np.int64)
     _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order), indexed=True))
 
@@ -247,13 +269,18 @@ def glInterleavedArrays(format, stride, pointer):
     col_bytes = 4 if col_ubyte else col * 4
     size = tex * 4 + col_bytes + (12 if normal else 0) + vert * 4
     stride = int(stride) or size
-    raw = _as_bytes(pointer, np.float32)
+    source = bound_pointer(ctx, E.GL_ARRAY_BUFFER, pointer)
+    raw = None if isinstance(source, BufferOffset) else _as_bytes(pointer, np.float32)
     unit = ctx.state.client_active_texture
     offset = 0
 
     def place(kind, count, dtype, width):
         nonlocal offset
-        ctx.client_arrays[kind] = ClientArray(count, dtype, stride, raw[offset:])
+        if raw is None:  # into the bound buffer, read when drawn
+            ctx.client_arrays[kind] = ClientArray(count, dtype, stride, BufferOffset(source.buffer, source.offset + offset),
+                                                  source.buffer.name)
+        else:
+            ctx.client_arrays[kind] = ClientArray(count, dtype, stride, raw[offset:])
         ctx.client_enables.add(kind)
         offset += width
 

@@ -4,12 +4,20 @@ import numpy as np
 from .. import enums as E
 from ..context import current
 from ..state import MAX_LIGHTS
-from ._entry import _FACES, _entry, _enum, _fail, _int_to_float, _outside_begin, _recorded, _recorded_anywhere, _scalar_or_vector
+from ._entry import (_FACES, _entry, _enum, _fail, _int_to_float, _output, _outside_begin, _padded, _recorded,
+                     _recorded_anywhere, _scalar_or_vector)
 
 
 _LIGHT_VECTOR = {E.GL_AMBIENT: 4, E.GL_DIFFUSE: 4, E.GL_SPECULAR: 4, E.GL_POSITION: 4, E.GL_SPOT_DIRECTION: 3}
 _LIGHT_SCALAR = (E.GL_SPOT_EXPONENT, E.GL_SPOT_CUTOFF, E.GL_CONSTANT_ATTENUATION, E.GL_LINEAR_ATTENUATION,
                  E.GL_QUADRATIC_ATTENUATION)
+
+
+def _light_default(index, pname):
+    """GL's initial value of a light vector (light 0 is white, the others black)."""
+    white = (1.0, 1.0, 1.0, 1.0) if index == 0 else (0.0, 0.0, 0.0, 1.0)
+    return {E.GL_AMBIENT: (0.0, 0.0, 0.0, 1.0), E.GL_DIFFUSE: white, E.GL_SPECULAR: white,
+            E.GL_POSITION: (0.0, 0.0, 1.0, 0.0), E.GL_SPOT_DIRECTION: (0.0, 0.0, -1.0)}[pname]
 
 
 @_recorded
@@ -20,9 +28,8 @@ def _light(ctx, light, pname, params):
     pname = int(pname)
     if pname not in _LIGHT_VECTOR and pname not in _LIGHT_SCALAR:
         _fail(E.GL_INVALID_ENUM, "glLight", f"{pname:#x} is not a light parameter")
-    count = _LIGHT_VECTOR.get(pname, 1)
-    if len(params) < count:
-        raise TypeError(f"glLight({pname:#x}) needs {count} values")
+    if pname in _LIGHT_VECTOR:  # a short vector: GL's default for the rest
+        params = _padded(params, _light_default(index, pname), "glLight")
     value = params[0]
     if pname == E.GL_SPOT_EXPONENT and not 0 <= value <= 128:
         _fail(E.GL_INVALID_VALUE, "glLight", "GL_SPOT_EXPONENT must be in [0, 128]")
@@ -55,6 +62,8 @@ def glLightf(light, pname, param):
 
 
 def glLightfv(light, pname, params):
+    """glLight with a vector; a vector shorter than GL reads gets GL's default for the missing components
+    (PyOpenGL passes the short array on and Mesa reads past it)."""
     _light(light, pname, _scalar_or_vector(params))
 
 
@@ -80,6 +89,10 @@ _MATERIAL_VECTOR = {E.GL_AMBIENT: "ambient", E.GL_DIFFUSE: "diffuse", E.GL_SPECU
                     E.GL_EMISSION: "emission"}
 
 
+_MATERIAL_DEFAULTS = {E.GL_AMBIENT: (0.2, 0.2, 0.2, 1.0), E.GL_DIFFUSE: (0.8, 0.8, 0.8, 1.0),
+                      E.GL_SPECULAR: (0.0, 0.0, 0.0, 1.0), E.GL_EMISSION: (0.0, 0.0, 0.0, 1.0)}
+
+
 @_recorded_anywhere
 def _material(ctx, face, pname, params):
     # Between glBegin and glEnd GL changes the material per vertex; glenv applies the change
@@ -91,8 +104,8 @@ def _material(ctx, face, pname, params):
         _fail(E.GL_INVALID_ENUM, "glMaterial", f"{pname:#x} is not a material parameter")
     if pname == E.GL_SHININESS and not 0 <= params[0] <= 128:
         _fail(E.GL_INVALID_VALUE, "glMaterial", "GL_SHININESS must be in [0, 128]")
-    if pname != E.GL_SHININESS and pname != E.GL_COLOR_INDEXES and len(params) < 4:
-        raise TypeError("glMaterial colours need 4 values")
+    if pname != E.GL_SHININESS and pname != E.GL_COLOR_INDEXES:  # a short colour: GL's default for the rest
+        params = _padded(params, _MATERIAL_DEFAULTS.get(pname, (0.2, 0.2, 0.2, 1.0)), "glMaterial")
     state = ctx.state
     targets = {E.GL_FRONT: (state.front_material,), E.GL_BACK: (state.back_material,),
                E.GL_FRONT_AND_BACK: (state.front_material, state.back_material)}[face]
@@ -111,6 +124,8 @@ def glMaterialf(face, pname, param):
 
 
 def glMaterialfv(face, pname, params):
+    """glMaterial with a vector; a vector shorter than GL reads gets GL's default for the missing components
+    (PyOpenGL passes the short array on and Mesa reads past it)."""
     _material(face, pname, _scalar_or_vector(params))
 
 
@@ -135,8 +150,7 @@ def glMaterial(face, pname, params):
 def _light_model(ctx, pname, params):
     state = ctx.state
     if pname == E.GL_LIGHT_MODEL_AMBIENT:
-        if len(params) < 4:
-            raise TypeError("GL_LIGHT_MODEL_AMBIENT needs 4 values")
+        params = _padded(params, (0.2, 0.2, 0.2, 1.0), "glLightModel")
         state.light_model_ambient = tuple(params[:4])
     elif pname == E.GL_LIGHT_MODEL_LOCAL_VIEWER:
         state.light_model_local_viewer = params[0] != 0.0
@@ -153,6 +167,8 @@ def glLightModelf(pname, param):
 
 
 def glLightModelfv(pname, params):
+    """glLightModel with a vector; a vector shorter than GL reads gets GL's default for the missing components
+    (PyOpenGL passes the short array on and Mesa reads past it)."""
     _light_model(int(pname), _scalar_or_vector(params))
 
 
@@ -202,6 +218,7 @@ def _track_color_material(ctx):
             setattr(material, name, tuple(state.color))
 
 
+@_output
 @_entry
 def glGetLightfv(light, pname):
     ctx = current()
@@ -221,6 +238,7 @@ def glGetLightfv(light, pname):
     return value if value.ndim else np.float32(value)
 
 
+@_output
 @_entry
 def glGetMaterialfv(face, pname):
     ctx = current()
@@ -250,9 +268,11 @@ def _as_integers(pname, value):
     return v if v.ndim else np.int32(v)
 
 
+@_output
 def glGetLightiv(light, pname):
     return _as_integers(pname, glGetLightfv(light, pname))
 
 
+@_output
 def glGetMaterialiv(face, pname):
     return _as_integers(pname, glGetMaterialfv(face, pname))

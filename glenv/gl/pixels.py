@@ -6,7 +6,7 @@ import numpy as np
 
 from .. import enums as E
 from ..context import current
-from ._entry import _entry, _enum, _fail, _outside_begin
+from ._entry import _entry, _enum, _fail, _into, _outside_begin
 
 
 # pixel formats: components and how they become RGBA (index into the group, or a constant)
@@ -181,7 +181,8 @@ _READ_FORMATS = (E.GL_RGBA, E.GL_RGB, E.GL_RED, E.GL_GREEN, E.GL_BLUE, E.GL_ALPH
 
 @_entry
 def glReadPixels(x, y, width, height, format, type, array=None):
-    """As PyOpenGL: bytes for GL_UNSIGNED_BYTE, else an ndarray shaped (width, height[, channels])."""
+    """As PyOpenGL: bytes for GL_UNSIGNED_BYTE, else an ndarray shaped (width, height[, channels]);
+    with `array`, the pixels are written into it and it is returned."""
     ctx = current()
     _outside_begin(ctx, "glReadPixels")
     fmt = _enum(format, _READ_FORMATS, "glReadPixels", "format")
@@ -190,6 +191,8 @@ def glReadPixels(x, y, width, height, format, type, array=None):
         _fail(E.GL_INVALID_VALUE, "glReadPixels", "negative width or height")
     dtype = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_FLOAT: np.float32, E.GL_UNSIGNED_INT: np.uint32}[gl_type]
     pixels = ctx.renderer.read_pixels(int(x), int(y), int(width), int(height), fmt, dtype)
+    if array is not None:  # PyOpenGL's output array, filled row by row from the bottom
+        return _into(array, pixels)
     if gl_type == E.GL_UNSIGNED_BYTE:
         return pixels.tobytes()
     channels = pixels.shape[2]

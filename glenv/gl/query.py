@@ -6,8 +6,9 @@ from .. import matrix as M
 from ..context import current
 from ..state import (CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_CLIENT_ATTRIB_DEPTH, MAX_LIGHTS,
                      MAX_LIST_NESTING, MAX_TEXTURE_UNITS, UNIT_CAPS)
-from ._entry import _entry, _entry_zero, _enum, _fail, _outside_begin
+from ._entry import _entry, _entry_zero, _enum, _fail, _output, _outside_begin
 from .arrays import _TYPES
+from .buffers import binding_query
 from .enable import _cap_key
 from .extensions import VERSION, extension_string
 from .raster import _HINT_TARGETS
@@ -166,7 +167,7 @@ def _query(ctx, pname):
     hint = state.hints.get(p) if p in _HINT_TARGETS else None
     if p in _HINT_TARGETS:
         return (hint or E.GL_DONT_CARE,)
-    return texture_query(ctx, p)
+    return binding_query(ctx, p) or texture_query(ctx, p)
 
 
 _ARRAY_QUERIES = {  # client array -> its glGet pnames for (size, type, stride)
@@ -209,16 +210,19 @@ def _to_int(values):
     return np.where(rounded > 2**31 - 1, rounded - 2**32, rounded)  # masks such as 0xFFFFFFFF read back as -1
 
 
+@_output
 @_entry
 def glGetFloatv(pname):
     return _get(pname, "glGetFloatv", np.float32, lambda v: v)
 
 
+@_output
 @_entry
 def glGetDoublev(pname):
     return _get(pname, "glGetDoublev", np.float64, lambda v: v)
 
 
+@_output
 @_entry
 def glGetIntegerv(pname):
     pname_value = int(pname)
@@ -227,6 +231,7 @@ def glGetIntegerv(pname):
     return _get(pname, "glGetIntegerv", np.int32, _to_int)
 
 
+@_output
 @_entry
 def glGetBooleanv(pname):
     return _get(pname, "glGetBooleanv", np.uint8, lambda v: v != 0)

@@ -3,7 +3,8 @@ line width, point size, fog, hints, glPush/PopAttrib, glFinish/glFlush."""
 from .. import enums as E
 from ..context import current
 from ..state import GLENV_TEXGEN_HINT, MAX_ATTRIB_DEPTH, pop_attrib, push_attrib
-from ._entry import _FACES, _entry, _enum, _fail, _int_to_float, _outside_begin, _recorded, _scalar_or_vector
+from ._entry import (_FACES, _entry, _enum, _fail, _int_to_float, _outside_begin, _padded, _recorded,
+                     _scalar_or_vector)
 
 
 _COMPARE = (E.GL_NEVER, E.GL_LESS, E.GL_EQUAL, E.GL_LEQUAL, E.GL_GREATER, E.GL_NOTEQUAL, E.GL_GEQUAL, E.GL_ALWAYS)
@@ -148,8 +149,7 @@ def _fog(ctx, pname, params):
     elif pname == E.GL_FOG_END:
         state.fog_end = params[0]
     elif pname == E.GL_FOG_COLOR:
-        if len(params) < 4:
-            raise TypeError("glFog(GL_FOG_COLOR) needs 4 values")
+        params = _padded(params, (0.0, 0.0, 0.0, 0.0), "glFog")  # a short colour: GL's default for the rest
         state.fog_color = tuple(min(max(v, 0.0), 1.0) for v in params[:4])
     elif pname in (E.GL_FOG_INDEX, E.GL_FOG_COORD_SRC):
         pass  # colour-index fog and fog coordinates are not modelled; accepted as GL does
@@ -162,6 +162,8 @@ def glFogf(pname, param):
 
 
 def glFogfv(pname, params):
+    """glFog with a vector; a vector shorter than GL reads gets GL's default for the missing components
+    (PyOpenGL passes the short array on and Mesa reads past it)."""
     _fog(int(pname), _scalar_or_vector(params))
 
 

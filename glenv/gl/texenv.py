@@ -4,7 +4,7 @@ import numpy as np
 from .. import enums as E
 from ..context import current
 from ..state import COMBINE_DEFAULTS, COMBINE_ORDER, MAX_TEXTURE_UNITS, combine_state  # noqa: F401 (exported)
-from ._entry import _entry, _enum, _fail, _outside_begin, _recorded, _scalar_or_vector, _unit
+from ._entry import _entry, _enum, _fail, _output, _outside_begin, _padded, _recorded, _scalar_or_vector, _unit
 
 
 _ENV_MODES = (E.GL_MODULATE, E.GL_REPLACE, E.GL_DECAL, E.GL_BLEND, E.GL_ADD, E.GL_COMBINE)
@@ -52,8 +52,7 @@ def _tex_env(ctx, function, target, pname, values, vector, integer):
         elif pname == E.GL_TEXTURE_ENV_COLOR:
             if not vector:
                 _fail(E.GL_INVALID_ENUM, function, "GL_TEXTURE_ENV_COLOR needs the vector form")
-            if len(values) < 4:
-                raise TypeError(f"{function}(GL_TEXTURE_ENV_COLOR) needs 4 values")
+            values = _padded(values, (0.0, 0.0, 0.0, 0.0), function)  # short: GL's default for the rest
             color = [v / 2147483647.0 for v in values[:4]] if integer else values[:4]
             unit.env_color = tuple(min(max(float(v), 0.0), 1.0) for v in color)
         else:
@@ -83,6 +82,8 @@ def glTexEnviv(target, pname, params):
 
 
 def glTexEnvfv(target, pname, params):
+    """glTexEnv with a vector; a vector shorter than GL reads gets GL's default for the missing components
+    (PyOpenGL passes the short array on and Mesa reads past it)."""
     _tex_env("glTexEnvfv", target, pname, _scalar_or_vector(params), True, False)
 
 
@@ -115,12 +116,14 @@ def _get_tex_env(function, target, pname):
     _fail(E.GL_INVALID_ENUM, function, f"{target:#x}/{pname:#x} is not a texture environment query")
 
 
+@_output
 @_entry
 def glGetTexEnvfv(target, pname):
     value = _get_tex_env("glGetTexEnvfv", target, pname)
     return np.asarray(value, np.float32) if isinstance(value, tuple) else np.float32(value)
 
 
+@_output
 @_entry
 def glGetTexEnviv(target, pname):
     value = _get_tex_env("glGetTexEnviv", target, pname)

@@ -4,7 +4,7 @@ import numpy as np
 from .. import enums as E
 from ..context import current
 from ..matrix import safe_inverse
-from ._entry import _entry, _fail, _outside_begin, _recorded, _scalar_or_vector, _unit
+from ._entry import _entry, _fail, _output, _outside_begin, _padded, _recorded, _scalar_or_vector, _unit
 
 
 _COORDS = {E.GL_S: 0, E.GL_T: 1, E.GL_R: 2, E.GL_Q: 3}
@@ -30,8 +30,9 @@ def _tex_gen(ctx, function, coord, pname, values, vector):
     elif pname in (E.GL_OBJECT_PLANE, E.GL_EYE_PLANE):
         if not vector:
             _fail(E.GL_INVALID_ENUM, function, "planes need the vector form")
-        if len(values) < 4:
-            raise TypeError(f"{function}: a plane needs 4 values")
+        # a short plane: GL's initial plane of the coordinate for the rest
+        values = _padded(values, ((1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0))[index] if index < 2 else (0.0,) * 4,
+                         function)
         plane = np.asarray(values[:4], np.float64)
         if pname == E.GL_OBJECT_PLANE:
             texgen.object_plane = tuple(float(v) for v in plane)
@@ -58,6 +59,8 @@ def glTexGeniv(coord, pname, params):
 
 
 def glTexGenfv(coord, pname, params):
+    """glTexGen with a vector (a plane); a vector shorter than GL reads gets GL's default for the missing components
+    (PyOpenGL passes the short array on and Mesa reads past it)."""
     _tex_gen("glTexGenfv", coord, pname, _scalar_or_vector(params), True)
 
 
@@ -88,18 +91,21 @@ def _get_tex_gen(function, coord, pname):
     _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texgen parameter")
 
 
+@_output
 @_entry
 def glGetTexGenfv(coord, pname):
     value = _get_tex_gen("glGetTexGenfv", coord, pname)
     return np.asarray(value, np.float32) if isinstance(value, tuple) else np.float32(value)
 
 
+@_output
 @_entry
 def glGetTexGendv(coord, pname):
     value = _get_tex_gen("glGetTexGendv", coord, pname)
     return np.asarray(value, np.float64) if isinstance(value, tuple) else np.float64(value)
 
 
+@_output
 @_entry
 def glGetTexGeniv(coord, pname):
     value = _get_tex_gen("glGetTexGeniv", coord, pname)

@@ -6,14 +6,14 @@ no side effect, then mutates the texture objects (glenv.texture). Image data is 
 glPixelStore unpack state (pixels.py), converted to RGBA as GL's pixel transfer does, and handed
 to the texture object as its base-format texel.
 """
-import ctypes
 
 import numpy as np
 
 from .. import enums as E
 from ..context import current
 from ..texture import BASE_FORMATS, CUBE_FACES, MAG_FILTERS, MIN_FILTERS, WRAP_MODES, LevelImage, expand
-from ._entry import _entry, _enum, _fail, _outside_begin, _recorded, _scalar_or_vector, _unit, _unit_of
+from ._entry import (_entry, _enum, _fail, _gen_names, _into, _names, _output, _outside_begin, _padded, _recorded, _scalar_or_vector,
+                     _unit, _unit_of)
 from .pixels import _FORMATS, _PIXEL_STORE, _TYPES, _check_format_type, _pack, decode_pixels
 
 MAX_TEXTURE_SIZE = 16384
@@ -45,32 +45,7 @@ def glGenTextures(n, textures=None):
     n = int(n)
     if n < 0:
         _fail(E.GL_INVALID_VALUE, "glGenTextures", "negative count")
-    names = ctx.textures.generate(n)
-    if textures is not None:
-        target = np.asarray(textures) if not isinstance(textures, ctypes.Array) else None
-        if target is None:
-            for i, name in enumerate(names):
-                textures[i] = name
-        else:
-            target.ravel()[:n] = names
-        return textures
-    if n == 1:
-        return names[0]
-    return np.asarray(names, dtype=np.uint32)
-
-
-def _names(args, function):
-    if len(args) == 2:
-        count, names = int(args[0]), args[1]
-        if count < 0:
-            _fail(E.GL_INVALID_VALUE, function, "negative count")
-        return [int(v) for v in np.asarray(names).ravel()[:count]]
-    if len(args) != 1:
-        raise TypeError(f"{function}(textures) or {function}(n, textures)")
-    names = args[0]
-    if isinstance(names, ctypes.Array):
-        names = list(names)
-    return [int(v) for v in np.atleast_1d(np.asarray(names)).ravel()]
+    return _gen_names(ctx.textures.generate(n), textures)
 
 
 @_entry
@@ -523,6 +498,8 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
         texels = texels.reshape(image.depth * image.height, image.width, 4)
     rgba = _texel_to_rgba(texels, image.base_format)
     data, values = _pack(rgba, fmt, gl_type, pack)
+    if array is not None:  # PyOpenGL's output array: GL's packed bytes written into it
+        return _into(array, np.frombuffer(data, values.dtype))
     if gl_type == E.GL_UNSIGNED_BYTE and outputType is bytes:
         return data
     # PyOpenGL allocates (width, height[, components]) and lets GL fill it row by row
@@ -570,11 +547,13 @@ def _level_parameter(function, target, level, pname):
     return 8 if _LEVEL_SIZES[pname] in _CHANNELS[image.base_format] else 0
 
 
+@_output
 @_entry
 def glGetTexLevelParameteriv(target, level, pname):
     return int(_level_parameter("glGetTexLevelParameteriv", target, level, pname))
 
 
+@_output
 @_entry
 def glGetTexLevelParameterfv(target, level, pname):
     return float(_level_parameter("glGetTexLevelParameterfv", target, level, pname))
@@ -599,8 +578,7 @@ def _tex_parameter(ctx, function, target, pname, values, vector, integer):
     if pname == E.GL_TEXTURE_BORDER_COLOR:
         if not vector:
             _fail(E.GL_INVALID_ENUM, function, "GL_TEXTURE_BORDER_COLOR needs the vector form")
-        if len(values) < 4:
-            raise TypeError(f"{function}(GL_TEXTURE_BORDER_COLOR) needs 4 values")
+        values = _padded(values, (0.0, 0.0, 0.0, 0.0), function)  # short: GL's default for the rest
         color = [v / 2147483647.0 for v in values[:4]] if integer else list(values[:4])
         setting = ("border_color", tuple(min(max(float(v), 0.0), 1.0) for v in color))
     elif pname in _SCALAR_PNAMES:
@@ -653,6 +631,8 @@ def glTexParameteriv(target, pname, params):
 
 
 def glTexParameterfv(target, pname, params):
+    """glTexParameter with a vector; a vector shorter than GL reads gets GL's default for the missing components
+    (PyOpenGL passes the short array on and Mesa reads past it)."""
     _tex_parameter("glTexParameterfv", target, pname, _scalar_or_vector(params), True, False)
 
 
@@ -684,12 +664,14 @@ def _get_tex_parameter(function, target, pname):
     return table[pname]
 
 
+@_output
 @_entry
 def glGetTexParameterfv(target, pname):
     value = _get_tex_parameter("glGetTexParameterfv", target, pname)
     return np.asarray(value, np.float32) if isinstance(value, tuple) else np.float32(value)
 
 
+@_output
 @_entry
 def glGetTexParameteriv(target, pname):
     value = _get_tex_parameter("glGetTexParameteriv", target, pname)
