@@ -183,6 +183,7 @@ def draw():
     glDrawRangeElements(GL_TRIANGLES, 3, 1, 3, GL_UNSIGNED_BYTE, np.zeros(3, np.uint8))
     record("range-end-before-start", int(glGetError()))
     record("version", glGetString(GL_VERSION).split()[0][:3] >= b"1.5")
+    record("granularity", [round(float(glGetFloatv(p)), 6) for p in (GL_LINE_WIDTH_GRANULARITY, GL_POINT_SIZE_GRANULARITY)])
 '''
 
 

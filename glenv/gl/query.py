@@ -135,6 +135,8 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_SUBPIXEL_BITS: lambda ctx, state: (8,),
     E.GL_POINT_SIZE_RANGE: lambda ctx, state: (1.0, 255.0),
     E.GL_LINE_WIDTH_RANGE: lambda ctx, state: (1.0, 255.0),
+    E.GL_LINE_WIDTH_GRANULARITY: lambda ctx, state: (0.1,),
+    E.GL_POINT_SIZE_GRANULARITY: lambda ctx, state: (0.1,),
     E.GL_ALIASED_POINT_SIZE_RANGE: lambda ctx, state: (1.0, 255.0),
     E.GL_ALIASED_LINE_WIDTH_RANGE: lambda ctx, state: (1.0, 255.0),
     E.GL_RED_BITS: lambda ctx, state: (8,), E.GL_GREEN_BITS: lambda ctx, state: (8,), E.GL_BLUE_BITS: lambda ctx, state: (8,),
