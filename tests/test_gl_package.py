@@ -63,8 +63,8 @@ EXPORTS_BEFORE_PACKAGE = """
     pop_attrib push_attrib safe_inverse sys texture_query
 """.split()
 
-CHAPTERS = ("enable", "matrix", "raster", "immediate", "lighting", "arrays", "lists", "query", "pixels",
-            "texture", "texenv", "texgen")
+CHAPTERS = ("enable", "matrix", "raster", "immediate", "lighting", "arrays", "buffers", "lists", "query", "pixels",
+            "texture", "texenv", "texgen", "datatypes", "extensions")
 
 
 def _star(module="glenv.gl"):
@@ -96,7 +96,7 @@ def test_each_entry_point_lives_in_its_chapter():
              "glPixelStorei": "pixels", "glReadPixels": "pixels", "glGetFloatv": "query",
              "glIsEnabled": "query", "glGetError": "query", "glNewList": "lists", "glDrawArrays": "arrays",
              "glLightfv": "lighting", "glBegin": "immediate", "glRectf": "immediate", "glClear": "raster",
-             "glPushAttrib": "raster", "glRotatef": "matrix", "glEnable": "enable"}
+             "glPushAttrib": "raster", "glRotatef": "matrix", "glEnable": "enable", "glBindBuffer": "buffers"}
     for name, chapter in where.items():
         assert getattr(gl, name).__module__ == f"glenv.gl.{chapter}", name
 

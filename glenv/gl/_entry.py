@@ -205,9 +205,17 @@ def _typed(pointer, dtype):
     return np.ascontiguousarray(pointer, dtype=dtype)
 
 
-def _text(value):
-    """Strings as PyOpenGL takes them: bytes, or str (encoded as UTF-8)."""
-    return value.encode("utf-8") if isinstance(value, str) else bytes(value)
+def as_8_bit(x, encoding="utf-8"):
+    """Strings as PyOpenGL takes them (OpenGL._bytes.as_8_bit, which its GL module exports too):
+    bytes kept, str encoded, anything else str()-ed then encoded."""
+    if isinstance(x, str):
+        return x.encode(encoding)
+    if isinstance(x, bytes):
+        return x
+    return str(x).encode(encoding)
+
+
+bytes, unicode = bytes, str  # PyOpenGL's GL module exports these names too
 
 
 def _scalar_or_vector(params):

@@ -7,7 +7,7 @@ from ..errors import GLError
 from ..lists import DrawOp, ListCompiler
 from ..state import MAX_LIST_NESTING
 from . import _entry as _machinery
-from ._entry import _Silenced, _entry, _entry_zero, _enum, _fail, _outside_begin, _recorded
+from ._entry import _Silenced, _entry, _entry_zero, _enum, _fail, _outside_begin, _recorded, as_8_bit
 from .arrays import _TYPES
 
 
@@ -107,12 +107,12 @@ def glCallLists(*args):
         if dtype is None:
             _fail(E.GL_INVALID_ENUM, "glCallLists", f"{int(type_):#x} is not a list-name type")
         if isinstance(lists, (bytes, str)):
-            lists = list(lists.encode() if isinstance(lists, str) else lists)
+            lists = list(as_8_bit(lists))
         names = np.asarray(lists).astype(dtype).ravel()[:int(count)]
     else:
         lists = args[0]
         if isinstance(lists, (bytes, str)):
-            lists = list(lists.encode() if isinstance(lists, str) else lists)
+            lists = list(as_8_bit(lists))
         names = np.asarray(lists).ravel()
     for name in names:
         _call_list(ctx, ctx.list_base + int(name), "glCallLists")

@@ -1,23 +1,14 @@
 """`OpenGL._bytes`: PyOpenGL's text/bytes helpers, with its behaviour."""
 import sys
 
+from ..gl._entry import as_8_bit, bytes, unicode  # noqa: F401 (the one conversion glenv.gl uses too)
+
 STR_IS_BYTES = False
 STR_IS_UNICODE = True
-bytes = bytes
-unicode = str
 long = int
 integer_types = (int,)
 maxsize = sys.maxsize
 _NULL_8_BYTE = b"\000"
-
-
-def as_8_bit(x, encoding="utf-8"):
-    """`x` as bytes: text is encoded, bytes kept, anything else str()-ed then encoded."""
-    if isinstance(x, str):
-        return x.encode(encoding)
-    if isinstance(x, bytes):
-        return x
-    return str(x).encode(encoding)
 
 
 def as_str(x, encoding="utf-8"):
