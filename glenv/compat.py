@@ -21,6 +21,7 @@ _ALIASES = {
     "OpenGL.GLUT": "glenv.glut",
     "OpenGL.GLUT.freeglut": "glenv.glut",  # freeglut's additions live in glenv.glut itself
     "OpenGL.raw.GL": "glenv.gl",
+    "OpenGL.raw.GL._types": "glenv.pyopengl.constants",
     "OpenGL.raw.GLU": "glenv.glu",
     "OpenGL.raw.GLUT": "glenv.glut",
 }

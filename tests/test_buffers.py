@@ -60,7 +60,8 @@ SCENES = {
         glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 8, index.nbytes, index)
         glDrawRangeElements(GL_TRIANGLES, 0, 3, 6, GL_UNSIGNED_BYTE, ctypes.c_void_p(8))
         record("size", int(glGetBufferParameteriv(GL_ELEMENT_ARRAY_BUFFER, GL_BUFFER_SIZE)))
-        record("back", [float(v) for v in np.frombuffer(bytes(glGetBufferSubData(GL_ARRAY_BUFFER, 12, 12)), np.float32)])
+        back = glGetBufferSubData(GL_ARRAY_BUFFER, 12, 12)
+        record("back", [float(v) for v in np.frombuffer(bytes(back), np.float32)])
     ''',
     # PyOpenGL's VBO helper, bound as a context manager, with `vbo + offset`
     "vbo-helper": '''
@@ -71,6 +72,19 @@ SCENES = {
             glColorPointer(3, GL_FLOAT, 24, buffer + 12)
             glDrawArrays(GL_TRIANGLE_FAN, 0, 4)
         record("unbound", int(glGetIntegerv(GL_ARRAY_BUFFER_BINDING)))
+    ''',
+    # a slice assigned after the first bind reaches the GL at the next bind (glBufferSubData)
+    "vbo-slice-update": '''
+        buffer = vbo.VBO(data, usage=GL_STREAM_DRAW)
+        buffer.bind()
+        buffer[1:3] = np.array([(0.9, -0.6, 0, 1, 1, 1), (0.6, 0.9, 0, 1, 0, 1)], np.float32)
+        buffer.bind()
+        glEnableClientState(GL_VERTEX_ARRAY); glEnableClientState(GL_COLOR_ARRAY)
+        glVertexPointer(3, GL_FLOAT, 24, buffer)
+        glColorPointer(3, GL_FLOAT, 24, buffer + 12)
+        glDrawArrays(GL_TRIANGLE_FAN, 0, 4)
+        buffer.unbind()
+        record("size", len(buffer))
     ''',
     # writes through glMapBuffer's pointer, interleaved arrays from the buffer
     "map-and-interleaved": '''

@@ -40,6 +40,8 @@ def test_every_import_form_of_real_programs_resolves():
         from OpenGL.constants import GLfloat
         from OpenGL.arrays import vbo, ArrayDatatype, GLfloatArray
         from OpenGL.error import GLError, NullFunctionError
+        from OpenGL.raw.GL._types import GLfloat_3
+        from OpenGL.raw.GL.VERSION.GL_1_1 import glBindTexture
         version = OpenGL.__version__
     """)
     import glenv.gl as gl
@@ -51,6 +53,7 @@ def test_every_import_form_of_real_programs_resolves():
     assert ns["gl15"].glInitGl15VERSION() is True and ns["gl15"].glGenBuffers is gl.glGenBuffers
     assert ns["as_8_bit"]("abc") == b"abc" and ns["as_8_bit"](b"x") == b"x" and ns["as_8_bit"](3) == b"3"
     assert ns["GLfloat"] is ctypes.c_float and ns["GLError"] is glenv.GLError
+    assert ns["GLfloat_3"] is gl.GLfloat_3 and ns["glBindTexture"] is gl.glBindTexture
     assert ns["version"].startswith("3.1")
     # what glenv does not emulate imports, tests false and says what is missing when called
     assert ns["glInitShaderObjectsARB"]() is False and ns["glInitFogCoordEXT"]() is False
@@ -121,6 +124,16 @@ def test_output_arrays(glenv_ctx):
     gl.glTranslatef(1, 2, 3)
     gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX, matrix)
     assert list(matrix)[12:15] == [1.0, 2.0, 3.0]
+    gl.glClearColor(1.0, 0.5, 0.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    pixels = np.zeros((2, 2, 4), np.uint8)
+    assert gl.glReadPixels(0, 0, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, pixels) is pixels
+    assert pixels[1, 1].tolist() == [255, 128, 0, 255]
+    gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(range(8)))
+    texels = (gl.GLubyte * 8)()
+    gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, texels)
+    assert list(texels) == list(range(8))
     light = [0.0] * 4
     assert gl.glGetLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, light) == [1.0, 1.0, 1.0, 1.0]
     gl.error_checking = False
@@ -155,7 +168,8 @@ def test_typed_pointer_variants(glenv_ctx):
     gl.glVertexPointerd(np.zeros((4, 3)))
     assert (gl.glGetIntegerv(gl.GL_VERTEX_ARRAY_TYPE), gl.glGetIntegerv(gl.GL_VERTEX_ARRAY_SIZE)) == (gl.GL_DOUBLE, 3)
     gl.glColorPointerub(np.zeros((4, 4)))
-    assert (gl.glGetIntegerv(gl.GL_COLOR_ARRAY_TYPE), gl.glGetIntegerv(gl.GL_COLOR_ARRAY_SIZE)) == (gl.GL_UNSIGNED_BYTE, 4)
+    assert gl.glGetIntegerv(gl.GL_COLOR_ARRAY_TYPE) == gl.GL_UNSIGNED_BYTE
+    assert gl.glGetIntegerv(gl.GL_COLOR_ARRAY_SIZE) == 4
     gl.glNormalPointerb(np.zeros((4, 3)))
     assert gl.glGetIntegerv(gl.GL_NORMAL_ARRAY_TYPE) == gl.GL_BYTE
     gl.glTexCoordPointers(np.zeros((4, 2)))

@@ -277,8 +277,8 @@ def glInterleavedArrays(format, stride, pointer):
     def place(kind, count, dtype, width):
         nonlocal offset
         if raw is None:  # into the bound buffer, read when drawn
-            ctx.client_arrays[kind] = ClientArray(count, dtype, stride, BufferOffset(source.buffer, source.offset + offset),
-                                                  source.buffer.name)
+            data = BufferOffset(source.buffer, source.offset + offset)
+            ctx.client_arrays[kind] = ClientArray(count, dtype, stride, data, source.buffer.name)
         else:
             ctx.client_arrays[kind] = ClientArray(count, dtype, stride, raw[offset:])
         ctx.client_enables.add(kind)

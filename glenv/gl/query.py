@@ -59,7 +59,8 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     # ARB_transpose_matrix: the same matrices row-major
     E.GL_TRANSPOSE_MODELVIEW_MATRIX: lambda ctx, state: np.ascontiguousarray(state.modelview.top),
     E.GL_TRANSPOSE_PROJECTION_MATRIX: lambda ctx, state: np.ascontiguousarray(state.projection.top),
-    E.GL_TRANSPOSE_TEXTURE_MATRIX: lambda ctx, state: np.ascontiguousarray(state.texture_matrices[state.active_texture].top),
+    E.GL_TRANSPOSE_TEXTURE_MATRIX:
+        lambda ctx, state: np.ascontiguousarray(state.texture_matrices[state.active_texture].top),
     E.GL_MODELVIEW_STACK_DEPTH: lambda ctx, state: (state.modelview.depth,),
     E.GL_PROJECTION_STACK_DEPTH: lambda ctx, state: (state.projection.depth,),
     E.GL_TEXTURE_STACK_DEPTH: lambda ctx, state: (state.texture_matrices[state.active_texture].depth,),
