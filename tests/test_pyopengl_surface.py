@@ -42,6 +42,7 @@ def test_every_import_form_of_real_programs_resolves():
         from OpenGL.error import GLError, NullFunctionError
         from OpenGL.raw.GL._types import GLfloat_3
         from OpenGL.raw.GL.VERSION.GL_1_1 import glBindTexture
+        from OpenGL.extensions import hasGLExtension
         version = OpenGL.__version__
     """)
     import glenv.gl as gl
@@ -54,6 +55,8 @@ def test_every_import_form_of_real_programs_resolves():
     assert ns["as_8_bit"]("abc") == b"abc" and ns["as_8_bit"](b"x") == b"x" and ns["as_8_bit"](3) == b"3"
     assert ns["GLfloat"] is ctypes.c_float and ns["GLError"] is glenv.GLError
     assert ns["GLfloat_3"] is gl.GLfloat_3 and ns["glBindTexture"] is gl.glBindTexture
+    assert ns["hasGLExtension"](b"GL_ARB_multitexture") and not ns["hasGLExtension"]("GL_EXT_fog_coord")
+    assert ns["hasGLExtension"]("GL_VERSION_1_5") and not ns["hasGLExtension"]("GL_VERSION_2_0")
     assert ns["version"].startswith("3.1")
     # what glenv does not emulate imports, tests false and says what is missing when called
     assert ns["glInitShaderObjectsARB"]() is False and ns["glInitFogCoordEXT"]() is False
