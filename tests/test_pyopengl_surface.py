@@ -212,3 +212,29 @@ def test_new_entry_points_agree_with_mesa(oracle):
     assert ours.error is None, ours.error
     assert ours.records == mesa.records
     assert mesa.records["modelview"][12:15] == [5.0, 6.0, 7.0] and mesa.records["anisotropy-below-one"] == 0x501
+
+
+def test_glenv_run_names_glsl_as_what_a_shader_program_misses(tmp_path, capsys):
+    from glenv import cli
+
+    program = tmp_path / "shader_program.py"
+    program.write_text(textwrap.dedent("""
+        import sys
+        from OpenGL.GL import *
+        from OpenGL.GLUT import *
+        from OpenGL.GL import shaders
+
+        def display():
+            shaders.compileShader("void main() { gl_FragColor = vec4(1.0); }", GL_FRAGMENT_SHADER)
+            glutSwapBuffers()
+
+        glutInit(sys.argv)
+        glutCreateWindow(b"shaders")
+        glutDisplayFunc(display)
+        glutMainLoop()
+    """))
+    out = tmp_path / "frame.png"
+    assert cli.main(["run", str(program), "--size", "32x24", "-o", str(out)]) != 0
+    message = capsys.readouterr().err.strip().splitlines()[-1]
+    assert "NullFunctionError" in message and "GLSL" in message and "shader_program.py" in message
+    assert not out.exists()  # no half-written output
