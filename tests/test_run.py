@@ -473,7 +473,7 @@ def test_stroke_text_on_glenv_matches_freeglut(xvfb, tmp_path):
 def test_bitmap_text_on_glenv_matches_freeglut(xvfb, tmp_path):
     from glenv import gl
 
-    if not hasattr(gl, "glBitmap") or not hasattr(gl, "glRasterPos2f"):
+    if not getattr(gl, "glBitmap", None) or not getattr(gl, "glRasterPos2f", None):  # null functions are false
         pytest.skip("glenv.gl has no glBitmap / glRasterPos yet: bitmap text is checked on Mesa's GL above")
     theirs, _ = freeglut_reference(xvfb, tmp_path, "bitmap_text.py", size=(200, 150))
     ours = run_on_glenv(tmp_path, "bitmap_text.py", 1, size=(200, 150))

@@ -96,9 +96,9 @@ _UNPACK = ((E.GL_UNPACK_SWAP_BYTES, 0), (E.GL_UNPACK_LSB_FIRST, 0), (E.GL_UNPACK
 def _with_unpack_state(gl, draw):
     """freeglut's pixel-store bracket: glPushClientAttrib where GL has it, else its own
     save-and-restore branch (fg_font.c's non-GL-1.1 code) through glGetIntegerv."""
-    push = getattr(gl, "glPushClientAttrib", None)
+    push = getattr(gl, "glPushClientAttrib", None)  # a null function (false) where GL lacks it, as PyOpenGL's
     saved = None
-    if push is not None:
+    if push:
         push(E.GL_CLIENT_PIXEL_STORE_BIT)
     else:
         saved = [(pname, int(np.asarray(gl.glGetIntegerv(pname)).reshape(-1)[0])) for pname, _ in _UNPACK]
@@ -107,7 +107,7 @@ def _with_unpack_state(gl, draw):
             gl.glPixelStorei(pname, value)
         draw()
     finally:
-        if push is not None:
+        if push:
             gl.glPopClientAttrib()
         else:
             for pname, value in saved:
