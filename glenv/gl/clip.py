@@ -10,7 +10,7 @@ from .. import enums as E
 from ..context import current
 from ..matrix import safe_inverse
 from ..state import MAX_CLIP_PLANES
-from ._entry import _entry, _fail, _floats, _outside_begin, _recorded
+from ._entry import _entry, _fail, _floats, _output, _outside_begin, _recorded
 
 
 def _plane_index(plane, function):
@@ -34,6 +34,7 @@ def glClipPlane(plane, equation):
     _clip_plane(plane, _floats(equation, 4, "glClipPlane"))
 
 
+@_output
 @_entry
 def glGetClipPlane(plane):
     """The eye-space plane as four doubles (PyOpenGL returns an array)."""

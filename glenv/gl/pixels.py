@@ -7,7 +7,7 @@ import numpy as np
 from .. import enums as E
 from ..context import current
 from ..state import PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS
-from ._entry import _entry, _enum, _fail, _into, _outside_begin, _recorded
+from ._entry import _entry, _enum, _fail, _into, _output, _outside_begin, _recorded
 
 
 # pixel formats: components and how they become RGBA (index into the group, or a constant)
@@ -279,6 +279,7 @@ def glPixelMapusv(map, mapsize, values=None):
     _pixel_map(map, _map_values("glPixelMapusv", mapsize, values, scale))
 
 
+@_output
 @_entry
 def glGetPixelMapfv(map):
     ctx = current()
@@ -289,6 +290,7 @@ def glGetPixelMapfv(map):
     return np.asarray(values, np.float32)
 
 
+@_output
 @_entry
 def glGetPixelMapuiv(map):
     values = glGetPixelMapfv(map)
