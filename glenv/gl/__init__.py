@@ -17,7 +17,7 @@ from ..enums import *  # noqa: F401,F403  (PyOpenGL exports every GL_ constant)
 from . import _entry
 from ._entry import *  # noqa: F401,F403  (the ctypes GL types, GLError, error_checking)
 
-# the chapters, one line each
+# the chapters, one line each (before the null-function fill below, which only fills gaps)
 from .enable import *  # noqa: F401,F403
 from .matrix import *  # noqa: F401,F403
 from .raster import *  # noqa: F401,F403
