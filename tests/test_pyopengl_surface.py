@@ -99,7 +99,7 @@ def test_extension_table_is_honest():
 def test_functions_no_chapter_has_are_null_functions():
     import glenv.gl as gl
 
-    assert not gl.glLineStipple and not gl.glCreateShader
+    assert not gl.glIndexf and not gl.glCreateShader  # colour-index mode and GLSL: not emulated
     with pytest.raises(NullFunctionError, match="glCreateShader"):
         gl.glCreateShader(gl.GL_VERTEX_SHADER)
     assert gl.glBegin and callable(gl.glBegin)
