@@ -12,7 +12,7 @@ from . import enums as E
 from .matrix import MatrixStack
 
 MAX_LIGHTS = 8
-MAX_TEXTURE_UNITS = 4
+MAX_TEXTURE_UNITS = 8  # Mesa's GL_MAX_TEXTURE_UNITS (fixed function)
 MAX_MODELVIEW_DEPTH = 32
 MAX_PROJECTION_DEPTH = 32
 MAX_TEXTURE_DEPTH = 10

@@ -67,6 +67,50 @@ uniform UNIT3_SAMPLER u_sampler3;
 #define TEXCOORD3 v_texcoord3
 #endif
 #endif
+#if UNIT4_TARGET
+in vec4 v_texcoord4;
+uniform UNIT4_SAMPLER u_sampler4;
+#if SPRITE_UNITS & 16
+#define TEXCOORD4 vec4(gl_PointCoord, 0.0, 1.0)  // GL_COORD_REPLACE
+#elif UNIT4_AFFINE
+#define TEXCOORD4 vec4(v_texcoord4.xyz, 1.0)  // q is 1 at every vertex: no division
+#else
+#define TEXCOORD4 v_texcoord4
+#endif
+#endif
+#if UNIT5_TARGET
+in vec4 v_texcoord5;
+uniform UNIT5_SAMPLER u_sampler5;
+#if SPRITE_UNITS & 32
+#define TEXCOORD5 vec4(gl_PointCoord, 0.0, 1.0)  // GL_COORD_REPLACE
+#elif UNIT5_AFFINE
+#define TEXCOORD5 vec4(v_texcoord5.xyz, 1.0)  // q is 1 at every vertex: no division
+#else
+#define TEXCOORD5 v_texcoord5
+#endif
+#endif
+#if UNIT6_TARGET
+in vec4 v_texcoord6;
+uniform UNIT6_SAMPLER u_sampler6;
+#if SPRITE_UNITS & 64
+#define TEXCOORD6 vec4(gl_PointCoord, 0.0, 1.0)  // GL_COORD_REPLACE
+#elif UNIT6_AFFINE
+#define TEXCOORD6 vec4(v_texcoord6.xyz, 1.0)  // q is 1 at every vertex: no division
+#else
+#define TEXCOORD6 v_texcoord6
+#endif
+#endif
+#if UNIT7_TARGET
+in vec4 v_texcoord7;
+uniform UNIT7_SAMPLER u_sampler7;
+#if SPRITE_UNITS & 128
+#define TEXCOORD7 vec4(gl_PointCoord, 0.0, 1.0)  // GL_COORD_REPLACE
+#elif UNIT7_AFFINE
+#define TEXCOORD7 vec4(v_texcoord7.xyz, 1.0)  // q is 1 at every vertex: no division
+#else
+#define TEXCOORD7 v_texcoord7
+#endif
+#endif
 
 #if PIXELS
 uniform sampler2D u_pixels;  // the rectangle's RGBA image, its bitmap mask or depth in .r
@@ -144,7 +188,7 @@ void main() {
     vec4 color = v_color;
 #endif
     vec4 primary_color = color;  // GL_PRIMARY_COLOR for GL_COMBINE
-    mat4 crossbar = mat4(0.0);  // each unit's texture sample, for GL_TEXTUREn combine sources
+    vec4 crossbar[8] = vec4[8](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));  // each unit's texture sample, for GL_TEXTUREn combine sources
 #if CROSSBAR && UNIT0_TARGET
     CROSSBAR_SAMPLE(0, u_sampler0, TEXCOORD0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_CLAMP);
 #endif
@@ -156,6 +200,18 @@ void main() {
 #endif
 #if CROSSBAR && UNIT3_TARGET
     CROSSBAR_SAMPLE(3, u_sampler3, TEXCOORD3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_CLAMP);
+#endif
+#if CROSSBAR && UNIT4_TARGET
+    CROSSBAR_SAMPLE(4, u_sampler4, TEXCOORD4, UNIT4_FRAGMENT_TEXGEN, UNIT4_FRAGMENT, UNIT4_CLAMP);
+#endif
+#if CROSSBAR && UNIT5_TARGET
+    CROSSBAR_SAMPLE(5, u_sampler5, TEXCOORD5, UNIT5_FRAGMENT_TEXGEN, UNIT5_FRAGMENT, UNIT5_CLAMP);
+#endif
+#if CROSSBAR && UNIT6_TARGET
+    CROSSBAR_SAMPLE(6, u_sampler6, TEXCOORD6, UNIT6_FRAGMENT_TEXGEN, UNIT6_FRAGMENT, UNIT6_CLAMP);
+#endif
+#if CROSSBAR && UNIT7_TARGET
+    CROSSBAR_SAMPLE(7, u_sampler7, TEXCOORD7, UNIT7_FRAGMENT_TEXGEN, UNIT7_FRAGMENT, UNIT7_CLAMP);
 #endif
 #if UNIT0_TARGET && UNIT0_COMBINE
     APPLY_COMBINE(0, u_sampler0, TEXCOORD0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_CLAMP,
@@ -184,6 +240,34 @@ void main() {
 #elif UNIT3_TARGET
     APPLY_UNIT(3, u_sampler3, TEXCOORD3, UNIT3_FRAGMENT_TEXGEN, UNIT3_FRAGMENT, UNIT3_ENV, UNIT3_FORMAT,
                UNIT3_CLAMP);
+#endif
+#if UNIT4_TARGET && UNIT4_COMBINE
+    APPLY_COMBINE(4, u_sampler4, TEXCOORD4, UNIT4_FRAGMENT_TEXGEN, UNIT4_FRAGMENT, UNIT4_CLAMP,
+                  UNIT4_COMBINE_ARGS);
+#elif UNIT4_TARGET
+    APPLY_UNIT(4, u_sampler4, TEXCOORD4, UNIT4_FRAGMENT_TEXGEN, UNIT4_FRAGMENT, UNIT4_ENV, UNIT4_FORMAT,
+               UNIT4_CLAMP);
+#endif
+#if UNIT5_TARGET && UNIT5_COMBINE
+    APPLY_COMBINE(5, u_sampler5, TEXCOORD5, UNIT5_FRAGMENT_TEXGEN, UNIT5_FRAGMENT, UNIT5_CLAMP,
+                  UNIT5_COMBINE_ARGS);
+#elif UNIT5_TARGET
+    APPLY_UNIT(5, u_sampler5, TEXCOORD5, UNIT5_FRAGMENT_TEXGEN, UNIT5_FRAGMENT, UNIT5_ENV, UNIT5_FORMAT,
+               UNIT5_CLAMP);
+#endif
+#if UNIT6_TARGET && UNIT6_COMBINE
+    APPLY_COMBINE(6, u_sampler6, TEXCOORD6, UNIT6_FRAGMENT_TEXGEN, UNIT6_FRAGMENT, UNIT6_CLAMP,
+                  UNIT6_COMBINE_ARGS);
+#elif UNIT6_TARGET
+    APPLY_UNIT(6, u_sampler6, TEXCOORD6, UNIT6_FRAGMENT_TEXGEN, UNIT6_FRAGMENT, UNIT6_ENV, UNIT6_FORMAT,
+               UNIT6_CLAMP);
+#endif
+#if UNIT7_TARGET && UNIT7_COMBINE
+    APPLY_COMBINE(7, u_sampler7, TEXCOORD7, UNIT7_FRAGMENT_TEXGEN, UNIT7_FRAGMENT, UNIT7_CLAMP,
+                  UNIT7_COMBINE_ARGS);
+#elif UNIT7_TARGET
+    APPLY_UNIT(7, u_sampler7, TEXCOORD7, UNIT7_FRAGMENT_TEXGEN, UNIT7_FRAGMENT, UNIT7_ENV, UNIT7_FORMAT,
+               UNIT7_CLAMP);
 #endif
 #if FOG
     float fog_factor;

@@ -20,6 +20,18 @@ in vec4 a_texcoord2;
 #if NUM_UNITS > 3
 in vec4 a_texcoord3;
 #endif
+#if NUM_UNITS > 4
+in vec4 a_texcoord4;
+#endif
+#if NUM_UNITS > 5
+in vec4 a_texcoord5;
+#endif
+#if NUM_UNITS > 6
+in vec4 a_texcoord6;
+#endif
+#if NUM_UNITS > 7
+in vec4 a_texcoord7;
+#endif
 
 uniform mat4 u_modelview;
 uniform mat4 u_projection;
@@ -71,6 +83,18 @@ out vec4 v_texcoord2;
 #if NUM_UNITS > 3
 out vec4 v_texcoord3;
 #endif
+#if NUM_UNITS > 4
+out vec4 v_texcoord4;
+#endif
+#if NUM_UNITS > 5
+out vec4 v_texcoord5;
+#endif
+#if NUM_UNITS > 6
+out vec4 v_texcoord6;
+#endif
+#if NUM_UNITS > 7
+out vec4 v_texcoord7;
+#endif
 
 #if NEEDS_NORMAL
 vec3 eye_normal(vec3 n_obj) {
@@ -111,6 +135,18 @@ void main() {
 #endif
 #if NUM_UNITS > 3
     v_texcoord3 = a_texcoord3;
+#endif
+#if NUM_UNITS > 4
+    v_texcoord4 = a_texcoord4;
+#endif
+#if NUM_UNITS > 5
+    v_texcoord5 = a_texcoord5;
+#endif
+#if NUM_UNITS > 6
+    v_texcoord6 = a_texcoord6;
+#endif
+#if NUM_UNITS > 7
+    v_texcoord7 = a_texcoord7;
 #endif
 #else
     vec4 eye = u_modelview * a_position;
@@ -190,6 +226,18 @@ void main() {
 #endif
 #if NUM_UNITS > 3
     v_texcoord3 = UNIT_TEXCOORD(3, a_texcoord3, UNIT3_VERTEX_TEXGEN, !UNIT3_FRAGMENT);
+#endif
+#if NUM_UNITS > 4
+    v_texcoord4 = UNIT_TEXCOORD(4, a_texcoord4, UNIT4_VERTEX_TEXGEN, !UNIT4_FRAGMENT);
+#endif
+#if NUM_UNITS > 5
+    v_texcoord5 = UNIT_TEXCOORD(5, a_texcoord5, UNIT5_VERTEX_TEXGEN, !UNIT5_FRAGMENT);
+#endif
+#if NUM_UNITS > 6
+    v_texcoord6 = UNIT_TEXCOORD(6, a_texcoord6, UNIT6_VERTEX_TEXGEN, !UNIT6_FRAGMENT);
+#endif
+#if NUM_UNITS > 7
+    v_texcoord7 = UNIT_TEXCOORD(7, a_texcoord7, UNIT7_VERTEX_TEXGEN, !UNIT7_FRAGMENT);
 #endif
 #endif  // PIXELS
 }

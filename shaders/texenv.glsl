@@ -58,11 +58,11 @@ vec4 texenv(vec4 cp, vec4 cs, vec4 cc, int mode, int format) {
 
 #define SRC_TEXTURE0 0x84C0
 // `crossbar` holds every unit's texture sample (ARB_texture_env_crossbar: GL_TEXTUREn sources)
-vec4 combine_source(int source, vec4 previous, vec4 primary, vec4 cs, vec4 cc, mat4 crossbar) {
+vec4 combine_source(int source, vec4 previous, vec4 primary, vec4 cs, vec4 cc, vec4 crossbar[8]) {
     if (source == SRC_TEXTURE) return cs;
     if (source == SRC_CONSTANT) return cc;
     if (source == SRC_PRIMARY_COLOR) return primary;
-    if (source >= SRC_TEXTURE0 && source < SRC_TEXTURE0 + 4) return crossbar[source - SRC_TEXTURE0];
+    if (source >= SRC_TEXTURE0 && source < SRC_TEXTURE0 + 8) return crossbar[source - SRC_TEXTURE0];
     return previous;
 }
 
@@ -75,7 +75,7 @@ vec3 combine_rgb_operand(vec4 v, int op) {
 
 float combine_alpha_operand(vec4 v, int op) { return op == OP_SRC_ALPHA ? v.a : 1.0 - v.a; }
 
-vec4 texenv_combine(vec4 previous, vec4 primary, vec4 cs, vec4 cc, mat4 crossbar, int mode_rgb, int mode_alpha,
+vec4 texenv_combine(vec4 previous, vec4 primary, vec4 cs, vec4 cc, vec4 crossbar[8], int mode_rgb, int mode_alpha,
                     ivec3 src_rgb, ivec3 src_alpha, ivec3 op_rgb, ivec3 op_alpha, float scale_rgb, float scale_alpha) {
     vec3 a0 = combine_rgb_operand(combine_source(src_rgb.x, previous, primary, cs, cc, crossbar), op_rgb.x);
     vec3 a1 = combine_rgb_operand(combine_source(src_rgb.y, previous, primary, cs, cc, crossbar), op_rgb.y);

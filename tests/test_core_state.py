@@ -122,11 +122,7 @@ LIMITS = ["GL_MAX_LIGHTS", "GL_MAX_MODELVIEW_STACK_DEPTH", "GL_MAX_PROJECTION_ST
 
 
 # glenv's fixed-function shaders have 4 texture units (shaders/ff.vert); Mesa reports 8.
-_UNITS_GAP = pytest.mark.xfail(strict=True, reason="glenv implements 4 texture units, Mesa 8")
-
-
-@pytest.mark.parametrize("limit", [pytest.param(l, marks=_UNITS_GAP) if l == "GL_MAX_TEXTURE_UNITS" else l
-                                   for l in LIMITS])
+@pytest.mark.parametrize("limit", LIMITS)
 def test_limits_match_mesa(limit):
     records_of(f"record('{limit}', glGetIntegerv({limit})); record('f', glGetFloatv({limit}))")
 
