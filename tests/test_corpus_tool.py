@@ -1,0 +1,124 @@
+"""tools/corpus.py on a folder of our own tiny programs: statuses, the report, the cache."""
+import ctypes.util
+import json
+import shutil
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+TOOL = REPO / "tools" / "corpus.py"
+
+pytestmark = [
+    pytest.mark.skipif(shutil.which("Xvfb") is None, reason="Xvfb is not installed (the Mesa reference runs on it)"),
+    pytest.mark.skipif(ctypes.util.find_library("glut") is None, reason="freeglut (libglut) is not installed"),
+]
+
+HEADER = """\
+import sys
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+"""
+
+GOOD = HEADER + """
+def display():
+    glClearColor(0.2, 0.3, 0.4, 1.0)
+    glClear(GL_COLOR_BUFFER_BIT)
+    glColor3f(1.0, 0.5, 0.0)
+    glBegin(GL_TRIANGLES)
+    glVertex2f(-0.5, -0.5); glVertex2f(0.5, -0.5); glVertex2f(0.0, 0.5)
+    glEnd()
+    glutSwapBuffers()
+
+glutInit(sys.argv)
+glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB)
+glutInitWindowSize(50, 50)
+glutCreateWindow(b"good")
+glutDisplayFunc(display)
+glutMainLoop()
+"""
+
+# raises under glenv only: glenv maps OpenGL.GL to its own package
+BAD = HEADER + """
+import OpenGL.GL
+
+def display():
+    if OpenGL.GL.__name__.startswith("glenv"):
+        raise RuntimeError("only under glenv")
+    glClear(GL_COLOR_BUFFER_BIT)
+    glutSwapBuffers()
+
+glutInit(sys.argv)
+glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB)
+glutCreateWindow(b"bad")
+glutDisplayFunc(display)
+glutMainLoop()
+"""
+
+HELPER = "VALUE = 1  # a module, not a GLUT program\n"
+
+# a module of the program's folder named like a standard one: the program imports its own
+SHADOWED = "import select\nassert select.VALUE == 2, select\n" + GOOD
+
+
+def run_tool(folder, report, *args):
+    cmd = [sys.executable, str(TOOL), str(folder), "--report", str(report), "--size", "64x48",
+           "--timeout", "20", "--jobs", "2", *map(str, args)]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    with open(report.with_suffix(".json")) as f:
+        return {row["program"]: row for row in json.load(f)["programs"]}, report.read_text()
+
+
+@pytest.fixture(scope="module")
+def corpus(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("corpus")
+    (folder / "sub").mkdir()
+    (folder / "sub" / "good.py").write_text(GOOD)
+    (folder / "bad.py").write_text(BAD)
+    (folder / "helper.py").write_text(HELPER)
+    (folder / "shadow").mkdir()
+    (folder / "shadow" / "select.py").write_text("VALUE = 2\n")
+    (folder / "shadow" / "own_select.py").write_text(SHADOWED)
+    return folder
+
+
+@pytest.fixture(scope="module")
+def first_run(corpus, tmp_path_factory):
+    out = tmp_path_factory.mktemp("out")
+    cache = out / "cache"
+    rows, text = run_tool(corpus, out / "corpus.md", "--reference-cache", cache, "--out", out / "images")
+    return rows, text, out, cache
+
+
+def test_statuses(first_run):
+    rows, _, _, _ = first_run
+    assert rows["sub/good.py"]["status"] == "pass", rows["sub/good.py"]
+    assert rows["sub/good.py"]["rms"] <= 2.0
+    assert rows["bad.py"]["status"] == "glenv error", rows["bad.py"]
+    assert "RuntimeError: only under glenv" in rows["bad.py"]["error"]
+    assert rows["helper.py"]["status"] == "not GLUT"
+    assert rows["shadow/select.py"]["status"] == "not GLUT"
+    # Mesa ran it with its own select.py (glenv's side is glenv's business)
+    assert rows["shadow/own_select.py"]["status"] != "mesa error", rows["shadow/own_select.py"]
+
+
+def test_report_and_images(first_run):
+    rows, text, out, _ = first_run
+    assert "**5 programs (3 GLUT), 3 Mesa-deterministic, " in text
+    assert "| bad.py | glenv error |" in text
+    images = {p.name for p in (out / "images").iterdir()}
+    assert {"sub_good-expected.png", "sub_good-actual.png", "bad-expected.png"} <= images
+    assert "bad-actual.png" not in images  # glenv wrote no frame
+
+
+def test_reference_cache_is_reused(first_run, corpus):
+    _, _, out, cache = first_run
+    assert len(list(cache.glob("*.json"))) == 3  # one per GLUT program
+    rows, _ = run_tool(corpus, out / "again.md", "--reference-cache", cache, "--only", "sub/*")
+    assert set(rows) == {"sub/good.py"}
+    assert rows["sub/good.py"]["status"] == "pass"
+    assert rows["sub/good.py"]["mesa_seconds"] is None  # Mesa did not run again
