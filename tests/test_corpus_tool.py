@@ -58,6 +58,15 @@ glutDisplayFunc(display)
 glutMainLoop()
 """
 
+# the clear colour follows the wall clock: the second Mesa run starts 0.5 s later
+WALL_CLOCK = GOOD.replace("glClearColor(0.2, 0.3, 0.4, 1.0)",
+                          "import time; glClearColor(time.time() % 1.0, 0.3, 0.4, 1.0)")
+
+BROKEN = GOOD.replace("    glutSwapBuffers()", "    raise ValueError('broken everywhere')")
+
+# loops forever under glenv only
+HANG = BAD.replace('raise RuntimeError("only under glenv")', "while True: pass")
+
 HELPER = "VALUE = 1  # a module, not a GLUT program\n"
 
 # a module of the program's folder named like a standard one: the program imports its own
@@ -66,7 +75,7 @@ SHADOWED = "import select\nassert select.VALUE == 2, select\n" + GOOD
 
 def run_tool(folder, report, *args):
     cmd = [sys.executable, str(TOOL), str(folder), "--report", str(report), "--size", "64x48",
-           "--timeout", "20", "--jobs", "2", *map(str, args)]
+           "--timeout", "6", "--jobs", "2", *map(str, args)]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     with open(report.with_suffix(".json")) as f:
@@ -80,6 +89,9 @@ def corpus(tmp_path_factory):
     (folder / "sub" / "good.py").write_text(GOOD)
     (folder / "bad.py").write_text(BAD)
     (folder / "helper.py").write_text(HELPER)
+    (folder / "clock.py").write_text(WALL_CLOCK)
+    (folder / "broken.py").write_text(BROKEN)
+    (folder / "hang.py").write_text(HANG)
     (folder / "shadow").mkdir()
     (folder / "shadow" / "select.py").write_text("VALUE = 2\n")
     (folder / "shadow" / "own_select.py").write_text(SHADOWED)
@@ -100,6 +112,10 @@ def test_statuses(first_run):
     assert rows["sub/good.py"]["rms"] <= 2.0
     assert rows["bad.py"]["status"] == "glenv error", rows["bad.py"]
     assert "RuntimeError: only under glenv" in rows["bad.py"]["error"]
+    assert rows["clock.py"]["status"] == "nondeterministic", rows["clock.py"]
+    assert rows["broken.py"]["status"] == "mesa error", rows["broken.py"]
+    assert "ValueError: broken everywhere" in rows["broken.py"]["reason"]
+    assert rows["hang.py"]["status"] == "glenv hang", rows["hang.py"]  # 6 s, beside the others
     assert rows["helper.py"]["status"] == "not GLUT"
     assert rows["shadow/select.py"]["status"] == "not GLUT"
     # Mesa ran it with its own select.py (glenv's side is glenv's business)
@@ -108,7 +124,7 @@ def test_statuses(first_run):
 
 def test_report_and_images(first_run):
     rows, text, out, _ = first_run
-    assert "**5 programs (3 GLUT), 3 Mesa-deterministic, " in text
+    assert "**8 programs (6 GLUT), 4 Mesa-deterministic, " in text
     assert "| bad.py | glenv error |" in text
     images = {p.name for p in (out / "images").iterdir()}
     assert {"sub_good-expected.png", "sub_good-actual.png", "bad-expected.png"} <= images
@@ -117,8 +133,9 @@ def test_report_and_images(first_run):
 
 def test_reference_cache_is_reused(first_run, corpus):
     _, _, out, cache = first_run
-    assert len(list(cache.glob("*.json"))) == 3  # one per GLUT program
+    assert len(list(cache.glob("*.json"))) == 6  # one per GLUT program
     rows, _ = run_tool(corpus, out / "again.md", "--reference-cache", cache, "--only", "sub/*")
     assert set(rows) == {"sub/good.py"}
     assert rows["sub/good.py"]["status"] == "pass"
     assert rows["sub/good.py"]["mesa_seconds"] is None  # Mesa did not run again
+

@@ -16,7 +16,9 @@ glutCreateWindow or glutMainLoop; other files are listed as "not GLUT"):
    before each glutSwapBuffers (GL_BACK), or after display when it did not swap (GL_FRONT for
    a single-buffered window, after glFinish); the last one read is the program's frame.
    glutGet(GLUT_ELAPSED_TIME) reads the simulated clock; random and numpy.random are seeded
-   with 0. Two frames that differ (the thresholds below) make the program "nondeterministic".
+   with 0. The second run waits 0.5 s before the loop starts, so that a program animated by
+   the wall clock shows it: two frames that differ (the thresholds below) make the program
+   "nondeterministic".
 2. glenv: `python -m glenv.cli run PROGRAM --size WxH --frames N -o OUT.png` with the glenv
    tree of --glenv first on PYTHONPATH.
 3. glenv.imagediff on RGB (a window shows no alpha): pass = RMS <= 2 and <= 0.5 % of pixels
@@ -47,6 +49,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 DEFAULT_CORPUS = "/work/corpus/PyOpenGL-Demo-3.1.1"
 RMS_LIMIT, BAD_LIMIT, THRESHOLD = 2.0, 0.005, 8
+WALL_CLOCK_DELAY = 0.5  # seconds the second Mesa run waits before its loop
 GLUT_CALL = re.compile(rb"\bglut(CreateWindow|MainLoop)\b")
 STATUSES = ("pass", "differs", "glenv error", "glenv hang", "mesa error", "nondeterministic",
             "not GLUT")
@@ -85,6 +88,8 @@ def _mesa_child(spec_path):
              "swapped": False, "frame": None, "double": True, "window": 0}
 
     def read(buffer):
+        if buffer == GL_FRONT:
+            libgl.glFinish()
         get = ctypes.c_int()
         libgl.glGetIntegerv(GL_READ_BUFFER, ctypes.byref(get))
         saved_read = get.value
@@ -165,6 +170,7 @@ def _mesa_child(spec_path):
             timer[2](timer[3])
 
     def glutMainLoop():
+        time.sleep(spec["delay"])  # the second run starts later: a frame drawn from the wall clock shows it
         cb = state["callbacks"]
         if "Reshape" in cb:
             cb["Reshape"](width, height)
@@ -198,6 +204,10 @@ def _mesa_child(spec_path):
                  glutCreateWindow=glutCreateWindow, glutTimerFunc=glutTimerFunc, glutGet=glutGet,
                  glutSwapBuffers=glutSwapBuffers, glutMainLoop=glutMainLoop,
                  glutLeaveMainLoop=leave, glutDestroyWindow=leave, glutMainLoopEvent=lambda: None)
+    # the window keeps its size and stays mapped, as glenv's headless one does
+    for name in ("glutFullScreen", "glutFullScreenToggle", "glutReshapeWindow", "glutPositionWindow",
+                 "glutHideWindow", "glutIconifyWindow", "glutPopWindow", "glutPushWindow"):
+        patch[name] = lambda *args: None
     for module in (GLUT, FREEGLUT):
         for name, value in patch.items():
             if hasattr(module, name):
@@ -374,6 +384,7 @@ def _last_line(text):
 def run_mesa(path, opts, display, workdir, tag):
     """One reference run: {'ok', 'error', 'png', 'seconds'}."""
     spec = {"program": path, "size": list(opts.size), "frames": opts.frames, "fps": opts.fps,
+            "delay": WALL_CLOCK_DELAY if tag == 2 else 0.0,
             "output": os.path.join(workdir, f"mesa{tag}.png"),
             "result": os.path.join(workdir, f"mesa{tag}.json")}
     spec_path = os.path.join(workdir, f"mesa{tag}-spec.json")
@@ -521,6 +532,9 @@ def reference(path, opts, display, workdir):
                 ref["cached"] = True
                 return ref
     first = run_mesa(path, opts, display, workdir, 1)
+    window = first.get("window")
+    if first["ok"] and window and tuple(window) != tuple(opts.size):
+        first["ok"], first["error"] = False, f"the window is {window[0]}x{window[1]}, not the size asked for"
     ref = {"ok": first["ok"], "error": first["error"], "png": first.get("png"), "png2": None,
            "window": first.get("window"), "seconds": first["seconds"], "cached": False}
     if first["ok"]:
@@ -658,6 +672,19 @@ def markdown(rows, info):
         "",
         "Counts: " + ", ".join(f"{k} {v}" for k, v in s["counts"].items() if v) + ".",
         "",
+    ]
+    failing = {}
+    for r in rows:
+        if r["status"] in ("differs", "glenv error", "glenv hang"):
+            failing.setdefault(r["reason"].split("; note:")[0], []).append(r["program"])
+    if failing:
+        lines += ["Why the Mesa-deterministic programs that do not pass fail, most programs first:", "",
+                  "| reason | programs | which |", "|---|---|---|"]
+        for reason, programs in sorted(failing.items(), key=lambda kv: (-len(kv[1]), kv[0])):
+            names = ", ".join(programs)
+            lines.append(f"| {_cell(reason)} | {len(programs)} | {_cell(names)} |")
+        lines.append("")
+    lines += [
         "| program | status | RMS | bad % | first error line (glenv) | reason |",
         "|---|---|---|---|---|---|",
     ]
