@@ -76,16 +76,16 @@ def _mesa_child(spec_path):
         spec = json.load(f)
     program, (width, height) = spec["program"], spec["size"]
     frames, fps = spec["frames"], spec["fps"]
-    result = {"ok": False, "error": "", "captured": 0, "window": None}
+    result = {"ok": False, "error": "", "captured": 0, "window": None, "visual": None}
 
     libgl = ctypes.CDLL("libGL.so.1")  # raw GL: our reads neither check nor clear the program's errors
     GL_BACK, GL_FRONT, GL_READ_BUFFER, GL_RGBA, GL_UNSIGNED_BYTE = 0x0405, 0x0404, 0x0C02, 0x1908, 0x1401
     GL_PACK = (0x0D02, 0x0D03, 0x0D04, 0x0D05, 0x0D00, 0x0D01)  # ROW_LENGTH SKIP_ROWS SKIP_PIXELS ALIGNMENT SWAP LSB
-    GL_PACK_BUFFER_BINDING, GL_PIXEL_PACK_BUFFER = 0x88ED, 0x88EB
+    GL_PACK_BUFFER_BINDING, GL_PIXEL_PACK_BUFFER, GL_DOUBLEBUFFER = 0x88ED, 0x88EB, 0x0C32
 
     real = {name: getattr(GLUT, name) for name in dir(GLUT) if name.startswith("glut")}
     state = {"callbacks": {}, "timers": [], "order": 0, "clock": 0.0, "leave": False,
-             "swapped": False, "frame": None, "double": True, "window": 0}
+             "swapped": False, "frame": None, "double": False, "window": 0}
 
     def read(buffer):
         if buffer == GL_FRONT:
@@ -100,10 +100,8 @@ def _mesa_child(spec_path):
             libgl.glPixelStorei(pname, 4 if pname == 0x0D05 else 0)
         libgl.glGetIntegerv(GL_PACK_BUFFER_BINDING, ctypes.byref(get))
         pack_buffer = get.value
-        glBindBuffer = ctypes.cast(GLUT.glutGetProcAddress(b"glBindBuffer"),
-                                   ctypes.CFUNCTYPE(None, ctypes.c_uint, ctypes.c_uint)) if pack_buffer else None
         if pack_buffer:
-            glBindBuffer(GL_PIXEL_PACK_BUFFER, 0)
+            libgl.glBindBuffer(GL_PIXEL_PACK_BUFFER, 0)
         libgl.glReadBuffer(buffer)
         data = numpy.zeros((height, width, 4), numpy.uint8)
         libgl.glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE,
@@ -112,8 +110,7 @@ def _mesa_child(spec_path):
         for pname, value in zip(GL_PACK, saved):
             libgl.glPixelStorei(pname, value)
         if pack_buffer:
-            glBindBuffer(GL_PIXEL_PACK_BUFFER, pack_buffer)
-        libgl.glGetError()  # a buffer the visual lacks: nothing to record (the program's errors came before)
+            libgl.glBindBuffer(GL_PIXEL_PACK_BUFFER, pack_buffer)
         state["frame"] = data[::-1].copy()
         result["captured"] += 1
 
@@ -129,10 +126,6 @@ def _mesa_child(spec_path):
     def glutInitWindowSize(w, h):
         real["glutInitWindowSize"](width, height)
 
-    def glutInitDisplayMode(mode):
-        state["double"] = bool(int(mode) & GLUT.GLUT_DOUBLE)
-        real["glutInitDisplayMode"](mode)
-
     def glutCreateWindow(title=b""):
         real["glutInitWindowSize"](width, height)
         window = real["glutCreateWindow"](title)
@@ -141,6 +134,14 @@ def _mesa_child(spec_path):
             real["glutMainLoopEvent"]()
             time.sleep(0.02)
         state["window"] = window
+        double = ctypes.c_ubyte()
+        libgl.glGetBooleanv(GL_DOUBLEBUFFER, ctypes.byref(double))  # what the visual has, not what was asked
+        state["double"] = bool(double.value)
+        bits = ctypes.c_int()
+        result["visual"] = {"double": state["double"]}
+        for name, pname in (("alpha", 0x0D55), ("depth", 0x0D56), ("stencil", 0x0D57), ("samples", 0x80A9)):
+            libgl.glGetIntegerv(pname, ctypes.byref(bits))
+            result["visual"][name] = bits.value
         result["window"] = [real["glutGet"](GLUT.GLUT_WINDOW_WIDTH), real["glutGet"](GLUT.GLUT_WINDOW_HEIGHT)]
         return window
 
@@ -200,7 +201,7 @@ def _mesa_child(spec_path):
     patch = {name: recorder(name[4:-4]) for name in real
              if name.endswith("Func") and name not in ("glutTimerFunc",)}
     patch["glutWMCloseFunc"] = recorder("Close")
-    patch.update(glutInitWindowSize=glutInitWindowSize, glutInitDisplayMode=glutInitDisplayMode,
+    patch.update(glutInitWindowSize=glutInitWindowSize,
                  glutCreateWindow=glutCreateWindow, glutTimerFunc=glutTimerFunc, glutGet=glutGet,
                  glutSwapBuffers=glutSwapBuffers, glutMainLoop=glutMainLoop,
                  glutLeaveMainLoop=leave, glutDestroyWindow=leave, glutMainLoopEvent=lambda: None)
@@ -232,7 +233,7 @@ def _mesa_child(spec_path):
     own = {n[:-3] for n in os.listdir(folder) if n.endswith(".py")}
     own |= {n for n in os.listdir(folder) if os.path.isfile(os.path.join(folder, n, "__init__.py"))}
     for name in list(sys.modules):
-        if name.partition(".")[0] in own and name not in sys.builtin_module_names:
+        if name.partition(".")[0] in own - {"OpenGL"} and name not in sys.builtin_module_names:
             del sys.modules[name]
     sys.path[:] = [folder] + [p for p in sys.path if os.path.abspath(p or ".") != HERE]
     os.chdir(folder)
@@ -243,10 +244,11 @@ def _mesa_child(spec_path):
         code = compile(f.read(), program, "exec")
     try:
         exec(code, {"__name__": "__main__", "__file__": program, "__builtins__": __builtins__})
-    except SystemExit as exc:
-        if state["frame"] is None:
-            result["error"] = ("called sys.exit() before drawing a frame" if exc.code in (None, 0)
-                               else f"exited with status {exc.code} before drawing a frame")
+    except SystemExit as exc:  # as glenv run: sys.exit(0) after a frame is fine, another status is not
+        if exc.code not in (None, 0):
+            result["error"], state["frame"] = f"exited with status {exc.code}", None
+        elif state["frame"] is None:
+            result["error"] = "called sys.exit() before drawing a frame"
     except BaseException as exc:
         lines = str(exc).strip().splitlines()
         where = [fr for fr in traceback.extract_tb(exc.__traceback__) if fr.filename == program]
@@ -402,10 +404,10 @@ def run_mesa(path, opts, display, workdir, tag):
     except (OSError, ValueError):
         return {"ok": False, "error": _last_line(out) or f"died with status {code}", "seconds": seconds}
     error = result["error"]
-    if not result["ok"] and ("before drawing" in error or "drew no frame" in error):
+    if not result["ok"] and ("before drawing" in error or "drew no frame" in error or error.startswith("exited")):
         error += _printed(out)
     return {"ok": result["ok"], "error": error, "png": spec["output"] if result["ok"] else None,
-            "window": result["window"], "seconds": seconds}
+            "window": result["window"], "visual": result["visual"], "seconds": seconds}
 
 
 def run_glenv(path, opts, workdir):
@@ -421,15 +423,16 @@ def run_glenv(path, opts, workdir):
         error = first_error_line(out) or f"exit status {code}"
         if "sys.exit()" in error or "drew no frame" in error:
             error += _printed(out)
-        return {"status": "error", "error": error, "seconds": seconds}
+        # `glenv run --timeout` (issue 10) ends a program that loops forever with a message
+        hung = re.search(r"\btimed? ?out\b", error, re.I) and "raised" not in error
+        return {"status": "hang" if hung else "error", "error": error, "seconds": seconds}
     return {"status": "ok", "png": out_png, "error": "", "seconds": seconds}
 
 
 def first_error_line(text):
     """glenv run's one-line error ('glenv run: ...'), else the last line of a traceback."""
     for line in text.splitlines():
-        if line.startswith("glenv ") and ("raised" in line or "error" in line.lower() or ":" in line) \
-                and "wrote" not in line:
+        if line.startswith("glenv ") and " wrote " not in line:
             return line.strip()
     return _last_line(text)
 
@@ -471,8 +474,8 @@ _REASONS = [
     (r"module '([\w.]+)' has no attribute '(\w+)'", "missing name {1} in {0}"),
     (r"has no attribute '(\w+)'", "missing attribute {0}"),
     (r"GLError|invalid (enum|value|operation)", "GL error"),
-    (r"TypeError", "call form (TypeError)"),
-    (r"ValueError", "bad value (ValueError)"),
+    (r"TypeError: (.*?)(?: \(at \S+ line|$)", "call form: {0}"),
+    (r"ValueError: (.*?)(?: \(at \S+ line|$)", "bad value: {0}"),
     (r"NotImplementedError", "not implemented"),
     (r"drew no frame", "no frame"),
     (r"sys\.exit\(\) before drawing a frame \(it printed: \"(.*)\"\)", "the program gave up: \"{0}\""),
@@ -481,11 +484,13 @@ _REASONS = [
 
 
 def classify_error(line):
+    """A short class of glenv's error line ('missing module OpenGL._bytes'), for the reason column."""
     for pattern, text in _REASONS:
         m = re.search(pattern, line)
         if m:
-            return text.format(*m.groups())
-    return "other error"
+            return text.format(*(g.strip()[:80] for g in m.groups() if g is not None))
+    m = re.search(r"raised (\w+)", line)
+    return f"other error ({m.group(1)})" if m else "other error"
 
 
 # -- one program ----------------------------------------------------------------------------
@@ -536,7 +541,8 @@ def reference(path, opts, display, workdir):
     if first["ok"] and window and tuple(window) != tuple(opts.size):
         first["ok"], first["error"] = False, f"the window is {window[0]}x{window[1]}, not the size asked for"
     ref = {"ok": first["ok"], "error": first["error"], "png": first.get("png"), "png2": None,
-           "window": first.get("window"), "seconds": first["seconds"], "cached": False}
+           "window": first.get("window"), "visual": first.get("visual"), "seconds": first["seconds"],
+           "cached": False}
     if first["ok"]:
         second = run_mesa(path, opts, display, workdir, 2)
         ref["seconds"] += second["seconds"]
@@ -568,15 +574,23 @@ def load_notes(path):
     return notes
 
 
+def new_row(program, **fields):
+    """One row of the table (and of the JSON)."""
+    row = {"program": program, "status": None, "rms": None, "bad": None, "error": "", "reason": "",
+           "mesa_seconds": None, "glenv_seconds": None, "mesa_visual": None}
+    row.update(fields)
+    return row
+
+
 def run_program(rel, path, opts, display):
-    row = {"program": rel, "status": None, "rms": None, "bad": None, "error": "", "reason": "",
-           "mesa_seconds": None, "glenv_seconds": None}
+    row = new_row(rel)
     with tempfile.TemporaryDirectory(prefix="glenv-corpus-") as workdir:
         ref = reference(path, opts, display, workdir)
         gl = run_glenv(path, opts, workdir)
         row["mesa_seconds"] = None if ref.get("cached") else round(ref["seconds"], 2)
         row["glenv_seconds"] = round(gl["seconds"], 2)
         row["error"] = gl["error"]
+        row["mesa_visual"] = visual = ref.get("visual")
         stats = None
         if gl["status"] == "ok" and ref.get("png"):
             stats, alpha_differs = compare(gl["png"], ref["png"])
@@ -605,6 +619,11 @@ def run_program(rel, path, opts, display):
                 row["status"], row["reason"] = "differs", "wrong frame"
         if gl["status"] == "hang" and not row["reason"].startswith("hang"):
             row["reason"] += "; glenv hangs"
+        if row["status"] == "differs" and visual:  # the window freeglut gave, where glenv's may differ
+            if visual.get("samples"):
+                row["reason"] += f"; Mesa's window is multisampled ({visual['samples']} samples, GLUT_MULTISAMPLE)"
+            if not visual.get("depth"):
+                row["reason"] += "; Mesa's window has no depth buffer (no GLUT_DEPTH)"
         if row["status"] == "differs" and not opts.glenv_seeds and uses_random(path):
             row["reason"] += "; uses random numbers, which glenv run does not seed"
         if row["status"] != "pass" and rel in opts.notes:
@@ -767,9 +786,7 @@ def main(argv=None):
     glut = [(rel, path) for rel, path, is_glut in programs if is_glut]
     for rel, path, is_glut in programs:
         if not is_glut:
-            rows[rel] = {"program": rel, "status": "not GLUT", "rms": None, "bad": None, "error": "",
-                         "reason": "never calls glutCreateWindow/glutMainLoop", "mesa_seconds": None,
-                         "glenv_seconds": None}
+            rows[rel] = new_row(rel, status="not GLUT", reason="never calls glutCreateWindow/glutMainLoop")
     with private_xvfb() as display, concurrent.futures.ThreadPoolExecutor(opts.jobs) as pool:
         futures = {pool.submit(run_program, rel, path, opts, display): rel for rel, path in glut}
         for n, future in enumerate(concurrent.futures.as_completed(futures), 1):
