@@ -74,7 +74,7 @@ def _mesa_child(spec_path):
 
     with open(spec_path) as f:
         spec = json.load(f)
-    program, (width, height) = spec["program"], spec["size"]
+    program, (width, height) = spec["program"], spec["size"]  # the first window's size
     frames, fps = spec["frames"], spec["fps"]
     result = {"ok": False, "error": "", "captured": 0, "window": None, "visual": None}
 
@@ -84,10 +84,23 @@ def _mesa_child(spec_path):
     GL_PACK_BUFFER_BINDING, GL_PIXEL_PACK_BUFFER, GL_DOUBLEBUFFER = 0x88ED, 0x88EB, 0x0C32
 
     real = {name: getattr(GLUT, name) for name in dir(GLUT) if name.startswith("glut")}
-    state = {"callbacks": {}, "timers": [], "order": 0, "clock": 0.0, "leave": False,
-             "swapped": False, "frame": None, "double": False, "window": 0}
+
+    class ScriptDone(BaseException):
+        """glutMainLoopEvent after the last round: a normal end, as under glenv."""
+
+    # The windows as glenv's loop sees them: number -> {"size", "parent", "callbacks", "pending"},
+    # in creation order; the first open top-level one is "main" (its frames are the saved ones).
+    windows = {}
+    GLOBAL_CALLBACKS = ("Idle", "MenuStatus", "MenuState")
+    state = {"global": {}, "timers": [], "order": 0, "clock": 0.0, "leave": False, "started": False,
+             "round": 0, "in_loop": False, "swapped": False, "frame": None, "double": False,
+             "init_size": (300, 300)}
+
+    def main_window():
+        return next((n for n, w in windows.items() if w["parent"] == 0), None)
 
     def read(buffer):
+        w, h = windows[main_window()]["size"]
         if buffer == GL_FRONT:
             libgl.glFinish()
         get = ctypes.c_int()
@@ -103,9 +116,8 @@ def _mesa_child(spec_path):
         if pack_buffer:
             libgl.glBindBuffer(GL_PIXEL_PACK_BUFFER, 0)
         libgl.glReadBuffer(buffer)
-        data = numpy.zeros((height, width, 4), numpy.uint8)
-        libgl.glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE,
-                           data.ctypes.data_as(ctypes.c_void_p))
+        data = numpy.zeros((h, w, 4), numpy.uint8)
+        libgl.glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, data.ctypes.data_as(ctypes.c_void_p))
         libgl.glReadBuffer(saved_read)
         for pname, value in zip(GL_PACK, saved):
             libgl.glPixelStorei(pname, value)
@@ -114,36 +126,73 @@ def _mesa_child(spec_path):
         state["frame"] = data[::-1].copy()
         result["captured"] += 1
 
+    def read_main():
+        read(GL_BACK if state["double"] else GL_FRONT)
+
     def recorder(name):
-        def register(*args):
-            func = args[-1] if args else None
-            if func is None:
-                state["callbacks"].pop(name, None)
+        def register(func, *args):
+            if name in GLOBAL_CALLBACKS:
+                table = state["global"]
             else:
-                state["callbacks"][name] = func
+                table = current_window(f"glut{name}Func")["callbacks"]
+            if func is None:
+                table.pop(name, None)
+            else:
+                table[name] = func
         return register
 
-    def glutInitWindowSize(w, h):
-        real["glutInitWindowSize"](width, height)
+    def pump(size=None):
+        """Let freeglut handle the X events (map, configure) until the window has `size`."""
+        for _ in range(50):
+            real["glutMainLoopEvent"]()
+            if size is None or (real["glutGet"](GLUT.GLUT_WINDOW_WIDTH),
+                                real["glutGet"](GLUT.GLUT_WINDOW_HEIGHT)) == tuple(size):
+                return
+            time.sleep(0.02)
 
-    def glutCreateWindow(title=b""):
-        real["glutInitWindowSize"](width, height)
-        window = real["glutCreateWindow"](title)
+    def new_window(number, size, parent):
         real["glutDisplayFunc"](lambda: None)  # freeglut aborts without a display callback
-        for _ in range(5):  # map the window at its size
+        for _ in range(4):
             real["glutMainLoopEvent"]()
             time.sleep(0.02)
-        state["window"] = window
-        double = ctypes.c_ubyte()
-        libgl.glGetBooleanv(GL_DOUBLEBUFFER, ctypes.byref(double))  # what the visual has, not what was asked
-        state["double"] = bool(double.value)
-        bits = ctypes.c_int()
-        result["visual"] = {"double": state["double"]}
-        for name, pname in (("alpha", 0x0D55), ("depth", 0x0D56), ("stencil", 0x0D57), ("samples", 0x80A9)):
-            libgl.glGetIntegerv(pname, ctypes.byref(bits))
-            result["visual"][name] = bits.value
-        result["window"] = [real["glutGet"](GLUT.GLUT_WINDOW_WIDTH), real["glutGet"](GLUT.GLUT_WINDOW_HEIGHT)]
-        return window
+        pump(size)
+        windows[number] = {"size": tuple(size), "parent": parent, "callbacks": {}, "pending": None}
+        if number == main_window() and result["window"] is None:
+            double = ctypes.c_ubyte()
+            libgl.glGetBooleanv(GL_DOUBLEBUFFER, ctypes.byref(double))  # what the visual has, not what was asked
+            state["double"] = bool(double.value)
+            bits = ctypes.c_int()
+            result["visual"] = {"double": state["double"]}
+            for name, pname in (("alpha", 0x0D55), ("depth", 0x0D56), ("stencil", 0x0D57), ("samples", 0x80A9)):
+                libgl.glGetIntegerv(pname, ctypes.byref(bits))
+                result["visual"][name] = bits.value
+            result["window"] = [real["glutGet"](GLUT.GLUT_WINDOW_WIDTH), real["glutGet"](GLUT.GLUT_WINDOW_HEIGHT)]
+        return number
+
+    def glutInitWindowSize(w, h):
+        state["init_size"] = (int(w), int(h))
+        real["glutInitWindowSize"](w, h)
+
+    def glutCreateWindow(title=b""):
+        size = (width, height) if main_window() is None else state["init_size"]  # --size: the first window
+        real["glutInitWindowSize"](*size)
+        return new_window(real["glutCreateWindow"](title), size, 0)
+
+    def glutCreateSubWindow(window, x, y, w, h):
+        return new_window(real["glutCreateSubWindow"](window, x, y, w, h), (int(w), int(h)), int(window))
+
+    def close(number):
+        for child in [n for n, w in windows.items() if w["parent"] == number]:
+            close(child)
+        window = windows.pop(number, None)
+        if window and "Close" in window["callbacks"]:
+            window["callbacks"]["Close"]()
+
+    def glutDestroyWindow(number):  # the GL context stays (as glenv's): only the loop forgets it
+        if int(number) in windows:
+            close(int(number))
+            if main_window() is None:
+                state["leave"] = True
 
     def glutTimerFunc(msecs, func, value):
         state["order"] += 1
@@ -155,60 +204,133 @@ def _mesa_child(spec_path):
         return real["glutGet"](what)
 
     def glutSwapBuffers():
-        state["swapped"] = True
-        read(GL_BACK if state["double"] else GL_FRONT)
+        if real["glutGetWindow"]() == main_window():
+            state["swapped"] = True
+            read_main()
         real["glutSwapBuffers"]()
+
+    def current_window(name):
+        window = windows.get(real["glutGetWindow"]())
+        if window is None:
+            raise RuntimeError(f"{name}: no current window")
+        return window
+
+    def glutReshapeWindow(w, h):  # applied at the next round, as glenv does
+        current_window("glutReshapeWindow")["pending"] = (int(w), int(h))
+
+    def glutFullScreen():
+        current_window("glutFullScreen")["pending"] = (real["glutGet"](GLUT.GLUT_SCREEN_WIDTH),
+                                                       real["glutGet"](GLUT.GLUT_SCREEN_HEIGHT))
+
+    def shown(visible, status):  # the window stays mapped (glenv's displays hidden windows too)
+        callbacks = current_window("glutShowWindow")["callbacks"]
+        if "WindowStatus" in callbacks:
+            callbacks["WindowStatus"](status)
+        if "Visibility" in callbacks:
+            callbacks["Visibility"](GLUT.GLUT_VISIBLE if visible else GLUT.GLUT_NOT_VISIBLE)
 
     def leave(*args):
         state["leave"] = True
 
+    def reshape(number, size, resize):
+        window = windows[number]
+        real["glutSetWindow"](number)
+        if resize:
+            real["glutReshapeWindow"](*size)
+            pump(size)
+        window["size"] = tuple(size)
+        if "Reshape" in window["callbacks"]:
+            window["callbacks"]["Reshape"](*size)
+        else:
+            OpenGL.GL.glViewport(0, 0, *size)
+
     def fire_timers():
         due = sorted((t for t in state["timers"] if t[0] <= state["clock"]), key=lambda t: (t[0], t[1]))
-        for timer in due:  # only those due when the round starts: one registered now waits
+        for timer in due:  # only those registered before the round: one registered now waits
             if state["leave"]:
                 return
             state["timers"].remove(timer)
             timer[2](timer[3])
 
-    def glutMainLoop():
+    def start():
+        state["started"] = True
         time.sleep(spec["delay"])  # the second run starts later: a frame drawn from the wall clock shows it
-        cb = state["callbacks"]
-        if "Reshape" in cb:
-            cb["Reshape"](width, height)
-        else:
-            OpenGL.GL.glViewport(0, 0, width, height)
-        if "Visibility" in cb and not state["leave"]:
-            cb["Visibility"](GLUT.GLUT_VISIBLE)
-        for i in range(frames):
-            if state["leave"]:
-                break
-            state["clock"] = i * 1000.0 / fps
-            fire_timers()
-            if state["leave"]:
-                break
-            if "Display" not in cb:
-                raise RuntimeError("glutMainLoop: no display callback registered (glutDisplayFunc)")
-            state["swapped"] = False
-            cb["Display"]()
-            if not state["swapped"]:
-                libgl.glFinish()
-                read(GL_BACK if state["double"] else GL_FRONT)
-            if "Idle" in cb and not state["leave"]:
-                cb["Idle"]()
-        if "Close" in cb:
-            cb["Close"]()
+        for number in list(windows):
+            if state["leave"] or number not in windows:
+                return
+            reshape(number, windows[number]["size"], False)
+            callbacks = windows[number]["callbacks"]
+            if "Visibility" in callbacks and not state["leave"]:
+                callbacks["Visibility"](GLUT.GLUT_VISIBLE)
+            if "WindowStatus" in callbacks and not state["leave"]:
+                callbacks["WindowStatus"](GLUT.GLUT_FULLY_RETAINED)
 
-    patch = {name: recorder(name[4:-4]) for name in real
-             if name.endswith("Func") and name not in ("glutTimerFunc",)}
+    def one_round(index):
+        state["clock"] = index * 1000.0 / fps
+        for number in list(windows):
+            window = windows.get(number)
+            if window and window["pending"] is not None and not state["leave"]:
+                size, window["pending"] = window["pending"], None
+                if size != window["size"]:
+                    reshape(number, size, True)
+        fire_timers()
+        main = main_window()
+        for number in list(windows):
+            if state["leave"]:
+                return
+            if number not in windows:
+                continue
+            display = windows[number]["callbacks"].get("Display")
+            if display is None:
+                raise RuntimeError(f"glutMainLoop: no display callback registered for window {number} "
+                                   "(glutDisplayFunc)")
+            real["glutSetWindow"](number)
+            if number == main:
+                state["swapped"] = False
+            display()
+            if number == main and not state["swapped"] and number in windows:
+                read_main()
+        if main in windows:
+            real["glutSetWindow"](main)
+
+    def glutMainLoop():
+        if state["in_loop"]:
+            raise RuntimeError("glutMainLoop: already running")
+        state["in_loop"] = True
+        try:
+            if not state["started"]:
+                start()
+            while state["round"] < frames and not state["leave"]:
+                state["round"] += 1
+                one_round(state["round"] - 1)
+                idle = state["global"].get("Idle")
+                if idle is not None and not state["leave"]:
+                    idle()
+        finally:
+            state["in_loop"] = False
+
+    def glutMainLoopEvent():  # one round per call, as glenv's
+        if state["in_loop"] or not windows:
+            return
+        if state["round"] >= frames or state["leave"]:
+            raise ScriptDone()
+        if not state["started"]:
+            start()
+        state["round"] += 1
+        one_round(state["round"] - 1)
+
+    patch = {name: recorder(name[4:-4]) for name in real if name.endswith("Func") and name != "glutTimerFunc"}
     patch["glutWMCloseFunc"] = recorder("Close")
-    patch.update(glutInitWindowSize=glutInitWindowSize,
-                 glutCreateWindow=glutCreateWindow, glutTimerFunc=glutTimerFunc, glutGet=glutGet,
-                 glutSwapBuffers=glutSwapBuffers, glutMainLoop=glutMainLoop,
-                 glutLeaveMainLoop=leave, glutDestroyWindow=leave, glutMainLoopEvent=lambda: None)
-    # the window keeps its size and stays mapped, as glenv's headless one does
-    for name in ("glutFullScreen", "glutFullScreenToggle", "glutReshapeWindow", "glutPositionWindow",
-                 "glutHideWindow", "glutIconifyWindow", "glutPopWindow", "glutPushWindow"):
-        patch[name] = lambda *args: None
+    patch.update(glutInitWindowSize=glutInitWindowSize, glutCreateWindow=glutCreateWindow,
+                 glutCreateSubWindow=glutCreateSubWindow, glutDestroyWindow=glutDestroyWindow,
+                 glutTimerFunc=glutTimerFunc, glutGet=glutGet, glutSwapBuffers=glutSwapBuffers,
+                 glutReshapeWindow=glutReshapeWindow, glutFullScreen=glutFullScreen,
+                 glutMainLoop=glutMainLoop, glutMainLoopEvent=glutMainLoopEvent,
+                 glutCheckLoop=glutMainLoopEvent, glutLeaveMainLoop=leave, glutExit=leave,
+                 glutShowWindow=lambda: shown(True, GLUT.GLUT_FULLY_RETAINED),
+                 glutHideWindow=lambda: shown(False, GLUT.GLUT_HIDDEN),
+                 glutIconifyWindow=lambda: shown(False, GLUT.GLUT_HIDDEN),
+                 glutPositionWindow=lambda x, y: None, glutPushWindow=lambda: None, glutPopWindow=lambda: None)
     for module in (GLUT, FREEGLUT):
         for name, value in patch.items():
             if hasattr(module, name):
@@ -244,6 +366,8 @@ def _mesa_child(spec_path):
         code = compile(f.read(), program, "exec")
     try:
         exec(code, {"__name__": "__main__", "__file__": program, "__builtins__": __builtins__})
+    except ScriptDone:
+        pass
     except SystemExit as exc:  # as glenv run: sys.exit(0) after a frame is fine, another status is not
         if exc.code not in (None, 0):
             result["error"], state["frame"] = f"exited with status {exc.code}", None
