@@ -9,9 +9,7 @@ import pathlib
 from dataclasses import dataclass
 
 from . import enums as E
-from .state import MAX_TEXTURE_UNITS
-
-GLENV_TEXGEN_HINT = 0x1F0F0  # glenv's own hint target (outside GL's enum ranges)
+from .state import COMBINE_ORDER, GLENV_TEXGEN_HINT, MAX_CLIP_PLANES, MAX_TEXTURE_UNITS, combine_state
 
 TEXGEN_CODES = {E.GL_OBJECT_LINEAR: 1, E.GL_EYE_LINEAR: 2, E.GL_SPHERE_MAP: 3, E.GL_REFLECTION_MAP: 4,
                 E.GL_NORMAL_MAP: 5}
@@ -23,6 +21,10 @@ _SAMPLERS = {E.GL_TEXTURE_1D: "sampler1D", E.GL_TEXTURE_2D: "sampler2D", E.GL_TE
              E.GL_TEXTURE_CUBE_MAP: "samplerCube"}
 
 
+# ShaderKey.pixels: what a pixel rectangle's fragments take from its image
+PIXELS_IMAGE, PIXELS_BITMAP, PIXELS_DEPTH = 1, 2, 3
+
+
 @dataclass(frozen=True)
 class UnitKey:
     target: int  # 0 when the unit does not texture
@@ -31,7 +33,7 @@ class UnitKey:
     texgen: tuple  # TEXGEN_CODES per coordinate s, t, r, q; 0 = not generated
     fragment: bool  # some coordinate is generated per fragment
     clamp: int = 0  # GL_CLAMP under linear filtering: bits s=1, t=2, r=4 clamped to [0,1] in the shader
-    combine: tuple = ()  # GL_COMBINE settings in gltex.COMBINE_ORDER; () for the other env modes
+    combine: tuple = ()  # GL_COMBINE settings in state.COMBINE_ORDER; () for the other env modes
     texture_matrix: bool = True  # False when the unit's texture matrix is the identity (Mesa keys this too)
     affine: bool = False  # q is exactly 1 at every vertex (set by the renderer per batch): no division by q
 
@@ -58,6 +60,8 @@ class ShaderKey:
     fog: int = 0
     point_snap: bool = False  # drawing points: centre them as legacy (non-sprite) GL points
     shininess_zero: bool = False  # Mesa's material_shininess_is_zero: the degenerate specular term
+    clip_planes: int = 0  # bit i: GL_CLIP_PLANEi is enabled (gl_ClipDistance[i] is written)
+    pixels: int = 0  # a pixel rectangle: PIXELS_IMAGE (glDrawPixels/glCopyPixels) or PIXELS_BITMAP
 
     @property
     def fragment_eval(self):
@@ -82,6 +86,10 @@ class ShaderKey:
             parts.append(f"fog={self.fog:#x}")
         if self.alpha_func:
             parts.append(f"alpha={self.alpha_func:#x}")
+        if self.clip_planes:
+            parts.append(f"clip-planes={self.clip_planes:#x}")
+        if self.pixels:
+            parts.append({PIXELS_IMAGE: "pixel image", PIXELS_BITMAP: "bitmap", PIXELS_DEPTH: "depth image"}[self.pixels])
         return ", ".join(parts) or "plain colour"
 
 
@@ -97,7 +105,6 @@ def _unit_key(state, index, textures, fragment_texgen):
             fragment = fragment_texgen and any(code in _FRAGMENT_MODES for code in codes)
             combine = ()
             if unit.env_mode == E.GL_COMBINE:
-                from .gltex import COMBINE_ORDER, combine_state
                 settings = combine_state(unit)
                 combine = tuple(settings[name] for name in COMBINE_ORDER)
             return UnitKey(target, texture.base_format, unit.env_mode, codes, fragment,
@@ -150,7 +157,8 @@ def key_of(state, textures, default_texgen="vertex"):
         color_material_sides=color_material_sides, normal_mode=normal_mode, flat_lit=flat_lit,
         fragment_lighting=lights is not None and per_fragment and state.shade_model != E.GL_FLAT,
         units=units, alpha_func=alpha_func, fog=state.fog_mode if state.enables.get(E.GL_FOG) else 0,
-        shininess_zero=shininess_zero)
+        shininess_zero=shininess_zero,
+        clip_planes=sum(1 << i for i in range(MAX_CLIP_PLANES) if state.enables.get(E.GL_CLIP_PLANE0 + i)))
 
 
 def _glsl_bools(values):
@@ -171,6 +179,8 @@ def preamble(key):
         "ALPHA_FUNC": key.alpha_func,
         "FOG": key.fog,
         "POINT_SNAP": int(key.point_snap),
+        "PIXELS": key.pixels,
+        "CLIP_PLANES": key.clip_planes,
         "SHININESS_ZERO": int(key.shininess_zero),
         "LIGHTING": int(key.lights is not None),
         "ANY_OBJECT_LINEAR": int(any(1 in u.texgen for u in key.units)),
@@ -236,6 +246,7 @@ class ProgramCache:
     def __init__(self, mgl):
         self.mgl = mgl
         self.programs = {}
+        self.feedback = {}  # (ShaderKey, varyings) -> vertex-only transform-feedback program
         self.compiled = 0
         self.hits = 0
         directory = shader_dir()
@@ -256,12 +267,28 @@ class ProgramCache:
         self.compiled += 1
         return program
 
+    def vertex_feedback(self, key, varyings):
+        """The vertex stage of `key` alone, capturing `varyings` by transform feedback (glRasterPos
+        runs its point through it, as Mesa's st_RasterPos runs the vertex program)."""
+        cache_key = (key, tuple(varyings))
+        program = self.feedback.get(cache_key)
+        if program is None:
+            head = self.VERSION + preamble(key)
+            program = self.mgl.program(vertex_shader=head + self._vertex, varyings=list(varyings))
+            program.extra = {"uniforms": {name for name in program}, "key": key}
+            self.feedback[cache_key] = program
+            self.compiled += 1
+        else:
+            self.hits += 1
+        return program
+
     @property
     def stats(self):
         return {"programs": len(self.programs), "compiled": self.compiled, "hits": self.hits}
 
     def release(self):
-        for program in self.programs.values():
+        for program in (*self.programs.values(), *self.feedback.values()):
             program.release()
         self.programs.clear()
+        self.feedback.clear()
 
