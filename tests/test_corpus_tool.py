@@ -65,7 +65,28 @@ WALL_CLOCK = GOOD.replace("glClearColor(0.2, 0.3, 0.4, 1.0)",
 BROKEN = GOOD.replace("    glutSwapBuffers()", "    raise ValueError('broken everywhere')")
 
 # loops forever under glenv only
-HANG = BAD.replace('raise RuntimeError("only under glenv")', "while True: pass")
+HANG = BAD.replace('raise RuntimeError("only under glenv")', "import time\n        while True: time.sleep(0.05)")
+
+# a timer re-armed with 0 ms from its own callback: one firing per round, on both sides
+TIMER = HEADER + """
+fired = [0]
+
+def tick(value):
+    fired[0] += 1
+    glutTimerFunc(0, tick, value)
+
+def display():
+    glClearColor(0.1 * min(fired[0], 9), glutGet(GLUT_ELAPSED_TIME) / 100.0, 0.5, 1.0)
+    glClear(GL_COLOR_BUFFER_BIT)
+    glutSwapBuffers()
+
+glutInit(sys.argv)
+glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB)
+glutCreateWindow(b"timer")
+glutDisplayFunc(display)
+glutTimerFunc(0, tick, 0)
+glutMainLoop()
+"""
 
 HELPER = "VALUE = 1  # a module, not a GLUT program\n"
 
@@ -74,7 +95,7 @@ SHADOWED = "import select\nassert select.VALUE == 2, select\n" + GOOD
 
 
 def run_tool(folder, report, *args):
-    cmd = [sys.executable, str(TOOL), str(folder), "--report", str(report), "--size", "64x48",
+    cmd = [sys.executable, str(TOOL), str(folder), "--report", str(report), "--size", "64x48", "--frames", "3",
            "--timeout", "6", "--jobs", "2", *map(str, args)]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
@@ -92,6 +113,7 @@ def corpus(tmp_path_factory):
     (folder / "clock.py").write_text(WALL_CLOCK)
     (folder / "broken.py").write_text(BROKEN)
     (folder / "hang.py").write_text(HANG)
+    (folder / "timer.py").write_text(TIMER)
     (folder / "shadow").mkdir()
     (folder / "shadow" / "select.py").write_text("VALUE = 2\n")
     (folder / "shadow" / "own_select.py").write_text(SHADOWED)
@@ -116,6 +138,8 @@ def test_statuses(first_run):
     assert rows["broken.py"]["status"] == "mesa error", rows["broken.py"]
     assert "ValueError: broken everywhere" in rows["broken.py"]["reason"]
     assert rows["hang.py"]["status"] == "glenv hang", rows["hang.py"]  # 6 s, beside the others
+    # the reference fires timers by glenv's rule: the third frame (33 ms) after three firings
+    assert rows["timer.py"]["status"] == "pass", rows["timer.py"]
     assert rows["helper.py"]["status"] == "not GLUT"
     assert rows["shadow/select.py"]["status"] == "not GLUT"
     # Mesa ran it with its own select.py (glenv's side is glenv's business)
@@ -124,7 +148,7 @@ def test_statuses(first_run):
 
 def test_report_and_images(first_run):
     rows, text, out, _ = first_run
-    assert "**8 programs (6 GLUT), 4 Mesa-deterministic, " in text
+    assert "**9 programs (7 GLUT), 5 Mesa-deterministic, " in text
     assert "| bad.py | glenv error |" in text
     images = {p.name for p in (out / "images").iterdir()}
     assert {"sub_good-expected.png", "sub_good-actual.png", "bad-expected.png"} <= images
@@ -133,7 +157,7 @@ def test_report_and_images(first_run):
 
 def test_reference_cache_is_reused(first_run, corpus):
     _, _, out, cache = first_run
-    assert len(list(cache.glob("*.json"))) == 6  # one per GLUT program
+    assert len(list(cache.glob("*.json"))) == 7  # one per GLUT program
     rows, _ = run_tool(corpus, out / "again.md", "--reference-cache", cache, "--only", "sub/*")
     assert set(rows) == {"sub/good.py"}
     assert rows["sub/good.py"]["status"] == "pass"
