@@ -88,6 +88,9 @@ glutTimerFunc(0, tick, 0)
 glutMainLoop()
 """
 
+# a module with a main() nobody calls: GLUT by its source, no frame on either side
+NO_FRAME = HEADER + "def main():\n    glutCreateWindow(b'x')\n    glutMainLoop()\n"
+
 HELPER = "VALUE = 1  # a module, not a GLUT program\n"
 
 # a module of the program's folder named like a standard one: the program imports its own
@@ -114,6 +117,7 @@ def corpus(tmp_path_factory):
     (folder / "broken.py").write_text(BROKEN)
     (folder / "hang.py").write_text(HANG)
     (folder / "timer.py").write_text(TIMER)
+    (folder / "no_frame.py").write_text(NO_FRAME)
     (folder / "shadow").mkdir()
     (folder / "shadow" / "select.py").write_text("VALUE = 2\n")
     (folder / "shadow" / "own_select.py").write_text(SHADOWED)
@@ -140,6 +144,8 @@ def test_statuses(first_run):
     assert rows["hang.py"]["status"] == "glenv hang", rows["hang.py"]  # 6 s, beside the others
     # the reference fires timers by glenv's rule: the third frame (33 ms) after three firings
     assert rows["timer.py"]["status"] == "pass", rows["timer.py"]
+    assert rows["no_frame.py"]["status"] == "mesa error", rows["no_frame.py"]
+    assert "drew no frame: it never called glutCreateWindow" in rows["no_frame.py"]["reason"]
     assert rows["helper.py"]["status"] == "not GLUT"
     assert rows["shadow/select.py"]["status"] == "not GLUT"
     # Mesa ran it with its own select.py (glenv's side is glenv's business)
@@ -148,7 +154,7 @@ def test_statuses(first_run):
 
 def test_report_and_images(first_run):
     rows, text, out, _ = first_run
-    assert "**9 programs (7 GLUT), 5 Mesa-deterministic, " in text
+    assert "**10 programs (8 GLUT), 5 Mesa-deterministic, " in text
     assert "| bad.py | glenv error |" in text
     images = {p.name for p in (out / "images").iterdir()}
     assert {"sub_good-expected.png", "sub_good-actual.png", "bad-expected.png"} <= images
@@ -157,7 +163,7 @@ def test_report_and_images(first_run):
 
 def test_reference_cache_is_reused(first_run, corpus):
     _, _, out, cache = first_run
-    assert len(list(cache.glob("*.json"))) == 7  # one per GLUT program
+    assert len(list(cache.glob("*.json"))) == 8  # one per GLUT program
     rows, _ = run_tool(corpus, out / "again.md", "--reference-cache", cache, "--only", "sub/*")
     assert set(rows) == {"sub/good.py"}
     assert rows["sub/good.py"]["status"] == "pass"

@@ -341,7 +341,7 @@ def _mesa_child(spec_path):
             Image.fromarray(state["frame"], "RGBA").save(spec["output"])
             result["ok"] = True
         elif not result["error"]:
-            result["error"] = ("drew no frame: it never called glutCreateWindow" if not state["window"]
+            result["error"] = ("drew no frame: it never called glutCreateWindow" if result["window"] is None
                                else "drew no frame: it never entered glutMainLoop")
         with open(spec["result"], "w") as f:
             json.dump(result, f)
