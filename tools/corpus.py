@@ -10,15 +10,16 @@ glutCreateWindow or glutMainLoop; other files are listed as "not GLUT"):
 
 1. Mesa, twice: a child process imports the real PyOpenGL + freeglut (DISPLAY of the private
    Xvfb for the child only) and replaces only GLUT's loop with the script `glenv run` follows
-   (glenv/glut.py's module comment): reshape(w, h), the visibility callback, then per frame:
-   the simulated clock moves to i * 1000 / fps ms, the timers due by then fire (a timer
-   registered while they fire waits for the next frame), display, idle. The frame is read
-   before each glutSwapBuffers (GL_BACK), or after display when it did not swap (GL_FRONT for
-   a single-buffered window, after glFinish); the last one read is the program's frame.
-   glutGet(GLUT_ELAPSED_TIME) reads the simulated clock; random and numpy.random are seeded
-   with 0. The second run waits 0.5 s before the loop starts, so that a program animated by
-   the wall clock shows it: two frames that differ (the thresholds below) make the program
-   "nondeterministic".
+   (glenv/glut's module comment): every window's reshape(w, h), visibility and window status,
+   then per round: the simulated clock moves to i * 1000 / fps ms, pending glutReshapeWindow /
+   glutFullScreen sizes apply, the timers registered before the round and due by then fire,
+   every window's display, then idle; glutMainLoopEvent runs one round per call. The first
+   top-level window's frame is read before each of its glutSwapBuffers (GL_BACK), or after its
+   display when it did not swap (GL_FRONT after glFinish for a single-buffered visual); the
+   last one read is the program's frame. glutGet(GLUT_ELAPSED_TIME) reads the simulated clock;
+   random and numpy.random are seeded with 0. The second run starts its loop 0.5 s later, so
+   that a program animated by the wall clock shows it: two frames that differ (the thresholds
+   below) make the program "nondeterministic".
 2. glenv: `python -m glenv.cli run PROGRAM --size WxH --frames N -o OUT.png` with the glenv
    tree of --glenv first on PYTHONPATH.
 3. glenv.imagediff on RGB (a window shows no alpha): pass = RMS <= 2 and <= 0.5 % of pixels
@@ -37,6 +38,7 @@ import fnmatch
 import hashlib
 import json
 import os
+import random
 import re
 import shutil
 import signal
@@ -448,8 +450,6 @@ def private_xvfb():
     N is drawn from 100-899: low numbers are what other tools (and people) pick by hand."""
     if shutil.which("Xvfb") is None:
         raise SystemExit("corpus: Xvfb is not installed (Debian: apt-get install xvfb)")
-    import random
-
     draw = random.Random(os.getpid())
     for _ in range(20):
         n = draw.randrange(100, 900)
