@@ -364,7 +364,7 @@ class Worker:
         self.environments = dict(environments or {})
         self.backend = backend
         self.contexts = {}  # (width, height) -> glenv Context, for scenes
-        self.glut_contexts = {}  # (window size, buffer options) -> [glenv Context], for programs
+        self.glut_contexts = {}  # buffer options -> [glenv Context], for programs' windows
         self.loaded = {}    # (path, layout, mtime) -> EnvMap
         self.renderers = collections.OrderedDict()  # scene key -> SceneRenderer
         self.jobs = 0
@@ -492,21 +492,29 @@ class Worker:
         result.paths = list(job.outputs)
 
     def _glut_context(self, texgen):
-        """glenv.runner's create_context for one program: the worker's contexts of that window
-        size and buffer options, reset to a new context's state, a different one per window."""
+        """glenv.runner's create_context for one program: a context of the worker's with those
+        buffer options, resized and reset to a new context's state; one per window."""
         taken = set()
+        home = threading.get_ident()
 
         def create(width, height, options=None):
             from .context import Context
+            from .toolkits.session import BUFFER_OPTIONS
 
-            buffers = tuple(sorted((options or {}).items()))
-            kept = self.glut_contexts.setdefault(((int(width), int(height)), buffers), [])
+            buffers = tuple((key, options[key]) for key in BUFFER_OPTIONS if key in (options or {}))
+            if threading.get_ident() != home:  # a program drawing on its own thread: a context of
+                # that thread (it cannot be reused, or closed, from ours; it goes with the process)
+                return Context(int(width), int(height), backend=self.backend, texgen=texgen or "vertex",
+                               **dict(buffers))
+            kept = self.glut_contexts.setdefault(buffers, [])
             ctx = next((c for c in kept if id(c) not in taken), None)
             if ctx is None:
                 ctx = Context(int(width), int(height), backend=self.backend, texgen=texgen or "vertex",
                               **dict(buffers))
                 kept.append(ctx)
             else:
+                ctx.make_current()
+                ctx.resize(int(width), int(height))
                 ctx.reset(texgen=texgen or "vertex")
             taken.add(id(ctx))
             return ctx
@@ -1074,20 +1082,16 @@ def _is_batch_run(args):
 def run_command(args, single):
     """`glenv run` with many programs (an -o pattern with {program}, or --jobs...): every
     positional argument is a program (globs too); otherwise `single` (glenv.runner.main)."""
-    from .runner import parse_keys, parse_size, parse_special
+    from .runner import options_from_args
 
     if not _is_batch_run(args):
         return single(args)
     check_batch_arguments(args)
     if args.frames < 1:
         raise BatchError(f"--frames must be at least 1, got {args.frames}")
-    if not args.fps > 0:
-        raise BatchError(f"--fps must be > 0, got {args.fps}")
+    options = options_from_args(args)  # glenv run's own options, the same for every program
     programs = [args.script, *args.args]
     output = args.output or ("{program}/{frame:04d}.png" if args.frames > 1 else "{program}.png")
-    options = {"frames": args.frames, "size": parse_size(args.size) if args.size else None,
-               "keys": parse_keys(args.keys), "special": parse_special(args.special), "fps": args.fps,
-               "texgen": args.texgen}
     jobs, skipped = plan_run(programs, output, args.skip_existing, **options)  # bad input: before any work
     total = sum(len(j.outputs) for j in jobs) + sum(len(r.paths) for r in skipped)
     client, own = _client(None, args.scheduler)

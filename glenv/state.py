@@ -12,13 +12,14 @@ from . import enums as E
 from .matrix import MatrixStack
 
 MAX_LIGHTS = 8
-MAX_TEXTURE_UNITS = 4
+MAX_TEXTURE_UNITS = 8  # Mesa's GL_MAX_TEXTURE_UNITS (fixed function)
 MAX_MODELVIEW_DEPTH = 32
 MAX_PROJECTION_DEPTH = 32
 MAX_TEXTURE_DEPTH = 10
 MAX_ATTRIB_DEPTH = 16
 MAX_CLIENT_ATTRIB_DEPTH = 16
 MAX_LIST_NESTING = 64
+MAX_CLIP_PLANES = 8
 
 # Capabilities stored per texture unit: enables dict keys are (cap, unit) for these.
 UNIT_CAPS = frozenset({
@@ -34,7 +35,7 @@ GLOBAL_CAPS = frozenset({
     E.GL_TEXTURE_CUBE_MAP_SEAMLESS, E.GL_AUTO_NORMAL, E.GL_CLIP_PLANE0, E.GL_CLIP_PLANE1,
     E.GL_CLIP_PLANE2, E.GL_CLIP_PLANE3, E.GL_CLIP_PLANE4, E.GL_CLIP_PLANE5, E.GL_CLIP_PLANE0 + 6,
     E.GL_CLIP_PLANE0 + 7,
-    E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_COVERAGE, E.GL_MAP2_VERTEX_3,
+    E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_COVERAGE, E.GL_MAP2_VERTEX_3, E.GL_POINT_SPRITE,
 }) | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)}
 DEFAULT_ON = frozenset({E.GL_DITHER, E.GL_MULTISAMPLE})
 # client-array capabilities -> the array they enable (glEnableClientState)
@@ -103,6 +104,29 @@ class TextureUnit:
     env_mode: int = E.GL_MODULATE
     env_color: tuple = (0.0, 0.0, 0.0, 0.0)
     texgen: list = field(default_factory=_default_texgen)
+    coord_replace: bool = False  # glTexEnv(GL_POINT_SPRITE, GL_COORD_REPLACE): sprites take gl_PointCoord
+
+
+@dataclass(frozen=True)
+class RasterPos:
+    """The current raster position (GL 1.x §2.13): window coordinates, clip w, validity and the
+    attributes glRasterPos latched from the vertex stage (lit colour, transformed texcoords)."""
+    window: tuple = (0.0, 0.0, 0.0)
+    clip_w: float = 1.0
+    valid: bool = True
+    color: tuple = (1.0, 1.0, 1.0, 1.0)
+    texcoords: tuple = ((0.0, 0.0, 0.0, 1.0),) * MAX_TEXTURE_UNITS
+    distance: float = 0.0  # the fog coordinate of the raster position
+
+
+# glPixelTransfer's scale and bias parameters and their initial values
+PIXEL_TRANSFER_DEFAULTS = {
+    E.GL_RED_SCALE: 1.0, E.GL_GREEN_SCALE: 1.0, E.GL_BLUE_SCALE: 1.0, E.GL_ALPHA_SCALE: 1.0,
+    E.GL_DEPTH_SCALE: 1.0, E.GL_RED_BIAS: 0.0, E.GL_GREEN_BIAS: 0.0, E.GL_BLUE_BIAS: 0.0,
+    E.GL_ALPHA_BIAS: 0.0, E.GL_DEPTH_BIAS: 0.0, E.GL_INDEX_SHIFT: 0, E.GL_INDEX_OFFSET: 0,
+    E.GL_MAP_COLOR: False, E.GL_MAP_STENCIL: False,
+}
+PIXEL_MAPS = tuple(range(E.GL_PIXEL_MAP_I_TO_I, E.GL_PIXEL_MAP_I_TO_I + 10))  # I_TO_I … A_TO_A
 
 
 @dataclass
@@ -156,12 +180,28 @@ class State:
     polygon_offset: tuple = (0.0, 0.0)
     line_width: float = 1.0
     point_size: float = 1.0
+    # glPointParameter: size clamp, distance attenuation (constant, linear, quadratic), fade
+    point_size_min: float = 0.0
+    point_size_max: float = 255.0  # llvmpipe's GL_POINT_SIZE_RANGE maximum
+    point_fade_threshold: float = 1.0
+    point_attenuation: tuple = (1.0, 0.0, 0.0)
+    point_sprite_origin: int = E.GL_UPPER_LEFT
     fog_mode: int = E.GL_EXP
     fog_density: float = 1.0
     fog_start: float = 0.0
     fog_end: float = 1.0
     fog_color: tuple = (0.0, 0.0, 0.0, 0.0)
     hints: dict = field(default_factory=dict)
+    # stipple: (repeat factor, 16-bit pattern); 32 rows of 32 bits, bottom row first, bit 31 = x 0
+    line_stipple: tuple = (1, 0xFFFF)
+    polygon_stipple: tuple = (0xFFFFFFFF,) * 32
+    # user clip planes in eye space (glClipPlane transforms them by the modelview's inverse)
+    clip_planes: tuple = ((0.0, 0.0, 0.0, 0.0),) * MAX_CLIP_PLANES
+    # pixel rectangles
+    raster: RasterPos = field(default_factory=RasterPos)
+    pixel_zoom: tuple = (1.0, 1.0)
+    pixel_transfer: dict = field(default_factory=lambda: dict(PIXEL_TRANSFER_DEFAULTS))
+    pixel_maps: dict = field(default_factory=lambda: {name: (0.0,) for name in PIXEL_MAPS})
     # glPushAttrib's stack of (mask, saved fields)
     attrib_stack: list = field(default_factory=list)
 
@@ -173,7 +213,7 @@ _LIGHTING_CAPS = (E.GL_LIGHTING, E.GL_COLOR_MATERIAL) + tuple(E.GL_LIGHT0 + i fo
 
 # mask bit -> (State fields, global enable caps, whether per-unit enables belong to it)
 ATTRIB_GROUPS = {
-    E.GL_CURRENT_BIT: (("color", "normal", "texcoords"), (), False),
+    E.GL_CURRENT_BIT: (("color", "normal", "texcoords", "raster"), (), False),
     E.GL_ENABLE_BIT: ((), tuple(GLOBAL_CAPS), True),
     E.GL_LIGHTING_BIT: (("lights", "front_material", "back_material", "light_model_ambient",
                          "light_model_local_viewer", "light_model_two_side", "color_material_face",
@@ -181,7 +221,7 @@ ATTRIB_GROUPS = {
     E.GL_DEPTH_BUFFER_BIT: (("depth_func", "depth_mask", "clear_depth"), (E.GL_DEPTH_TEST,), False),
     E.GL_COLOR_BUFFER_BIT: (("alpha_func", "blend_func", "color_mask", "clear_color"),
                             (E.GL_ALPHA_TEST, E.GL_BLEND, E.GL_DITHER, E.GL_COLOR_LOGIC_OP), False),
-    E.GL_TRANSFORM_BIT: (("matrix_mode",), (E.GL_NORMALIZE, E.GL_RESCALE_NORMAL) +
+    E.GL_TRANSFORM_BIT: (("matrix_mode", "clip_planes"), (E.GL_NORMALIZE, E.GL_RESCALE_NORMAL) +
                          tuple(E.GL_CLIP_PLANE0 + i for i in range(8)), False),
     E.GL_VIEWPORT_BIT: (("viewport", "depth_range"), (), False),
     E.GL_POLYGON_BIT: (("cull_face_mode", "front_face", "polygon_mode", "polygon_offset"),
@@ -192,9 +232,12 @@ ATTRIB_GROUPS = {
     E.GL_STENCIL_BUFFER_BIT: (("stencil_func", "stencil_op", "stencil_writemask", "clear_stencil"),
                               (E.GL_STENCIL_TEST,), False),
     E.GL_SCISSOR_BIT: (("scissor_box",), (E.GL_SCISSOR_TEST,), False),
-    E.GL_LINE_BIT: (("line_width",), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE), False),
-    E.GL_POINT_BIT: (("point_size",), (E.GL_POINT_SMOOTH,), False),
+    E.GL_LINE_BIT: (("line_width", "line_stipple"), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE), False),
+    E.GL_POLYGON_STIPPLE_BIT: (("polygon_stipple",), (), False),
+    E.GL_POINT_BIT: (("point_size", "point_size_min", "point_size_max", "point_fade_threshold",
+                      "point_attenuation", "point_sprite_origin"), (E.GL_POINT_SMOOTH, E.GL_POINT_SPRITE), False),
     E.GL_HINT_BIT: (("hints",), (), False),
+    E.GL_PIXEL_MODE_BIT: (("pixel_zoom", "pixel_transfer"), (), False),
 }
 
 

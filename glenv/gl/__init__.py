@@ -17,19 +17,35 @@ from ..enums import *  # noqa: F401,F403  (PyOpenGL exports every GL_ constant)
 from . import _entry
 from ._entry import *  # noqa: F401,F403  (the ctypes GL types, GLError, error_checking)
 
-# the chapters, one line each
+# the chapters, one line each (before the null-function fill below, which only fills gaps)
 from .enable import *  # noqa: F401,F403
 from .matrix import *  # noqa: F401,F403
 from .raster import *  # noqa: F401,F403
 from .immediate import *  # noqa: F401,F403
 from .lighting import *  # noqa: F401,F403
 from .arrays import *  # noqa: F401,F403
+from .buffers import *  # noqa: F401,F403
 from .lists import *  # noqa: F401,F403
 from .query import *  # noqa: F401,F403
 from .pixels import *  # noqa: F401,F403
+from .rasterpos import *  # noqa: F401,F403
+from .drawpix import *  # noqa: F401,F403
+from .clip import *  # noqa: F401,F403
+from .stipple import *  # noqa: F401,F403
+from .points import *  # noqa: F401,F403
 from .texture import *  # noqa: F401,F403
 from .texenv import *  # noqa: F401,F403
 from .texgen import *  # noqa: F401,F403
+from .datatypes import ArrayDatatype, GLenumArray, GLintArray  # noqa: F401 (PyOpenGL's GL has these)
+
+# Every other GL 1.0-2.0 entry point PyOpenGL has is a null function, as PyOpenGL's are on a
+# driver without it: false in a test, and a call raises NullFunctionError naming it.
+from .extensions import VERSIONS as _VERSIONS  # noqa: E402
+
+for _version, _names in _VERSIONS.items():
+    for _name in _names.split():
+        if _name not in globals():
+            globals()[_name] = _entry.NullFunction(_name, f"GL {_version[3]}.{_version[5]}")
 
 # What `import *` exports: every public name, but not the chapter modules themselves (a
 # program's own `texture` or `lists` variable must not meet them).
