@@ -73,8 +73,6 @@ def _scene_name(scene, index):
 
 def _camera_path(path, scene, where):
     """[[x, y, z], ...] (eyes) or [{eye=…, target=…, up=…, fov=…}, ...] -> validated Cameras."""
-    from .render import Camera
-
     if not isinstance(path, list) or not path:
         raise BatchError(f"{where}camera_path must be a non-empty list of eyes [x, y, z] or camera tables")
     cameras = []
@@ -87,7 +85,7 @@ def _camera_path(path, scene, where):
         else:
             camera = dataclasses.replace(scene.camera, eye=entry)
         cameras.append(dataclasses.replace(scene, camera=camera).validated().camera)
-    return cameras if cameras else [Camera()]
+    return cameras
 
 
 def _from_dict(data, base_dir, source, index, defaults):
