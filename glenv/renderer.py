@@ -490,7 +490,7 @@ class Renderer:
         key = key_of(state, textures, self.context.texgen)
         key = replace(key, lights=None, local_viewer=False, two_side=False, color_material=0,
                       color_material_sides=0, normal_mode=0, flat_lit=False, fragment_lighting=False,
-                      point_snap=False, shininess_zero=False, pixels=kind, clip_planes=0,
+                      point_snap=False, shininess_zero=False, pixels=kind, clip_planes=0, fog_coord=False,
                       units=tuple(replace(unit, texgen=(0, 0, 0, 0), fragment=False, texture_matrix=False,
                                           affine=False) for unit in key.units))
         program = self.programs.get(key)

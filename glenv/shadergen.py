@@ -9,7 +9,7 @@ import pathlib
 from dataclasses import dataclass
 
 from . import enums as E
-from .state import COMBINE_ORDER, GLENV_TEXGEN_HINT, MAX_CLIP_PLANES, MAX_TEXTURE_UNITS, combine_state
+from .state import COMBINE_ORDER, FOG_COORD_SLOT, GLENV_TEXGEN_HINT, MAX_CLIP_PLANES, MAX_TEXTURE_UNITS, combine_state
 
 TEXGEN_CODES = {E.GL_OBJECT_LINEAR: 1, E.GL_EYE_LINEAR: 2, E.GL_SPHERE_MAP: 3, E.GL_REFLECTION_MAP: 4,
                 E.GL_NORMAL_MAP: 5}
@@ -65,6 +65,7 @@ class ShaderKey:
     shininess_zero: bool = False  # Mesa's material_shininess_is_zero: the degenerate specular term
     polygon_stipple: bool = False  # a stippled polygon draw (set by the renderer for TRIANGLES batches)
     clip_planes: int = 0  # bit i: GL_CLIP_PLANEi is enabled (gl_ClipDistance[i] is written)
+    fog_coord: bool = False  # fog from the vertices' glFogCoord (GL_FOG_COORD_SRC = GL_FOG_COORD)
     pixels: int = 0  # a pixel rectangle: PIXELS_IMAGE (glDrawPixels/glCopyPixels) or PIXELS_BITMAP
 
     @property
@@ -87,7 +88,7 @@ class ShaderKey:
                 parts.append(f"unit{index}:{_SAMPLERS[unit.target]}/{unit.env_mode:#x}/texgen={gen}"
                              + ("/fragment" if unit.fragment else ""))
         if self.fog:
-            parts.append(f"fog={self.fog:#x}")
+            parts.append(f"fog={self.fog:#x}" + ("/coord" if self.fog_coord else ""))
         if self.alpha_func:
             parts.append(f"alpha={self.alpha_func:#x}")
         if self.polygon_stipple:
@@ -168,7 +169,11 @@ def key_of(state, textures, default_texgen="vertex"):
         fragment_lighting=lights is not None and per_fragment and state.shade_model != E.GL_FLAT,
         units=units, alpha_func=alpha_func, fog=state.fog_mode if state.enables.get(E.GL_FOG) else 0,
         shininess_zero=shininess_zero,
+        fog_coord=bool(state.enables.get(E.GL_FOG)) and state.fog_coord_source == E.GL_FOG_COORD,
         clip_planes=sum(1 << i for i in range(MAX_CLIP_PLANES) if state.enables.get(E.GL_CLIP_PLANE0 + i)))
+
+
+assert FOG_COORD_SLOT == 8, "ff.vert reads the fog coordinate as a_texcoord8"
 
 
 def _glsl_bools(values):
@@ -193,6 +198,7 @@ def preamble(key):
         "POINT_ATTENUATED": int(key.point_attenuated),
         "SPRITE_UNITS": key.sprite_units,
         "PIXELS": key.pixels,
+        "FOG_COORD": int(key.fog_coord),
         "CLIP_PLANES": key.clip_planes,
         "POLYGON_STIPPLE": int(key.polygon_stipple),
         "SHININESS_ZERO": int(key.shininess_zero),

@@ -20,6 +20,11 @@ MAX_ATTRIB_DEPTH = 16
 MAX_CLIENT_ATTRIB_DEPTH = 16
 MAX_LIST_NESTING = 64
 MAX_CLIP_PLANES = 8
+# The current fog coordinate (glFogCoord, GL 1.4) rides as one more texture-coordinate slot after
+# the units' own: it is per vertex, current, interpolated and compiled into lists exactly as they
+# are, so batches, display lists and glPushAttrib(GL_CURRENT_BIT) carry it without a channel of its own.
+FOG_COORD_SLOT = MAX_TEXTURE_UNITS
+TEXCOORD_SLOTS = MAX_TEXTURE_UNITS + 1
 
 # Capabilities stored per texture unit: enables dict keys are (cap, unit) for these.
 UNIT_CAPS = frozenset({
@@ -40,7 +45,8 @@ GLOBAL_CAPS = frozenset({
 DEFAULT_ON = frozenset({E.GL_DITHER, E.GL_MULTISAMPLE})
 # client-array capabilities -> the array they enable (glEnableClientState)
 CLIENT_CAPS = {E.GL_VERTEX_ARRAY: "vertex", E.GL_NORMAL_ARRAY: "normal", E.GL_COLOR_ARRAY: "color",
-               E.GL_TEXTURE_COORD_ARRAY: "texcoord", E.GL_INDEX_ARRAY: "index", E.GL_EDGE_FLAG_ARRAY: "edge"}
+               E.GL_TEXTURE_COORD_ARRAY: "texcoord", E.GL_INDEX_ARRAY: "index", E.GL_EDGE_FLAG_ARRAY: "edge",
+               E.GL_FOG_COORD_ARRAY: "fogcoord"}
 
 GLENV_TEXGEN_HINT = 0x1F0F0  # glenv's own hint target (outside GL's enum ranges)
 
@@ -135,7 +141,7 @@ class State:
     # current vertex attributes
     color: tuple = (1.0, 1.0, 1.0, 1.0)
     normal: tuple = (0.0, 0.0, 1.0)
-    texcoords: list = field(default_factory=lambda: [(0.0, 0.0, 0.0, 1.0)] * MAX_TEXTURE_UNITS)
+    texcoords: list = field(default_factory=lambda: [(0.0, 0.0, 0.0, 1.0)] * TEXCOORD_SLOTS)  # + fog coordinate
     # lighting
     lights: list = field(default_factory=lambda: [
         Light(diffuse=(1.0, 1.0, 1.0, 1.0), specular=(1.0, 1.0, 1.0, 1.0))]  # GL_LIGHT0 is white
@@ -191,6 +197,7 @@ class State:
     fog_start: float = 0.0
     fog_end: float = 1.0
     fog_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    fog_coord_source: int = E.GL_FRAGMENT_DEPTH  # or GL_FOG_COORD: the vertex's glFogCoord
     hints: dict = field(default_factory=dict)
     # stipple: (repeat factor, 16-bit pattern); 32 rows of 32 bits, bottom row first, bit 31 = x 0
     line_stipple: tuple = (1, 0xFFFF)
@@ -228,7 +235,8 @@ ATTRIB_GROUPS = {
                        (E.GL_CULL_FACE, E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE,
                         E.GL_POLYGON_OFFSET_POINT, E.GL_POLYGON_SMOOTH, E.GL_POLYGON_STIPPLE), False),
     E.GL_TEXTURE_BIT: (("units", "active_texture"), (), True),
-    E.GL_FOG_BIT: (("fog_mode", "fog_density", "fog_start", "fog_end", "fog_color"), (E.GL_FOG,), False),
+    E.GL_FOG_BIT: (("fog_mode", "fog_density", "fog_start", "fog_end", "fog_color", "fog_coord_source"),
+                   (E.GL_FOG,), False),
     E.GL_STENCIL_BUFFER_BIT: (("stencil_func", "stencil_op", "stencil_writemask", "clear_stencil"),
                               (E.GL_STENCIL_TEST,), False),
     E.GL_SCISSOR_BIT: (("scissor_box",), (E.GL_SCISSOR_TEST,), False),

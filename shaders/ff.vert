@@ -40,6 +40,10 @@ uniform mat3 u_normal_matrix;  // upper 3x3 of the inverse-transpose modelview
 uniform float u_normal_rescale;
 #endif
 
+#if FOG_COORD
+in vec4 a_texcoord8;  // the fog-coordinate slot (state.FOG_COORD_SLOT): glFogCoord in .x
+#endif
+
 #if CLIP_PLANES
 uniform vec4 u_clip_planes[8];  // eye space
 out float gl_ClipDistance[8];
@@ -212,7 +216,9 @@ void main() {
     v_object = a_position;
     v_vertex_color = vertex_color;
 #endif
-#if FOG
+#if FOG && FOG_COORD
+    v_fog_coord = a_texcoord8.x;  // GL_FOG_COORD: the vertex's own coordinate, as is
+#elif FOG
     v_fog_coord = abs(eye.z);  // Mesa's default: eye-plane distance
 #endif
 #if NUM_UNITS > 0

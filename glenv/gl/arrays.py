@@ -7,9 +7,10 @@ import numpy as np
 from .. import enums as E
 from ..context import current
 from ..geometry import Batch
-from ..state import MAX_TEXTURE_UNITS
+from ..state import TEXCOORD_SLOTS
 from ._entry import _compile_fail, _entry, _fail, _outside_begin, _typed, _unit_of
 from .buffers import BufferOffset, bound_pointer
+from .enable import array_key
 from .immediate import _PRIMITIVES, _submit, _texcoord, glColor4f, glNormal3f, glVertex4f
 
 
@@ -63,7 +64,7 @@ def _pointer(kind, size, type_, stride, data, function, sizes, types):
         _fail(E.GL_INVALID_ENUM, function, f"{int(type_):#x} is not a valid type")
     if int(size) not in sizes:
         _fail(E.GL_INVALID_VALUE, function, f"size {size} is not one of {sizes}")
-    key = kind if kind != "texcoord" else ("texcoord", ctx.state.client_active_texture)
+    key = array_key(ctx, kind)
     data = bound_pointer(ctx, E.GL_ARRAY_BUFFER, data)  # an offset while a buffer is bound
     name = data.buffer.name if isinstance(data, BufferOffset) else 0
     ctx.client_arrays[key] = ClientArray(int(size), dtype, int(stride), data, name)
@@ -85,6 +86,11 @@ def glNormalPointer(type, stride, pointer):
 @_entry
 def glColorPointer(size, type, stride, pointer):
     _pointer("color", size, type, stride, pointer, "glColorPointer", (3, 4), tuple(_TYPES))
+
+
+@_entry
+def glFogCoordPointer(type, stride, pointer):
+    _pointer("fogcoord", 1, type, stride, pointer, "glFogCoordPointer", (1,), (E.GL_FLOAT, E.GL_DOUBLE))
 
 
 @_entry
@@ -160,7 +166,8 @@ def _gather(ctx, order):
 
     normals = attribute("normal", state.normal, 3, True)
     colors = attribute("color", state.color, 4, True)
-    texcoords = np.stack([attribute(("texcoord", u), state.texcoords[u], 4, False) for u in range(MAX_TEXTURE_UNITS)])
+    # the last slot is the current fog coordinate (state.FOG_COORD_SLOT; no fog-coordinate array)
+    texcoords = np.stack([attribute(("texcoord", u), state.texcoords[u], 4, False) for u in range(TEXCOORD_SLOTS)])
     return positions, normals, colors, texcoords
 
 
@@ -237,7 +244,7 @@ def glArrayElement(i):
         glNormal3f(*normals[0])
     if "color" in enabled:
         glColor4f(*colors[0])
-    for unit in range(MAX_TEXTURE_UNITS):
+    for unit in range(TEXCOORD_SLOTS):  # the fog coordinate's slot too
         if ("texcoord", unit) in enabled:
             _texcoord(unit, *texcoords[unit][0])
     if ctx.immediate is not None and "vertex" in enabled:

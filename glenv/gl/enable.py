@@ -1,7 +1,7 @@
 """glEnable / glDisable and the client-array enables (Mesa's enable.c)."""
 from .. import enums as E
 from ..context import current
-from ..state import CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, UNIT_CAPS
+from ..state import CLIENT_CAPS as _CLIENT_CAPS, FOG_COORD_SLOT, GLOBAL_CAPS, UNIT_CAPS
 from ._entry import _entry, _fail, _outside_begin, _recorded
 from .lighting import _track_color_material
 
@@ -43,8 +43,17 @@ def _client_cap(ctx, cap, function):
     cap = int(cap)
     if cap not in _CLIENT_CAPS:
         _fail(E.GL_INVALID_ENUM, function, f"{cap:#x} is not a client array")
-    kind = _CLIENT_CAPS[cap]
-    return kind if kind != "texcoord" else ("texcoord", ctx.state.client_active_texture)
+    return array_key(ctx, _CLIENT_CAPS[cap])
+
+
+def array_key(ctx, kind):
+    """The client_arrays key of an array kind: texcoord arrays per client-active unit, the fog
+    coordinate's in its own texcoord slot (state.FOG_COORD_SLOT)."""
+    if kind == "texcoord":
+        return ("texcoord", ctx.state.client_active_texture)
+    if kind == "fogcoord":
+        return ("texcoord", FOG_COORD_SLOT)
+    return kind
 
 
 @_entry

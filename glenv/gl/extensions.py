@@ -183,6 +183,15 @@ EXTENSIONS = {
         glUniform4iARB glUniform4ivARB glUniformMatrix2fvARB glUniformMatrix3fvARB
         glUniformMatrix4fvARB glUseProgramObjectARB glValidateProgramARB
     """,
+    "GL_ARB_point_parameters": """
+        GL_POINT_DISTANCE_ATTENUATION_ARB GL_POINT_FADE_THRESHOLD_SIZE_ARB GL_POINT_SIZE_MAX_ARB
+        GL_POINT_SIZE_MIN_ARB glPointParameterfARB glPointParameterfvARB
+    """,
+    "GL_EXT_point_parameters": """
+        GL_DISTANCE_ATTENUATION_EXT GL_POINT_FADE_THRESHOLD_SIZE_EXT GL_POINT_SIZE_MAX_EXT
+        GL_POINT_SIZE_MIN_EXT glPointParameterfEXT glPointParameterfvEXT
+    """,
+    "GL_ARB_point_sprite": "GL_COORD_REPLACE_ARB GL_POINT_SPRITE_ARB",
     "GL_EXT_fog_coord": """
         GL_CURRENT_FOG_COORDINATE_EXT GL_FOG_COORDINATE_ARRAY_EXT
         GL_FOG_COORDINATE_ARRAY_POINTER_EXT GL_FOG_COORDINATE_ARRAY_STRIDE_EXT
@@ -200,18 +209,19 @@ EMULATED = frozenset({
     "GL_ARB_vertex_buffer_object", "GL_EXT_texture_filter_anisotropic", "GL_EXT_bgra", "GL_EXT_texture3D",
     "GL_EXT_texture_object", "GL_EXT_rescale_normal", "GL_SGIS_texture_lod", "GL_EXT_texture_lod_bias",
     "GL_SGIS_texture_edge_clamp", "GL_ARB_texture_border_clamp", "GL_EXT_draw_range_elements",
-    "GL_ARB_transpose_matrix",
+    "GL_ARB_transpose_matrix", "GL_EXT_fog_coord", "GL_ARB_point_parameters", "GL_EXT_point_parameters",
+    "GL_ARB_point_sprite",
 })
 # the others, by the feature a program using them misses
 MISSING = {
     "GL_ARB_vertex_shader": "GLSL shaders (ARB_vertex_shader)",
     "GL_ARB_fragment_shader": "GLSL shaders (ARB_fragment_shader)",
     "GL_ARB_shader_objects": "GLSL shaders (ARB_shader_objects)",
-    "GL_EXT_fog_coord": "fog coordinates (EXT_fog_coord)",
 }
 # suffixed names whose core spelling differs by more than the suffix
 RENAMED = {"GL_TEXTURE_1D_BINDING_EXT": "GL_TEXTURE_BINDING_1D", "GL_TEXTURE_2D_BINDING_EXT": "GL_TEXTURE_BINDING_2D",
-           "GL_TEXTURE_3D_BINDING_EXT": "GL_TEXTURE_BINDING_3D"}
+           "GL_TEXTURE_3D_BINDING_EXT": "GL_TEXTURE_BINDING_3D",
+           "GL_DISTANCE_ATTENUATION_EXT": "GL_POINT_DISTANCE_ATTENUATION"}
 
 # core version -> the entry points PyOpenGL's VERSION module of it defines
 VERSIONS = {

@@ -6,7 +6,7 @@ from .. import enums as E
 from ..context import _local, current
 from ..geometry import Batch, Immediate
 from ..lists import INHERIT_COLOR, INHERIT_NORMAL, INHERIT_TEXCOORD, DrawOp
-from ..state import MAX_TEXTURE_UNITS
+from ..state import FOG_COORD_SLOT, MAX_TEXTURE_UNITS, TEXCOORD_SLOTS
 from ._entry import _compile_fail, _deferred_error, _entry, _fail, _recorded
 
 
@@ -38,7 +38,7 @@ def glEnd():
     normal = ctx.state.normal
     ctx.state.normal = (float(normal[0]), float(normal[1]), float(normal[2]))  # glNormal3f stored it raw
     if immediate.vertices:
-        _submit(ctx, immediate.to_batch(MAX_TEXTURE_UNITS), immediate.mode)
+        _submit(ctx, immediate.to_batch(TEXCOORD_SLOTS), immediate.mode)
         if ctx.compiler is not None:
             state = ctx.state
             _record_current(ctx, state.color, state.normal, state.texcoords)
@@ -98,7 +98,7 @@ def _attribute_recorder(ctx, name, value):
     if ctx.immediate is not None:
         return  # inside glBegin/glEnd the batch itself captures it
     args = (value if name == "color" else INHERIT_COLOR, value if name == "normal" else INHERIT_NORMAL,
-            tuple(ctx.state.texcoords) if name == "texcoord" else (INHERIT_TEXCOORD,) * MAX_TEXTURE_UNITS)
+            tuple(ctx.state.texcoords) if name == "texcoord" else (INHERIT_TEXCOORD,) * TEXCOORD_SLOTS)
     compiler = ctx.compiler
     compiler.list.add((_set_current.apply, args))
     if compiler.executes:
@@ -402,6 +402,17 @@ def glMultiTexCoord4fv(target, v):
     glMultiTexCoord4f(target, v[0], v[1], v[2], v[3])
 
 
+def glFogCoordf(coord):
+    """The current fog coordinate (GL 1.4; used where GL_FOG_COORD_SRC is GL_FOG_COORD)."""
+    _texcoord(FOG_COORD_SLOT, coord, 0.0, 0.0, 1.0)
+
+
+def glFogCoordfv(coord):
+    glFogCoordf(coord[0])
+
+
+glFogCoordd = glFogCoordf
+glFogCoorddv = glFogCoordfv
 glMultiTexCoord1d = glMultiTexCoord1f
 glMultiTexCoord2d = glMultiTexCoord2f
 glMultiTexCoord3d = glMultiTexCoord3f

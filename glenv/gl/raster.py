@@ -151,8 +151,10 @@ def _fog(ctx, pname, params):
     elif pname == E.GL_FOG_COLOR:
         params = _padded(params, (0.0, 0.0, 0.0, 0.0), "glFog")  # a short colour: GL's default for the rest
         state.fog_color = tuple(min(max(v, 0.0), 1.0) for v in params[:4])
-    elif pname in (E.GL_FOG_INDEX, E.GL_FOG_COORD_SRC):
-        pass  # colour-index fog and fog coordinates are not modelled; accepted as GL does
+    elif pname == E.GL_FOG_COORD_SRC:
+        state.fog_coord_source = _enum(params[0], (E.GL_FOG_COORD, E.GL_FRAGMENT_DEPTH), "glFog", "fog coordinate source")
+    elif pname == E.GL_FOG_INDEX:
+        pass  # colour-index fog is not modelled; accepted as GL does
     else:
         _fail(E.GL_INVALID_ENUM, "glFog", f"{int(pname):#x} is not a fog parameter")
 
