@@ -175,6 +175,32 @@ def _stippled_lines(state, batch):
                  triples[:, :2], triples[:, 2])
 
 
+def _needs_draw_pipeline(state):
+    """Whether Mesa sends this state's triangles through its draw module's pipeline stages
+    (draw_need_pipeline: polygon stipple, unfilled modes, polygon offset, two-sided lighting),
+    which splits quads, quad strips and polygons along other diagonals (geometry.pipeline_decomposition)."""
+    enabled = state.enables.get
+    return bool(enabled(E.GL_POLYGON_STIPPLE) or state.polygon_mode != (E.GL_FILL, E.GL_FILL)
+                or enabled(E.GL_POLYGON_OFFSET_FILL) or enabled(E.GL_POLYGON_OFFSET_LINE)
+                or enabled(E.GL_POLYGON_OFFSET_POINT)
+                or (enabled(E.GL_LIGHTING) and state.light_model_two_side))
+
+
+def _clips(state, batch):
+    """Whether a vertex of `batch` lies outside the view volume or an enabled user clip plane:
+    Mesa's draw module then runs the whole primitive through its clipping pipeline, which
+    splits quads and polygons as the pipeline stages do (seen on llvmpipe: one vertex past
+    x = w is enough; there is no guard band). A vertex on a boundary within float32 rounding
+    (a full-window quad) counts as inside, as it does there in the scenes tested."""
+    positions = batch.positions.astype(np.float64)
+    eye = positions @ np.asarray(state.modelview.top, np.float64).T
+    clip = eye @ np.asarray(state.projection.top, np.float64).T
+    if (np.abs(clip[:, :3]) > clip[:, 3:4] * (1.0 + 1e-6)).any():
+        return True
+    return any(state.enables.get(E.GL_CLIP_PLANE0 + i) and bool((eye @ np.asarray(plane) < 0.0).any())
+               for i, plane in enumerate(state.clip_planes))
+
+
 def _raster_point_size(state):
     """The size points rasterize at without attenuation: glPointSize clamped to GL_POINT_SIZE_MIN
     and _MAX; a smooth point is Mesa's aapoint quad of radius 1, or half the size above 2."""
@@ -255,10 +281,10 @@ class Renderer:
     def draw(self, state, batch):
         if batch.empty:
             return
-        if batch.kind == TRIANGLES and state.polygon_mode != (E.GL_FILL, E.GL_FILL):
-            # core GL has one polygon mode for both faces and no edge flags: decompose here,
-            # splitting quads and polygons as Mesa's draw pipeline does in this case
+        if batch.pipeline_split is not None and (_needs_draw_pipeline(state) or _clips(state, batch)):
             batch = batch.split_for_pipeline()
+        if batch.kind == TRIANGLES and state.polygon_mode != (E.GL_FILL, E.GL_FILL):
+            # core GL has one polygon mode for both faces and no edge flags: decompose here
             for part in batch.unfilled(self._polygon_modes(state, batch)):
                 self._draw(state, part)
                 part.release()
@@ -289,7 +315,6 @@ class Renderer:
             batch = _stippled_lines(state, batch)
         elif batch.kind == TRIANGLES and state.enables.get(E.GL_POLYGON_STIPPLE):
             key = replace(key, polygon_stipple=True)
-            batch = batch.split_for_pipeline()  # stipple is a draw-pipeline stage on Mesa
         if key.units:
             key = self._affine_key(key, batch)
         program = self.programs.get(key)
