@@ -1,4 +1,4 @@
-"""GLU in PyOpenGL's spelling: projection helpers and quadrics.
+"""GLU in PyOpenGL's spelling: projection helpers, quadrics, the tessellator (glenv.glu.tess).
 
 `from glenv.glu import *` works like `from OpenGL.GLU import *`.
 
@@ -21,8 +21,8 @@ import math as _math
 
 import numpy as _np
 
-from . import enums as _enums
-from .enums import (GLU_ERROR, GLU_FILL, GLU_FLAT, GLU_INSIDE, GLU_INVALID_ENUM, GLU_INVALID_VALUE,
+from .. import enums as _enums
+from ..enums import (GLU_ERROR, GLU_FILL, GLU_FLAT, GLU_INSIDE, GLU_INVALID_ENUM, GLU_INVALID_VALUE,
                     GLU_LINE, GLU_NONE, GLU_OUTSIDE, GLU_POINT, GLU_SILHOUETTE, GLU_SMOOTH)
 
 # All the GLU_ constants, as OpenGL.GLU exports them (and no GL_ ones, as there).
@@ -35,7 +35,7 @@ _gl = None
 def _GL():
     global _gl
     if _gl is None:
-        from . import gl as _glmod
+        from .. import gl as _glmod
 
         _gl = _glmod
     return _gl
@@ -741,4 +741,8 @@ def gluSphere(quad, radius, slices, stacks):
 
 # ---------------------------------------------------------------------------------------
 # Mipmaps and image scaling: ported from libGLU's mipmap.c in glenv.mipmaps
-from .mipmaps import gluBuild1DMipmaps, gluBuild2DMipmaps, gluScaleImage  # noqa: E402,F401
+from ..mipmaps import gluBuild1DMipmaps, gluBuild2DMipmaps, gluScaleImage  # noqa: E402,F401
+
+# ---------------------------------------------------------------------------------------
+# The polygon tessellator: ported from libGLU's libtess in glenv.glu.tess
+from .tess import *  # noqa: E402,F401,F403
