@@ -34,8 +34,47 @@ GLOBAL_CAPS = frozenset({
     E.GL_TEXTURE_CUBE_MAP_SEAMLESS, E.GL_AUTO_NORMAL, E.GL_CLIP_PLANE0, E.GL_CLIP_PLANE1,
     E.GL_CLIP_PLANE2, E.GL_CLIP_PLANE3, E.GL_CLIP_PLANE4, E.GL_CLIP_PLANE5, E.GL_CLIP_PLANE0 + 6,
     E.GL_CLIP_PLANE0 + 7,
-    E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_COVERAGE, E.GL_MAP2_VERTEX_3,
+    E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_COVERAGE,
 }) | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)}
+# The evaluator maps (glMap1/glMap2 targets): components per point and the default point,
+# order 1 on [0, 1] (Mesa's init_1d_map/init_2d_map).
+MAX_EVAL_ORDER = 30
+MAP_COMPONENTS = {
+    E.GL_MAP1_VERTEX_3: 3, E.GL_MAP1_VERTEX_4: 4, E.GL_MAP1_INDEX: 1, E.GL_MAP1_COLOR_4: 4,
+    E.GL_MAP1_NORMAL: 3, E.GL_MAP1_TEXTURE_COORD_1: 1, E.GL_MAP1_TEXTURE_COORD_2: 2,
+    E.GL_MAP1_TEXTURE_COORD_3: 3, E.GL_MAP1_TEXTURE_COORD_4: 4,
+    E.GL_MAP2_VERTEX_3: 3, E.GL_MAP2_VERTEX_4: 4, E.GL_MAP2_INDEX: 1, E.GL_MAP2_COLOR_4: 4,
+    E.GL_MAP2_NORMAL: 3, E.GL_MAP2_TEXTURE_COORD_1: 1, E.GL_MAP2_TEXTURE_COORD_2: 2,
+    E.GL_MAP2_TEXTURE_COORD_3: 3, E.GL_MAP2_TEXTURE_COORD_4: 4,
+}
+MAP1_TARGETS = frozenset(t for t in MAP_COMPONENTS if t < E.GL_MAP2_COLOR_4)
+MAP2_TARGETS = frozenset(MAP_COMPONENTS) - MAP1_TARGETS
+_MAP_DEFAULTS = {E.GL_MAP1_VERTEX_3: (0.0, 0.0, 0.0), E.GL_MAP1_VERTEX_4: (0.0, 0.0, 0.0, 1.0),
+                 E.GL_MAP1_INDEX: (1.0,), E.GL_MAP1_COLOR_4: (1.0, 1.0, 1.0, 1.0),
+                 E.GL_MAP1_NORMAL: (0.0, 0.0, 1.0), E.GL_MAP1_TEXTURE_COORD_1: (0.0,),
+                 E.GL_MAP1_TEXTURE_COORD_2: (0.0, 0.0), E.GL_MAP1_TEXTURE_COORD_3: (0.0, 0.0, 0.0),
+                 E.GL_MAP1_TEXTURE_COORD_4: (0.0, 0.0, 0.0, 1.0)}
+GLOBAL_CAPS = GLOBAL_CAPS | MAP1_TARGETS | MAP2_TARGETS
+EVAL_CAPS = tuple(sorted(MAP1_TARGETS | MAP2_TARGETS)) + (E.GL_AUTO_NORMAL,)
+
+
+@dataclass
+class EvalMap:
+    """One glMap1/glMap2 map: points shaped (uorder, [vorder,] components), float32 as Mesa
+    stores them; domain (u1, u2[, v1, v2])."""
+    points: tuple
+    domain: tuple
+
+
+def default_maps():
+    maps = {}
+    for target, point in _MAP_DEFAULTS.items():
+        maps[target] = EvalMap(points=(point,), domain=(0.0, 1.0))
+        maps[target + (E.GL_MAP2_COLOR_4 - E.GL_MAP1_COLOR_4)] = EvalMap(points=((point,),),
+                                                                        domain=(0.0, 1.0, 0.0, 1.0))
+    return maps
+
+
 DEFAULT_ON = frozenset({E.GL_DITHER, E.GL_MULTISAMPLE})
 # client-array capabilities -> the array they enable (glEnableClientState)
 CLIENT_CAPS = {E.GL_VERTEX_ARRAY: "vertex", E.GL_NORMAL_ARRAY: "normal", E.GL_COLOR_ARRAY: "color",
@@ -162,6 +201,10 @@ class State:
     fog_end: float = 1.0
     fog_color: tuple = (0.0, 0.0, 0.0, 0.0)
     hints: dict = field(default_factory=dict)
+    # evaluators: the maps (not in GL_EVAL_BIT) and glMapGrid's (n, u1, u2[, n, v1, v2])
+    maps: dict = field(default_factory=default_maps)
+    map_grid1: tuple = (1, 0.0, 1.0)
+    map_grid2: tuple = (1, 0.0, 1.0, 1, 0.0, 1.0)
     # glPushAttrib's stack of (mask, saved fields)
     attrib_stack: list = field(default_factory=list)
 
@@ -195,6 +238,7 @@ ATTRIB_GROUPS = {
     E.GL_LINE_BIT: (("line_width",), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE), False),
     E.GL_POINT_BIT: (("point_size",), (E.GL_POINT_SMOOTH,), False),
     E.GL_HINT_BIT: (("hints",), (), False),
+    E.GL_EVAL_BIT: (("map_grid1", "map_grid2"), EVAL_CAPS, False),
 }
 
 
