@@ -1,4 +1,5 @@
-"""GLU in PyOpenGL's spelling: projection helpers, quadrics, the tessellator (glenv.glu.tess).
+"""GLU in PyOpenGL's spelling: projection helpers, quadrics, the tessellator (glenv.glu.tess), NURBS
+(glenv.glu.nurbs).
 
 `from glenv.glu import *` works like `from OpenGL.GLU import *`.
 
@@ -746,3 +747,10 @@ from ..mipmaps import gluBuild1DMipmaps, gluBuild2DMipmaps, gluScaleImage  # noq
 # ---------------------------------------------------------------------------------------
 # The polygon tessellator: ported from libGLU's libtess in glenv.glu.tess
 from .tess import *  # noqa: E402,F401,F403
+
+# ---------------------------------------------------------------------------------------
+# NURBS (glenv.glu.nurbs), drawn through the same GL module as the quadrics
+from . import nurbs as _nurbs  # noqa: E402
+from .nurbs import *  # noqa: E402,F401,F403
+
+_nurbs._gl_getter = _GL

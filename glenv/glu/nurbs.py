@@ -1,0 +1,1121 @@
+"""GLU NURBS curves and surfaces, sampled as SGI libGLU's libnurbs does and drawn through the GL
+evaluators (glMap1/glMap2, glMapGrid, glEvalMesh, glEvalCoord), as libGLU's renderer does.
+
+Not a port of libnurbs (a large C++ library): the parts that decide what reaches the screen
+are followed, the rest is done more simply.
+
+* Each NURBS is split into Bezier pieces at its knots; a piece is one glMap1f/glMap2f.
+* Sampling (GLU_PATH_LENGTH, the default, with GLU_SAMPLING_TOLERANCE in pixels): the
+  piece's control points go through the sampling matrix (modelview x projection x half
+  the viewport, z dropped; loaded from GL at gluEnd* with GLU_AUTO_LOAD_MATRIX) and the
+  largest projected control-polygon step bounds the speed (mapdesc's calcPartialVelocity).
+  A curve piece gets nu = 1 + int(range / (tolerance / speed)) segments (subdivider.cc,
+  halved while the step is below range / GLU_U_STEP); a surface piece gets libGLU's grid:
+  steps tolerance / (2 speed) in each direction, interior grid lines as slicer.cc's
+  triangulateRectGen places them, boundary points as arctess.cc's pwl_* do.
+  GLU_PARAMETRIC_ERROR, GLU_DOMAIN_DISTANCE and the OBJECT_* methods follow patch.cc's and
+  curve.cc's formulas the same way.
+* The interior of a piece is one glMapGrid2f/glEvalMesh2(GL_FILL); the ring between it and
+  the boundary is stitched with triangles (libGLU's evalUStrip/evalVStrip, simplified).
+* Trimmed pieces: grid cells inside the trim region are drawn whole, cells the trim curves
+  cross are cut by the trim loops with glenv.glu.tess (libGLU's sampleMonoPoly differs
+  there, so pixels along trim curves may differ).
+* GLU_NURBS_TESSELLATOR mode evaluates the same tessellation on the CPU and hands the
+  vertices (and normals, colours, texture coordinates of the other maps) to the
+  GLU_NURBS_* callbacks, PyOpenGL's way (arrays; the _DATA forms get the user data).
+
+tests/test_glu_nurbs.py measures the frames against real libGLU on Mesa.
+"""
+import math
+
+import numpy as np
+
+from .. import bezier
+from .. import enums as E
+from . import tess as _tess
+
+__all__ = [
+    "GLUnurbs", "GLUnurbsObj", "gluNewNurbsRenderer", "gluDeleteNurbsRenderer", "gluNurbsProperty",
+    "gluGetNurbsProperty", "gluLoadSamplingMatrices", "gluNurbsCallback", "gluNurbsCallbackData",
+    "gluNurbsCallbackDataEXT", "gluBeginCurve", "gluEndCurve", "gluNurbsCurve", "gluBeginSurface",
+    "gluEndSurface", "gluNurbsSurface", "gluBeginTrim", "gluEndTrim", "gluPwlCurve", "GLUError",
+]
+
+MAX_ORDER = 8  # libGLU's MAXORDER (PyOpenGL checks it too)
+_MAX_SUBDIVISIONS = 6  # renderhints' default maxsubdivisions
+
+# The GL module to draw through: glenv.glu sets this to its own getter (which honours
+# glenv.glu._gl), so tests can run the same code on PyOpenGL's GL.
+_gl_getter = None
+
+
+def _GL():
+    return _gl_getter()
+
+
+class GLUError(ValueError):
+    """What PyOpenGL raises (OpenGL.error.GLUError) for a bad order or knot sequence."""
+
+
+_CURVE_TYPES = {E.GL_MAP1_VERTEX_3: 3, E.GL_MAP1_VERTEX_4: 4, E.GL_MAP1_INDEX: 1, E.GL_MAP1_COLOR_4: 4,
+                E.GL_MAP1_NORMAL: 3, E.GL_MAP1_TEXTURE_COORD_1: 1, E.GL_MAP1_TEXTURE_COORD_2: 2,
+                E.GL_MAP1_TEXTURE_COORD_3: 3, E.GL_MAP1_TEXTURE_COORD_4: 4}
+_SURFACE_TYPES = {t + (E.GL_MAP2_COLOR_4 - E.GL_MAP1_COLOR_4): k for t, k in _CURVE_TYPES.items()}
+_TRIM_TYPES = {E.GLU_MAP1_TRIM_2: 2, E.GLU_MAP1_TRIM_3: 3}
+_VERTEX_TYPES = (E.GL_MAP1_VERTEX_3, E.GL_MAP1_VERTEX_4, E.GL_MAP2_VERTEX_3, E.GL_MAP2_VERTEX_4)
+
+_DEFAULTS = {
+    E.GLU_SAMPLING_METHOD: float(E.GLU_PATH_LENGTH),
+    E.GLU_SAMPLING_TOLERANCE: 50.0,
+    E.GLU_PARAMETRIC_TOLERANCE: 0.5,
+    E.GLU_U_STEP: 100.0,
+    E.GLU_V_STEP: 100.0,
+    E.GLU_DISPLAY_MODE: float(E.GLU_FILL),
+    E.GLU_CULLING: 0.0,
+    E.GLU_AUTO_LOAD_MATRIX: 1.0,
+    E.GLU_NURBS_MODE: float(E.GLU_NURBS_RENDERER),
+}
+_SAMPLING_METHODS = (E.GLU_PATH_LENGTH, E.GLU_PARAMETRIC_ERROR, E.GLU_DOMAIN_DISTANCE,
+                     E.GLU_OBJECT_PATH_LENGTH, E.GLU_OBJECT_PARAMETRIC_ERROR)
+_DISPLAY_MODES = (E.GLU_FILL, E.GLU_OUTLINE_POLYGON, E.GLU_OUTLINE_PATCH)
+
+_CALLBACKS = {
+    E.GLU_NURBS_BEGIN: "begin", E.GLU_NURBS_VERTEX: "vertex", E.GLU_NURBS_NORMAL: "normal",
+    E.GLU_NURBS_COLOR: "color", E.GLU_NURBS_TEXTURE_COORD: "texcoord", E.GLU_NURBS_END: "end",
+    E.GLU_NURBS_BEGIN_DATA: "beginData", E.GLU_NURBS_VERTEX_DATA: "vertexData",
+    E.GLU_NURBS_NORMAL_DATA: "normalData", E.GLU_NURBS_COLOR_DATA: "colorData",
+    E.GLU_NURBS_TEXTURE_COORD_DATA: "texcoordData", E.GLU_NURBS_END_DATA: "endData",
+    E.GLU_NURBS_ERROR: "error",
+}
+
+# libGLU's error numbers (nurbsconsts / the GLU_NURBS_ERRORn strings of glenv.glu)
+_ERR_BEGIN_CURVE_END, _ERR_END_CURVE = 6, 7
+_ERR_GEOMETRY = 8
+_ERR_END_TRIM_SURFACE, _ERR_BEGIN_SURFACE_END = 12, 13
+_ERR_TRIM_OUTSIDE = 15
+_ERR_END_TRIM, _ERR_BEGIN_TRIM = 16, 17
+_ERR_PWL_OUTSIDE = 19
+_ERR_END_SURFACE = 27
+
+
+class GLUnurbs:
+    """One NURBS renderer (libGLU's GLUnurbs)."""
+
+    def __init__(self):
+        self.props = dict(_DEFAULTS)
+        self.callbacks = dict.fromkeys(_CALLBACKS.values())
+        self.user_data = None
+        self.matrices = None  # (modelview, projection, viewport) from gluLoadSamplingMatrices
+        self.state = None  # None, "curve", "surface", "trim"
+        self.curves = []
+        self.surfaces = []
+        self.trims = []
+        self.trim = None
+
+    def error(self, number):
+        fn = self.callbacks["error"]
+        if fn is not None:
+            fn(E.GLU_NURBS_ERROR1 + number - 1)
+
+    def prop(self, name):
+        return self.props[name]
+
+
+GLUnurbsObj = GLUnurbs
+
+
+def gluNewNurbsRenderer():
+    return GLUnurbs()
+
+
+def gluDeleteNurbsRenderer(nurb):
+    nurb.state = None
+
+
+def _post_error(nurb, code):
+    fn = nurb.callbacks["error"]
+    if fn is not None:
+        fn(code)
+
+
+def gluNurbsProperty(nurb, property, value):
+    prop = int(property)
+    value = float(value)
+    if prop in (E.GLU_SAMPLING_TOLERANCE, E.GLU_PARAMETRIC_TOLERANCE, E.GLU_U_STEP, E.GLU_V_STEP):
+        if value <= 0.0:
+            return _post_error(nurb, E.GLU_INVALID_VALUE)
+    elif prop == E.GLU_SAMPLING_METHOD:
+        if int(value) not in _SAMPLING_METHODS:
+            return _post_error(nurb, E.GLU_INVALID_VALUE)
+    elif prop == E.GLU_DISPLAY_MODE:
+        if int(value) not in _DISPLAY_MODES:
+            return _post_error(nurb, E.GLU_INVALID_VALUE)
+    elif prop == E.GLU_NURBS_MODE:
+        if int(value) not in (E.GLU_NURBS_RENDERER, E.GLU_NURBS_TESSELLATOR):
+            return _post_error(nurb, E.GLU_INVALID_VALUE)
+    elif prop in (E.GLU_CULLING, E.GLU_AUTO_LOAD_MATRIX):
+        value = 1.0 if value else 0.0
+    else:
+        return _post_error(nurb, E.GLU_INVALID_ENUM)
+    nurb.props[prop] = value
+
+
+def gluGetNurbsProperty(nurb, property, value=None):
+    """The property as a float, as PyOpenGL returns it."""
+    prop = int(property)
+    if prop not in nurb.props:
+        _post_error(nurb, E.GLU_INVALID_ENUM)
+        result = 0.0
+    else:
+        result = nurb.props[prop]
+    if value is not None:
+        np.asarray(value).reshape(-1)[0] = result
+    return result
+
+
+def gluLoadSamplingMatrices(nurb, model, perspective, view):
+    nurb.matrices = (np.asarray(model, np.float64).reshape(16), np.asarray(perspective, np.float64).reshape(16),
+                     [int(v) for v in np.asarray(view).reshape(-1)[:4]])
+
+
+def gluNurbsCallback(nurb, which, function):
+    name = _CALLBACKS.get(int(which))
+    if name is None:
+        raise ValueError(f"Don't have a registered callback type for {which!r}")
+    nurb.callbacks[name] = function
+
+
+def gluNurbsCallbackData(nurb, userData):
+    nurb.user_data = userData
+
+
+gluNurbsCallbackDataEXT = gluNurbsCallbackData
+
+
+# -- knots, B-splines and their Bezier pieces ----------------------------------------------
+
+
+def _check_order(order, knot_count, name):
+    if order < 1:
+        raise GLUError(f"{name} should be 1 or more, is {order}")
+    if order > MAX_ORDER:
+        raise GLUError(f"{name} should be {MAX_ORDER} or less, is {order}")
+    if knot_count < 2 * order:
+        raise GLUError(f"Knotcount must be at least 2x {name} is {knot_count} should be at least {2 * order}")
+
+
+def _check_knots(knots, name):
+    if np.any(np.diff(knots) < 0):
+        raise GLUError(f"{name} has a decreasing knot")
+
+
+def _basis(knots, order, span, t):
+    """The order nonzero B-spline basis values at t, for the knot span [knots[span], knots[span+1]]."""
+    n = np.zeros(order)
+    n[0] = 1.0
+    left = np.zeros(order)
+    right = np.zeros(order)
+    for j in range(1, order):
+        left[j] = t - knots[span + 1 - j]
+        right[j] = knots[span + j] - t
+        saved = 0.0
+        for r in range(j):
+            denom = right[r + 1] + left[j - r]
+            temp = n[r] / denom if denom != 0 else 0.0
+            n[r] = saved + right[r + 1] * temp
+            saved = left[j - r] * temp
+        n[j] = saved
+    return n
+
+
+def _spans(knots, order, ncontrol):
+    """(span index, a, b) for each nonempty knot interval of the valid range."""
+    out = []
+    for i in range(order - 1, ncontrol):
+        if knots[i] < knots[i + 1]:
+            out.append((i, knots[i], knots[i + 1]))
+    return out
+
+
+def _bezier_matrix(knots, order, span, a, b):
+    """(order, order) matrix M with bezier_points = M @ control[span-order+1 : span+1]: the
+    piece over [a, b] (inside the span) in Bernstein form, from exact samples."""
+    ts = np.linspace(0.0, 1.0, order) if order > 1 else np.array([0.0])
+    rows = np.array([_basis(knots, order, span, a + (b - a) * t) for t in ts])
+    bern = bezier._bernstein(order, ts)
+    return np.linalg.solve(bern, rows)
+
+
+def _curve_pieces(knots, order, ctrl, breaks):
+    """[(a, b, points (order, k))] for consecutive breakpoints."""
+    ncontrol = len(ctrl)
+    spans = _spans(knots, order, ncontrol)
+    pieces = []
+    for a, b in zip(breaks[:-1], breaks[1:]):
+        span = next((s for s, lo, hi in spans if lo <= a and b <= hi), None)
+        if span is None:
+            continue
+        m = _bezier_matrix(knots, order, span, a, b)
+        pieces.append((a, b, m @ ctrl[span - order + 1:span + 1]))
+    return pieces
+
+
+def _breakpoints(knots, order, ncontrol):
+    spans = _spans(knots, order, ncontrol)
+    if not spans:
+        return []
+    return [spans[0][1]] + [b for _, _, b in spans]
+
+
+# -- sampling --------------------------------------------------------------------------------
+
+
+def _sampling_matrix(nurb):
+    """libGLU's smat (row-vector convention): clip coordinates scaled to pixels, z dropped."""
+    if nurb.prop(E.GLU_AUTO_LOAD_MATRIX) or nurb.matrices is None:
+        gl = _GL()
+        mv = np.asarray(gl.glGetDoublev(E.GL_MODELVIEW_MATRIX), np.float64).reshape(16)
+        pr = np.asarray(gl.glGetDoublev(E.GL_PROJECTION_MATRIX), np.float64).reshape(16)
+        vp = [int(v) for v in np.asarray(gl.glGetIntegerv(E.GL_VIEWPORT)).reshape(-1)[:4]]
+    else:
+        mv, pr, vp = nurb.matrices
+    vmat = mv.reshape(4, 4) @ pr.reshape(4, 4)  # grabGLMatrix: modelview then projection
+    smat = vmat.copy()
+    smat[:, 0] *= 0.5 * vp[2]
+    smat[:, 1] *= 0.5 * vp[3]
+    smat[:, 2] = 0.0
+    return smat
+
+
+def _to_sampling_space(points, smat, object_space):
+    """Projected (inhomogeneous) control points, or None where w changes sign (libGLU's
+    project() fails and falls back on the step counts)."""
+    k = points.shape[-1]
+    flat = points.reshape(-1, k)
+    if object_space:
+        if k == 4:
+            w = flat[:, 3:4]
+            if np.any(np.sign(w) != np.sign(w[0])):
+                return None
+            return (flat[:, :3] / w).reshape(points.shape[:-1] + (3,))
+        return points
+    if k == 4:
+        h = flat @ smat
+    else:
+        h = np.hstack([flat[:, :3], np.ones((len(flat), 1))]) @ smat
+    w = h[:, 3]
+    if np.any(np.sign(w) != np.sign(w[0])) or w[0] == 0:
+        return None
+    return (h[:, :3] / w[:, None]).reshape(points.shape[:-1] + (3,))
+
+
+def _method(nurb):
+    return int(nurb.prop(E.GLU_SAMPLING_METHOD))
+
+
+def _curve_segments(nurb, pts, a, b, smat, depth=0):
+    """[(a, b, nu)]: the grids of one curve piece (subdivider.cc's samplingSplit)."""
+    rng = b - a
+    method = _method(nurb)
+    maxrate = nurb.prop(E.GLU_U_STEP)
+    if method == E.GLU_DOMAIN_DISTANCE:
+        step = rng / (maxrate * rng) if maxrate * rng >= 1.0 else rng
+        return [(a, b, 1 + int(rng / step))]
+    proj = _to_sampling_space(pts, smat, method in (E.GLU_OBJECT_PATH_LENGTH, E.GLU_OBJECT_PARAMETRIC_ERROR))
+    order = len(pts)
+    if proj is None:
+        step = rng / maxrate if maxrate >= 1.0 else rng
+        minstep = step
+    else:
+        if method in (E.GLU_PARAMETRIC_ERROR, E.GLU_OBJECT_PARAMETRIC_ERROR):
+            tol = nurb.prop(E.GLU_PARAMETRIC_TOLERANCE)
+            d = _velocity(proj, 2, rng)
+            step = math.sqrt(8.0 * tol / d) if d > 0 else rng
+        else:
+            tol = nurb.prop(E.GLU_SAMPLING_TOLERANCE)
+            d = _velocity(proj, 1, rng)
+            step = tol / d if d > 0 else rng
+        minstep = rng / maxrate if maxrate > 0 else 0.0
+    if step < minstep and depth < _MAX_SUBDIVISIONS:
+        mid = (a + b) * 0.5
+        lo, hi = _split_curve(pts)
+        return _curve_segments(nurb, lo, a, mid, smat, depth + 1) + _curve_segments(nurb, hi, mid, b, smat, depth + 1)
+    return [(a, b, 1 + int(rng / step))]
+
+
+def _velocity(proj, partial, rng):
+    """mapdescv.cc's calcPartialVelocity for a curve: the largest `partial`-th difference."""
+    d = np.asarray(proj, np.float64)
+    order = len(d)
+    for _ in range(partial):
+        d = d[1:] - d[:-1]
+    if len(d) == 0:
+        return 0.0
+    fac = 1.0
+    for t in range(order - 1, order - 1 - partial, -1):
+        fac *= t / rng
+    return fac * math.sqrt(float(np.max(np.einsum("ij,ij->i", d, d))))
+
+
+def _split_curve(pts):
+    """de Casteljau at 1/2: the two halves' control points."""
+    pts = np.asarray(pts, np.float64)
+    left, right = [pts[0]], [pts[-1]]
+    cur = pts
+    while len(cur) > 1:
+        cur = 0.5 * (cur[1:] + cur[:-1])
+        left.append(cur[0])
+        right.append(cur[-1])
+    return np.array(left), np.array(right[::-1])
+
+
+def _surface_velocity(proj, spartial, tpartial, srange, trange):
+    """calcPartialVelocity for a patch: (max, (first edge, last edge))."""
+    d = np.asarray(proj, np.float64)
+    nrows, ncols = d.shape[:2]
+    for _ in range(spartial):
+        d = d[1:] - d[:-1]
+    for _ in range(tpartial):
+        d = d[:, 1:] - d[:, :-1]
+    mag = np.einsum("ijk,ijk->ij", d, d)
+    fac = 1.0
+    for s in range(nrows - 1, nrows - 1 - spartial, -1):
+        fac *= s / srange
+    for t in range(ncols - 1, ncols - 1 - tpartial, -1):
+        fac *= t / trange
+    top = fac * math.sqrt(float(mag.max())) if mag.size else 0.0
+    if spartial:  # side 0: the first and last columns (t at its ends)
+        sides = (fac * math.sqrt(float(mag[:, 0].max())), fac * math.sqrt(float(mag[:, -1].max())))
+    else:  # side 1: the first and last rows
+        sides = (fac * math.sqrt(float(mag[0, :].max())), fac * math.sqrt(float(mag[-1, :].max())))
+    return top, sides
+
+
+class _Spec:
+    """One direction of a patch (patch.h's Patchspec): step and the two side steps, and the
+    smallest step before the patch is halved instead."""
+
+    def __init__(self, rng):
+        self.range = rng
+        self.minstep = 0.0
+        self.single()
+
+    @property
+    def needs_subdivision(self):
+        return self.step < self.minstep
+
+    def single(self):
+        self.step = self.side0 = self.side1 = abs(self.range)
+
+    def rate(self, maxrate):
+        self.step = self.range / maxrate if maxrate >= 1.0 else self.range
+        self.side0 = self.side1 = self.step
+
+
+def _patch_steps(nurb, pts, srange, trange, smat):
+    """patch.cc's Patch::getstepsize: the (s, t) specs of one patch."""
+    s, t = _Spec(srange), _Spec(trange)
+    method = _method(nurb)
+    smax, tmax = nurb.prop(E.GLU_U_STEP), nurb.prop(E.GLU_V_STEP)
+    if method == E.GLU_DOMAIN_DISTANCE:
+        s.rate(smax * srange)
+        t.rate(tmax * trange)
+        return s, t
+    proj = _to_sampling_space(pts, smat, method in (E.GLU_OBJECT_PATH_LENGTH, E.GLU_OBJECT_PARAMETRIC_ERROR))
+    if proj is None:
+        s.rate(smax)
+        t.rate(tmax)
+        return s, t
+    s.minstep = srange / smax if smax > 0 else 0.0
+    t.minstep = trange / tmax if tmax > 0 else 0.0
+    if method in (E.GLU_PARAMETRIC_ERROR, E.GLU_OBJECT_PARAMETRIC_ERROR):
+        t2 = nurb.prop(E.GLU_PARAMETRIC_TOLERANCE)
+        ss, ssv = _surface_velocity(proj, 2, 0, srange, trange)
+        st, _ = _surface_velocity(proj, 1, 1, srange, trange)
+        tt, ttv = _surface_velocity(proj, 0, 2, srange, trange)
+        if ss != 0 and tt != 0:
+            ttq, ssq = math.sqrt(ss), math.sqrt(tt)
+            ds = math.sqrt(4 * t2 * ttq / (ss * ttq + st * ssq))
+            dt = math.sqrt(4 * t2 * ssq / (tt * ssq + st * ttq))
+            s.step, t.step = min(ds, srange), min(dt, trange)
+            sc, tc = 2.0 * t2 / (srange * srange), 2.0 * t2 / (trange * trange)
+            s.side0 = math.sqrt(2.0 * t2 / ssv[0]) if ssv[0] > sc else srange
+            s.side1 = math.sqrt(2.0 * t2 / ssv[1]) if ssv[1] > sc else srange
+            t.side0 = math.sqrt(2.0 * t2 / ttv[0]) if ttv[0] > tc else trange
+            t.side1 = math.sqrt(2.0 * t2 / ttv[1]) if ttv[1] > tc else trange
+        elif ss != 0:
+            x = trange * st
+            s.step = min((math.sqrt(x * x + 8.0 * t2 * ss) - x) / ss, srange)
+            sc = 2.0 * t2 / (srange * srange)
+            s.side0 = math.sqrt(2.0 * t2 / ssv[0]) if ssv[0] > sc else srange
+            s.side1 = math.sqrt(2.0 * t2 / ssv[1]) if ssv[1] > sc else srange
+        elif tt != 0:
+            x = srange * st
+            t.step = min((math.sqrt(x * x + 8.0 * t2 * tt) - x) / tt, trange)
+            tc = 2.0 * t2 / (trange * trange)
+            t.side0 = math.sqrt(2.0 * t2 / ttv[0]) if ttv[0] > tc else trange
+            t.side1 = math.sqrt(2.0 * t2 / ttv[1]) if ttv[1] > tc else trange
+        elif 4.0 * t2 <= st * srange * trange:
+            area = 4.0 * t2 / st
+            s.step = min(math.sqrt(area * srange / trange), srange)
+            t.step = min(math.sqrt(area * trange / srange), trange)
+    else:
+        t1 = nurb.prop(E.GLU_SAMPLING_TOLERANCE)
+        ms, msv = _surface_velocity(proj, 1, 0, srange, trange)
+        mt, mtv = _surface_velocity(proj, 0, 1, srange, trange)
+        if ms != 0 and mt != 0:
+            s.step = min(t1 / (2.0 * ms), srange)
+            t.step = min(t1 / (2.0 * mt), trange)
+        elif ms != 0:
+            s.step = t1 / ms if t1 < ms * srange else srange
+        elif mt != 0:
+            t.step = t1 / mt if t1 < mt * trange else trange
+        if ms != 0:
+            s.side0 = t1 / msv[0] if msv[0] * srange > t1 else srange
+            s.side1 = t1 / msv[1] if msv[1] * srange > t1 else srange
+        if mt != 0:
+            t.side0 = t1 / mtv[0] if mtv[0] * trange > t1 else trange
+            t.side1 = t1 / mtv[1] if mtv[1] * trange > t1 else trange
+    return s, t
+
+
+def _pwl_steps(length, rate):
+    """arctess.cc's steps_function."""
+    return max(1, 1 + int(length / rate)) if rate > 0 else 1
+
+
+def _edge(a, b, rate):
+    n = _pwl_steps(b - a, rate)
+    step = (b - a) / n
+    return [a + i * step for i in range(n)] + [b]
+
+
+def _grid(lo, hi, step, extra):
+    """slicer.cc: interior lines of a rectangle (num_lines = extra + int(range / step), the
+    boundary two of them), placed as triangulateRectGen does."""
+    rng = hi - lo
+    if step > rng or (extra == 2 and step >= rng):
+        return []
+    n = extra + int(rng / step) - 2
+    if n <= 0:
+        return []
+    du = rng / (n + 1)
+    return [lo + (i + 1) * du for i in range(n)]
+
+
+# -- output: GL evaluators or the GLU_NURBS_TESSELLATOR callbacks -------------------------------
+
+
+class _GLOut:
+    """libGLU's OpenGL backends (glcurveval.cc, glsurfeval.cc)."""
+
+    def __init__(self, nurb):
+        self.gl = _GL()
+
+    def begin(self):
+        self.gl.glPushAttrib(E.GL_EVAL_BIT)
+
+    def end(self):
+        self.gl.glPopAttrib()
+
+    def maps(self, maps):
+        gl = self.gl
+        for target, domain, points in maps:
+            pts = np.ascontiguousarray(points, dtype=np.float32)
+            if len(domain) == 2:
+                gl.glMap1f(target, domain[0], domain[1], pts)
+            else:
+                gl.glMap2f(target, domain[0], domain[1], domain[2], domain[3], pts)
+            gl.glEnable(target)
+
+    def mesh1(self, nu, a, b):
+        self.gl.glMapGrid1f(nu, a, b)
+        self.gl.glEvalMesh1(E.GL_LINE, 0, nu)
+
+    def mesh2(self, us, vs):
+        # libGLU's grid runs v downwards so glEvalMesh2's strips come out counter-clockwise
+        gl = self.gl
+        gl.glMapGrid2f(len(us) - 1, us[0], us[-1], len(vs) - 1, vs[-1], vs[0])
+        gl.glEvalMesh2(E.GL_FILL, 0, len(us) - 1, 0, len(vs) - 1)
+
+    def prim(self, mode, coords):
+        gl = self.gl
+        gl.glBegin(mode)
+        if coords and len(coords[0]) == 1:
+            for (u,) in coords:
+                gl.glEvalCoord1f(u)
+        else:
+            for u, v in coords:
+                gl.glEvalCoord2f(u, v)
+        gl.glEnd()
+
+
+class _CallbackOut:
+    """GLU_NURBS_TESSELLATOR: the same primitives, evaluated here, through the callbacks."""
+
+    _KIND = {E.GL_MAP1_VERTEX_3: "vertex", E.GL_MAP1_VERTEX_4: "vertex", E.GL_MAP1_NORMAL: "normal",
+             E.GL_MAP1_COLOR_4: "color", E.GL_MAP1_TEXTURE_COORD_1: "texcoord",
+             E.GL_MAP1_TEXTURE_COORD_2: "texcoord", E.GL_MAP1_TEXTURE_COORD_3: "texcoord",
+             E.GL_MAP1_TEXTURE_COORD_4: "texcoord"}
+
+    def __init__(self, nurb):
+        self.nurb = nurb
+        self.current = []
+
+    def begin(self):
+        pass
+
+    def end(self):
+        pass
+
+    def maps(self, maps):
+        self.current = maps
+
+    def _call(self, kind, *args):
+        cb = self.nurb.callbacks
+        if cb[kind + "Data"] is not None:
+            cb[kind + "Data"](*args, self.nurb.user_data)
+        elif cb[kind] is not None:
+            cb[kind](*args)
+
+    def _emit(self, mode, us, vs=None):
+        values = {}
+        for target, domain, points in self.current:
+            kind = self._KIND[target if target < E.GL_MAP2_COLOR_4 else target - (E.GL_MAP2_COLOR_4 - E.GL_MAP1_COLOR_4)]
+            pts = np.asarray(points, np.float64)
+            if vs is None:
+                uu = (np.asarray(us) - domain[0]) / (domain[1] - domain[0])
+                values[kind] = bezier.curve(pts, uu)
+            else:
+                uu = (np.asarray(us) - domain[0]) / (domain[1] - domain[0])
+                vv = (np.asarray(vs) - domain[2]) / (domain[3] - domain[2])
+                if kind == "vertex":
+                    p, pu, pv = bezier.surface_partials(pts, uu, vv)
+                    values["vertex"] = p
+                    values.setdefault("normal", bezier.auto_normal(p, pu, pv))
+                else:
+                    values[kind] = bezier.surface(pts, uu, vv)
+        if "vertex" not in values:
+            return
+        v = values["vertex"][:, :3]  # libGLU hands over a GL_MAP*_VERTEX_4 point's x, y, z undivided
+        self._call("begin", mode)
+        for i in range(len(v)):
+            for kind in ("normal", "color", "texcoord"):
+                if kind in values:
+                    self._call(kind, values[kind][i].astype(np.float32))
+            self._call("vertex", v[i].astype(np.float32))
+        self._call("end")
+
+    def mesh1(self, nu, a, b):
+        self._emit(E.GL_LINE_STRIP, [a + (b - a) * i / nu for i in range(nu + 1)])
+
+    def mesh2(self, us, vs):
+        for i in range(len(us) - 1):
+            coords = [(u, v) for v in vs for u in (us[i], us[i + 1])]
+            self.prim(E.GL_QUAD_STRIP, coords)
+
+    def prim(self, mode, coords):
+        if not coords:
+            return
+        if len(coords[0]) == 1:
+            self._emit(mode, [c[0] for c in coords])
+        else:
+            self._emit(mode, [c[0] for c in coords], [c[1] for c in coords])
+
+
+def _output(nurb):
+    if int(nurb.prop(E.GLU_NURBS_MODE)) == E.GLU_NURBS_TESSELLATOR:
+        return _CallbackOut(nurb)
+    return _GLOut(nurb)
+
+
+# -- curves ----------------------------------------------------------------------------------
+
+
+def gluBeginCurve(nurb):
+    if nurb.state == "curve":
+        nurb.error(_ERR_BEGIN_CURVE_END)
+        return
+    nurb.state = "curve"
+    nurb.curves = []
+
+
+def _as_control(control, name):
+    try:
+        return np.array(control, dtype=np.float32).astype(np.float64)
+    except (TypeError, ValueError):
+        raise GLUError(f"{name}: control points must be numbers") from None
+
+
+def gluNurbsCurve(nurb, *args):
+    """gluNurbsCurve(nurb, knots, control, type) as PyOpenGL's (order and stride from the
+    shapes), or the C form gluNurbsCurve(nurb, knotCount, knots, stride, control, order, type)."""
+    if len(args) == 3:
+        knots, control, type_ = args
+        knots = np.array(knots, dtype=np.float32).astype(np.float64).ravel()
+        ctrl = _as_control(control, "gluNurbsCurve")
+        if ctrl.ndim != 2:
+            raise GLUError("Need a 2-dimensional control array")
+        order = len(knots) - len(ctrl)
+    elif len(args) == 6:
+        count, knots, stride, control, order, type_ = args
+        knots = np.array(knots, dtype=np.float32).astype(np.float64).ravel()[:int(count)]
+        flat = _as_control(control, "gluNurbsCurve").ravel()
+        order = int(order)
+        k = _TRIM_TYPES.get(int(type_)) or _CURVE_TYPES.get(int(type_), 1)
+        n = len(knots) - order
+        ctrl = np.array([flat[i * int(stride):i * int(stride) + k] for i in range(n)])
+    else:
+        raise TypeError("gluNurbsCurve(nurb, knots, control, type) or the C form")
+    _check_order(order, len(knots), "order of NURBS curve")
+    _check_knots(knots, "knots of NURBS curve")
+    type_ = int(type_)
+    if nurb.state == "trim":
+        if type_ not in _TRIM_TYPES:
+            nurb.error(14)  # curve of improper type passed as trim curve
+            return
+        nurb.trim.append(("nurbs", knots, order, ctrl[:, :_TRIM_TYPES[type_]]))
+        return
+    if nurb.state != "curve":
+        nurb.error(_ERR_GEOMETRY if nurb.state is None else 14)
+        return
+    if type_ not in _CURVE_TYPES:
+        nurb.error(14)
+        return
+    nurb.curves.append((type_, knots, order, ctrl[:, :_CURVE_TYPES[type_]]))
+
+
+def gluEndCurve(nurb):
+    if nurb.state != "curve":
+        nurb.error(_ERR_END_CURVE)
+        return
+    nurb.state = None
+    curves, nurb.curves = nurb.curves, []
+    vertex = [c for c in curves if c[0] in _VERTEX_TYPES]
+    if not vertex:
+        nurb.error(_ERR_GEOMETRY)
+        return
+    _draw_curves(nurb, vertex[-1], [c for c in curves if c[0] not in _VERTEX_TYPES])
+
+
+def _draw_curves(nurb, vertex, others):
+    type_, knots, order, ctrl = vertex
+    breaks = _breakpoints(knots, order, len(ctrl))
+    for _, k2, o2, c2 in others:
+        breaks = sorted(set(breaks) | set(_breakpoints(k2, o2, len(c2))))
+    breaks = [b for b in breaks if breaks[0] <= b <= breaks[-1]]
+    smat = _sampling_matrix(nurb)
+    out = _output(nurb)
+    out.begin()
+    for a, b, pts in _curve_pieces(knots, order, ctrl, breaks):
+        maps = [(type_, (a, b), pts)]
+        for t2, k2, o2, c2 in others:
+            piece = _curve_pieces(k2, o2, c2, [a, b])
+            if piece:
+                maps.append((t2, (a, b), piece[0][2]))
+        out.maps(maps)
+        for lo, hi, nu in _curve_segments(nurb, pts, a, b, smat):
+            out.mesh1(nu, lo, hi)
+    out.end()
+
+
+# -- surfaces and trims ----------------------------------------------------------------------
+
+
+def gluBeginSurface(nurb):
+    if nurb.state == "surface":
+        nurb.error(_ERR_BEGIN_SURFACE_END)
+        return
+    nurb.state = "surface"
+    nurb.surfaces = []
+    nurb.trims = []
+
+
+def gluNurbsSurface(nurb, *args):
+    """gluNurbsSurface(nurb, sKnots, tKnots, control, type) as PyOpenGL's, or the C form
+    (nurb, sKnotCount, sKnots, tKnotCount, tKnots, sStride, tStride, control, sOrder, tOrder, type)."""
+    if len(args) == 4:
+        sknots, tknots, control, type_ = args
+        sknots = np.array(sknots, dtype=np.float32).astype(np.float64).ravel()
+        tknots = np.array(tknots, dtype=np.float32).astype(np.float64).ravel()
+        ctrl = _as_control(control, "gluNurbsSurface")
+        if ctrl.ndim != 3:
+            raise GLUError("Need a 3-dimensional control array")
+        sorder, torder = len(sknots) - ctrl.shape[0], len(tknots) - ctrl.shape[1]
+    elif len(args) == 10:
+        scount, sknots, tcount, tknots, sstride, tstride, control, sorder, torder, type_ = args
+        sknots = np.array(sknots, dtype=np.float32).astype(np.float64).ravel()[:int(scount)]
+        tknots = np.array(tknots, dtype=np.float32).astype(np.float64).ravel()[:int(tcount)]
+        sorder, torder = int(sorder), int(torder)
+        flat = _as_control(control, "gluNurbsSurface").ravel()
+        k = _SURFACE_TYPES.get(int(type_), 1)
+        ns, nt = len(sknots) - sorder, len(tknots) - torder
+        ctrl = np.array([[flat[i * int(sstride) + j * int(tstride):i * int(sstride) + j * int(tstride) + k]
+                          for j in range(nt)] for i in range(ns)])
+    else:
+        raise TypeError("gluNurbsSurface(nurb, sKnots, tKnots, control, type) or the C form")
+    _check_order(sorder, len(sknots), "sOrder of NURBS surface")
+    _check_order(torder, len(tknots), "tOrder of NURBS surface")
+    _check_knots(sknots, "sKnots of NURBS surface")
+    _check_knots(tknots, "tKnots of NURBS surface")
+    type_ = int(type_)
+    if nurb.state != "surface":
+        nurb.error(_ERR_GEOMETRY)
+        return
+    if type_ not in _SURFACE_TYPES:
+        nurb.error(14)
+        return
+    nurb.surfaces.append((type_, sknots, sorder, tknots, torder, ctrl[..., :_SURFACE_TYPES[type_]]))
+
+
+def gluBeginTrim(nurb):
+    if nurb.state != "surface":
+        nurb.error(_ERR_TRIM_OUTSIDE)
+        return
+    nurb.state = "trim"
+    nurb.trim = []
+
+
+def gluPwlCurve(nurb, *args):
+    """gluPwlCurve(nurb, data, type) as PyOpenGL's, or (nurb, count, data, stride, type)."""
+    if len(args) == 2:
+        data, type_ = args
+        count, stride = None, None
+    elif len(args) == 4:
+        count, data, stride, type_ = args
+    else:
+        raise TypeError("gluPwlCurve(nurb, data, type) or (nurb, count, data, stride, type)")
+    type_ = int(type_)
+    if type_ not in _TRIM_TYPES:
+        raise ValueError(f"Unrecognised type constant: {type_}")
+    k = _TRIM_TYPES[type_]
+    flat = np.array(data, dtype=np.float32).astype(np.float64).ravel()
+    stride = k if stride is None else int(stride)
+    count = len(flat) // k if count is None else int(count)
+    pts = np.array([flat[i * stride:i * stride + k] for i in range(count)])
+    if nurb.state != "trim":
+        nurb.error(_ERR_PWL_OUTSIDE)
+        return
+    if k == 3:
+        pts = pts[:, :2] / pts[:, 2:3]
+    nurb.trim.append(("pwl", pts))
+
+
+def gluEndTrim(nurb):
+    if nurb.state != "trim":
+        nurb.error(_ERR_END_TRIM)
+        return
+    nurb.state = "surface"
+    if nurb.trim:
+        nurb.trims.append(nurb.trim)
+    nurb.trim = None
+
+
+def gluEndSurface(nurb):
+    if nurb.state == "trim":
+        nurb.error(_ERR_END_TRIM_SURFACE)
+        nurb.state = "surface"
+    if nurb.state != "surface":
+        nurb.error(_ERR_END_SURFACE)
+        return
+    nurb.state = None
+    surfaces, trims = nurb.surfaces, nurb.trims
+    nurb.surfaces, nurb.trims = [], []
+    vertex = [s for s in surfaces if s[0] in _VERTEX_TYPES]
+    if not vertex:
+        nurb.error(_ERR_GEOMETRY)
+        return
+    _draw_surface(nurb, vertex[-1], [s for s in surfaces if s[0] not in _VERTEX_TYPES], trims)
+
+
+def _surface_pieces(surface, sbreaks, tbreaks):
+    """{(i, j): points} of a surface over the breakpoint grid."""
+    _, sknots, sorder, tknots, torder, ctrl = surface
+    sspans = _spans(sknots, sorder, ctrl.shape[0])
+    tspans = _spans(tknots, torder, ctrl.shape[1])
+    pieces = {}
+    for i, (sa, sb) in enumerate(zip(sbreaks[:-1], sbreaks[1:])):
+        ss = next((s for s, lo, hi in sspans if lo <= sa and sb <= hi), None)
+        if ss is None:
+            continue
+        ms = _bezier_matrix(sknots, sorder, ss, sa, sb)
+        rows = np.einsum("ai,ijk->ajk", ms, ctrl[ss - sorder + 1:ss + 1])
+        for j, (ta, tb) in enumerate(zip(tbreaks[:-1], tbreaks[1:])):
+            ts = next((s for s, lo, hi in tspans if lo <= ta and tb <= hi), None)
+            if ts is None:
+                continue
+            mt = _bezier_matrix(tknots, torder, ts, ta, tb)
+            pieces[(i, j)] = np.einsum("bj,ajk->abk", mt, rows[:, ts - torder + 1:ts + 1])
+    return pieces
+
+
+def _trim_loops(nurb, trims, step):
+    """Each trim loop as one closed polyline in (u, v)."""
+    loops = []
+    for trim in trims:
+        pts = []
+        for piece in trim:
+            if piece[0] == "pwl":
+                seg = [tuple(p) for p in piece[1]]
+            else:
+                _, knots, order, ctrl = piece
+                seg = []
+                breaks = _breakpoints(knots, order, len(ctrl))
+                for a, b, bez in _curve_pieces(knots, order, ctrl, breaks):
+                    homog = bez.shape[1] == 3
+                    xy = bez[:, :2] / bez[:, 2:3] if homog else bez
+                    size = max(np.ptp(xy[:, 0]), np.ptp(xy[:, 1]))
+                    vel = _velocity(xy, 1, 1.0)
+                    arc_step = 1.0 / vel if vel > 1.0 else 1.0
+                    n = max(1, int(size / (step * arc_step)))
+                    ev = bezier.curve(bez, np.linspace(0.0, 1.0, n + 1))
+                    if homog:
+                        ev = ev[:, :2] / ev[:, 2:3]
+                    seg.extend(tuple(p) for p in (ev if not seg else ev[1:]))
+            if pts and seg and np.allclose(pts[-1], seg[0]):
+                seg = seg[1:]
+            pts.extend(seg)
+        if len(pts) > 1 and np.allclose(pts[0], pts[-1]):
+            pts = pts[:-1]
+        if len(pts) >= 3:
+            loops.append(np.array(pts, np.float64))
+    return loops
+
+
+def _winding(loops, u, v):
+    w = 0
+    for loop in loops:
+        x0, y0 = loop[:, 0], loop[:, 1]
+        x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
+        up = (y0 <= v) & (y1 > v)
+        down = (y0 > v) & (y1 <= v)
+        cross = (x1 - x0) * (v - y0) - (u - x0) * (y1 - y0)
+        w += int(np.sum(up & (cross > 0))) - int(np.sum(down & (cross < 0)))
+    return w
+
+
+def _segments_touch_rect(loops, u0, u1, v0, v1):
+    """Whether any trim edge meets the rectangle (its bounding box test, then a clip)."""
+    for loop in loops:
+        a, b = loop, np.roll(loop, -1, axis=0)
+        lo, hi = np.minimum(a, b), np.maximum(a, b)
+        near = (hi[:, 0] >= u0) & (lo[:, 0] <= u1) & (hi[:, 1] >= v0) & (lo[:, 1] <= v1)
+        if np.any(near):
+            return True
+    return False
+
+
+def _clip_loop(loop, u0, u1, v0, v1):
+    """Sutherland-Hodgman of one loop against the rectangle."""
+    pts = [tuple(p) for p in loop]
+    for axis, bound, keep_ge in ((0, u0, True), (0, u1, False), (1, v0, True), (1, v1, False)):
+        if not pts:
+            break
+        out = []
+        for k in range(len(pts)):
+            p, q = pts[k - 1], pts[k]
+            pin = p[axis] >= bound if keep_ge else p[axis] <= bound
+            qin = q[axis] >= bound if keep_ge else q[axis] <= bound
+            if qin:
+                if not pin:
+                    out.append(_cut(p, q, axis, bound))
+                out.append(q)
+            elif pin:
+                out.append(_cut(p, q, axis, bound))
+        pts = out
+    return pts
+
+
+def _cut(p, q, axis, bound):
+    t = (bound - p[axis]) / (q[axis] - p[axis])
+    r = [p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]
+    r[axis] = bound
+    return tuple(r)
+
+
+def _zip_strip(outer, inner):
+    """Triangles between two monotone chains running the same way (evalUStrip, simplified):
+    outer is the boundary arc, inner the grid line; both lists of (u, v)."""
+    tris = []
+    i = j = 0
+    while i < len(outer) - 1 or j < len(inner) - 1:
+        if j >= len(inner) - 1 or (i < len(outer) - 1 and
+                                   (i + 1) / max(len(outer) - 1, 1) <= (j + 1) / max(len(inner) - 1, 1)):
+            tris.append((outer[i], outer[i + 1], inner[j]))
+            i += 1
+        else:
+            tris.append((outer[i], inner[j + 1], inner[j]))
+            j += 1
+    return tris
+
+
+def _ccw(tri):
+    (ax, ay), (bx, by), (cx, cy) = tri
+    return tri if (bx - ax) * (cy - ay) - (cx - ax) * (by - ay) >= 0 else (tri[0], tri[2], tri[1])
+
+
+def _rect_patch(out, s, t, s0, s1, t0, t1):
+    """One untrimmed patch rectangle: interior grid plus the stitched ring (or, with too few
+    lines, triangles over the boundary points only)."""
+    bottom = [(u, t0) for u in _edge(s0, s1, s.side0)]
+    top = [(u, t1) for u in _edge(s0, s1, s.side1)]
+    left = [(s0, v) for v in _edge(t0, t1, t.side0)]
+    right = [(s1, v) for v in _edge(t0, t1, t.side1)]
+    us = _grid(s0, s1, s.step, 3)
+    vs = _grid(t0, t1, t.step, 2)
+    tris = []
+    if us and vs:
+        if len(us) > 1 and len(vs) > 1:
+            out.mesh2(us, vs)
+        tris += _zip_strip(bottom, [(u, vs[0]) for u in us])
+        tris += _zip_strip(top, [(u, vs[-1]) for u in us])
+        tris += _zip_strip(left, [(us[0], v) for v in vs])
+        tris += _zip_strip(right, [(us[-1], v) for v in vs])
+        # the four trapezoids meet along the corner diagonals: the ring is covered
+        tris = [tr for tr in tris if len({tr[0], tr[1], tr[2]}) == 3]
+    else:
+        ring = bottom[:-1] + right[:-1] + top[::-1][:-1] + left[::-1][:-1]
+        centre = ((s0 + s1) / 2, (t0 + t1) / 2)
+        for k in range(len(ring)):
+            tris.append((centre, ring[k], ring[(k + 1) % len(ring)]))
+    if tris:
+        out.prim(E.GL_TRIANGLES, [c for tr in tris for c in _ccw(tr)])
+
+
+def _trimmed_patch(out, s, t, s0, s1, t0, t1, loops):
+    """A patch the trim curves cross: its grid cells, whole where inside, cut where crossed."""
+    us = [s0] + _grid(s0, s1, s.step, 3) + [s1]
+    vs = [t0] + _grid(t0, t1, t.step, 2) + [t1]
+    whole = []
+    for i in range(len(us) - 1):
+        for j in range(len(vs) - 1):
+            a, b, c, d = us[i], us[i + 1], vs[j], vs[j + 1]
+            if not _segments_touch_rect(loops, a, b, c, d):
+                if _winding(loops, (a + b) / 2, (c + d) / 2) > 0:
+                    whole += [(a, c), (b, c), (b, d), (a, c), (b, d), (a, d)]
+                continue
+            _cut_cell(out, loops, a, b, c, d)
+    if whole:
+        out.prim(E.GL_TRIANGLES, whole)
+
+
+def _cut_cell(out, loops, a, b, c, d):
+    contours = [p for p in (_clip_loop(loop, a, b, c, d) for loop in loops) if len(p) >= 3]
+    if not contours:
+        return
+    prims = []
+    tess = _tess.gluNewTess()
+    _tess.gluTessCallback(tess, E.GLU_TESS_BEGIN, lambda mode: prims.append((mode, [])))
+    _tess.gluTessCallback(tess, E.GLU_TESS_VERTEX, lambda uv: prims[-1][1].append(uv))
+    _tess.gluTessCallback(tess, E.GLU_TESS_COMBINE, lambda xyz, data, w: (float(xyz[0]), float(xyz[1])))
+    _tess.gluTessProperty(tess, E.GLU_TESS_WINDING_RULE, E.GLU_TESS_WINDING_POSITIVE)
+    _tess.gluTessNormal(tess, 0.0, 0.0, 1.0)
+    _tess.gluTessBeginPolygon(tess, None)
+    for contour in contours:
+        _tess.gluTessBeginContour(tess)
+        for p in contour:
+            _tess.gluTessVertex(tess, (p[0], p[1], 0.0), (float(p[0]), float(p[1])))
+        _tess.gluTessEndContour(tess)
+    _tess.gluTessEndPolygon(tess)
+    for mode, coords in prims:
+        out.prim(mode, coords)
+
+
+def _split_patch(pts, param):
+    """de Casteljau at 1/2 across `param` (0: s, 1: t): the lower and upper halves."""
+    pts = np.asarray(pts, np.float64)
+    moved = np.moveaxis(pts, param, 0)
+    lo, hi = [], []
+    for line in np.moveaxis(moved, 1, 0):  # each curve across param
+        a, b = _split_curve(line)
+        lo.append(a)
+        hi.append(b)
+    lo = np.moveaxis(np.array(lo), 0, 1)
+    hi = np.moveaxis(np.array(hi), 0, 1)
+    return np.moveaxis(lo, 0, param), np.moveaxis(hi, 0, param)
+
+
+def _sampled_rects(nurb, pts, s0, s1, t0, t1, smat, subdivisions=_MAX_SUBDIVISIONS, param=0):
+    """subdivider.cc's samplingSplit: [(s0, s1, t0, t1, s_spec, t_spec)], halving the patch
+    while its step is below range / GLU_U_STEP (or V)."""
+    s, t = _patch_steps(nurb, pts, s1 - s0, t1 - t0, smat)
+    if (s.needs_subdivision or t.needs_subdivision) and subdivisions > 0:
+        if not s.needs_subdivision:
+            param = 1
+        elif not t.needs_subdivision:
+            param = 0
+        else:
+            param = 1 - param
+        lo, hi = _split_patch(pts, param)
+        if param == 0:
+            mid = (s0 + s1) * 0.5
+            return (_sampled_rects(nurb, lo, s0, mid, t0, t1, smat, subdivisions - 1, param)
+                    + _sampled_rects(nurb, hi, mid, s1, t0, t1, smat, subdivisions - 1, param))
+        mid = (t0 + t1) * 0.5
+        return (_sampled_rects(nurb, lo, s0, s1, t0, mid, smat, subdivisions - 1, param)
+                + _sampled_rects(nurb, hi, s0, s1, mid, t1, smat, subdivisions - 1, param))
+    return [(s0, s1, t0, t1, s, t)]
+
+
+def _draw_surface(nurb, vertex, others, trims):
+    type_, sknots, sorder, tknots, torder, ctrl = vertex
+    sbreaks = _breakpoints(sknots, sorder, ctrl.shape[0])
+    tbreaks = _breakpoints(tknots, torder, ctrl.shape[1])
+    for o in others:
+        sbreaks = sorted(set(sbreaks) | set(_breakpoints(o[1], o[2], o[5].shape[0])))
+        tbreaks = sorted(set(tbreaks) | set(_breakpoints(o[3], o[4], o[5].shape[1])))
+    if len(sbreaks) < 2 or len(tbreaks) < 2:
+        return
+    smat = _sampling_matrix(nurb)
+    pieces = _surface_pieces(vertex, sbreaks, tbreaks)
+    other_pieces = [(o[0], _surface_pieces(o, sbreaks, tbreaks)) for o in others]
+    rects = {key: _sampled_rects(nurb, pts, sbreaks[key[0]], sbreaks[key[0] + 1], tbreaks[key[1]],
+                                 tbreaks[key[1] + 1], smat) for key, pts in pieces.items()}
+    loops = []
+    if trims:
+        step = min(min(r[4].step, r[5].step) for rs in rects.values() for r in rs)
+        loops = _trim_loops(nurb, trims, step)
+    mode = int(nurb.prop(E.GLU_DISPLAY_MODE))
+    out = _output(nurb)
+    gl_polygon_mode = None
+    if isinstance(out, _GLOut) and mode == E.GLU_OUTLINE_POLYGON:
+        gl_polygon_mode = out.gl.glGetIntegerv(E.GL_POLYGON_MODE)
+        out.gl.glPolygonMode(E.GL_FRONT_AND_BACK, E.GL_LINE)
+    out.begin()
+    try:
+        for (i, j), pts in sorted(pieces.items()):
+            s0, s1, t0, t1 = sbreaks[i], sbreaks[i + 1], tbreaks[j], tbreaks[j + 1]
+            maps = [(type_, (s0, s1, t0, t1), pts)]
+            maps += [(t2, (s0, s1, t0, t1), p2[(i, j)]) for t2, p2 in other_pieces if (i, j) in p2]
+            out.maps(maps)
+            for r0, r1, q0, q1, s, t in rects[(i, j)]:
+                if mode == E.GLU_OUTLINE_PATCH:
+                    _outline_patch(out, s, t, r0, r1, q0, q1, loops)
+                    continue
+                if loops:
+                    if _segments_touch_rect(loops, r0, r1, q0, q1):
+                        _trimmed_patch(out, s, t, r0, r1, q0, q1, loops)
+                        continue
+                    if _winding(loops, (r0 + r1) / 2, (q0 + q1) / 2) <= 0:
+                        continue  # trimmed away
+                _rect_patch(out, s, t, r0, r1, q0, q1)
+    finally:
+        out.end()
+        if gl_polygon_mode is not None:
+            front, back = (list(np.asarray(gl_polygon_mode).reshape(-1)) + [E.GL_FILL, E.GL_FILL])[:2]
+            out.gl.glPolygonMode(E.GL_FRONT, int(front))
+            out.gl.glPolygonMode(E.GL_BACK, int(back))
+
+
+def _outline_patch(out, s, t, s0, s1, t0, t1, loops):
+    """GLU_OUTLINE_PATCH: the patch's boundary and the trim curves inside it, as lines."""
+    edges = ([(u, t0) for u in _edge(s0, s1, s.side0)], [(s1, v) for v in _edge(t0, t1, t.side1)],
+             [(u, t1) for u in _edge(s0, s1, s.side1)][::-1], [(s0, v) for v in _edge(t0, t1, t.side0)][::-1])
+    for edge in edges:
+        if not loops or all(_winding(loops, (p[0] + q[0]) / 2, (p[1] + q[1]) / 2) > 0
+                            for p, q in zip(edge[:-1], edge[1:])):
+            out.prim(E.GL_LINE_STRIP, edge)
+    for loop in loops:
+        inside = [tuple(p) for p in loop if s0 <= p[0] <= s1 and t0 <= p[1] <= t1]
+        if len(inside) >= 2:
+            out.prim(E.GL_LINE_STRIP, inside)
