@@ -91,11 +91,11 @@ _CALLBACKS = {
 # libGLU's error numbers (nurbsconsts / the GLU_NURBS_ERRORn strings of glenv.glu)
 _ERR_BEGIN_CURVE_END, _ERR_END_CURVE = 6, 7
 _ERR_GEOMETRY = 8
-_ERR_END_TRIM_SURFACE, _ERR_BEGIN_SURFACE_END = 12, 13
+_ERR_END_TRIM_SURFACE, _ERR_BEGIN_SURFACE_END = 12, 27
 _ERR_TRIM_OUTSIDE = 15
 _ERR_END_TRIM, _ERR_BEGIN_TRIM = 16, 17
 _ERR_PWL_OUTSIDE = 19
-_ERR_END_SURFACE = 27
+_ERR_END_SURFACE = 13  # "gluBeginSurface() must precede gluEndSurface()"
 
 
 class GLUnurbs:
@@ -142,8 +142,7 @@ def gluNurbsProperty(nurb, property, value):
     prop = int(property)
     value = float(value)
     if prop in (E.GLU_SAMPLING_TOLERANCE, E.GLU_PARAMETRIC_TOLERANCE, E.GLU_U_STEP, E.GLU_V_STEP):
-        if value <= 0.0:
-            return _post_error(nurb, E.GLU_INVALID_VALUE)
+        pass  # libGLU 9.0 stores any value here, even zero or negative ones
     elif prop == E.GLU_SAMPLING_METHOD:
         if int(value) not in _SAMPLING_METHODS:
             return _post_error(nurb, E.GLU_INVALID_VALUE)
@@ -511,6 +510,8 @@ class _GLOut:
 
     def __init__(self, nurb):
         self.gl = _GL()
+        # GLU_OUTLINE_POLYGON draws the interior grid as lines (Backend::surfmesh's wireframe quads)
+        self.mesh_mode = E.GL_LINE if int(nurb.prop(E.GLU_DISPLAY_MODE)) == E.GLU_OUTLINE_POLYGON else E.GL_FILL
 
     def begin(self):
         self.gl.glPushAttrib(E.GL_EVAL_BIT)
@@ -536,7 +537,7 @@ class _GLOut:
         # libGLU's grid runs v downwards so glEvalMesh2's strips come out counter-clockwise
         gl = self.gl
         gl.glMapGrid2f(len(us) - 1, us[0], us[-1], len(vs) - 1, vs[-1], vs[0])
-        gl.glEvalMesh2(E.GL_FILL, 0, len(us) - 1, 0, len(vs) - 1)
+        gl.glEvalMesh2(self.mesh_mode, 0, len(us) - 1, 0, len(vs) - 1)
 
     def prim(self, mode, coords):
         gl = self.gl
@@ -933,82 +934,330 @@ def _cut(p, q, axis, bound):
     return tuple(r)
 
 
-def _zip_strip(outer, inner):
-    """Triangles between two monotone chains running the same way (evalUStrip, simplified):
-    outer is the boundary arc, inner the grid line; both lists of (u, v)."""
-    tris = []
-    i = j = 0
-    while i < len(outer) - 1 or j < len(inner) - 1:
-        if j >= len(inner) - 1 or (i < len(outer) - 1 and
-                                   (i + 1) / max(len(outer) - 1, 1) <= (j + 1) / max(len(inner) - 1, 1)):
-            tris.append((outer[i], outer[i + 1], inner[j]))
-            i += 1
-        else:
-            tris.append((outer[i], inner[j + 1], inner[j]))
-            j += 1
-    return tris
-
-
-def _ccw(tri):
-    (ax, ay), (bx, by), (cx, cy) = tri
-    return tri if (bx - ax) * (cy - ay) - (cx - ax) * (by - ay) >= 0 else (tri[0], tri[2], tri[1])
-
-
-def _rect_patch(out, s, t, s0, s1, t0, t1):
-    """One untrimmed patch rectangle: interior grid plus the stitched ring (or, with too few
-    lines, triangles over the boundary points only)."""
-    bottom = [(u, t0) for u in _edge(s0, s1, s.side0)]
-    top = [(u, t1) for u in _edge(s0, s1, s.side1)]
-    left = [(s0, v) for v in _edge(t0, t1, t.side0)]
-    right = [(s1, v) for v in _edge(t0, t1, t.side1)]
-    us = _grid(s0, s1, s.step, 3)
-    vs = _grid(t0, t1, t.step, 2)
-    tris = []
-    if us and vs:
-        if len(us) > 1 and len(vs) > 1:
-            out.mesh2(us, vs)
-        tris += _zip_strip(bottom, [(u, vs[0]) for u in us])
-        tris += _zip_strip(top, [(u, vs[-1]) for u in us])
-        tris += _zip_strip(left, [(us[0], v) for v in vs])
-        tris += _zip_strip(right, [(us[-1], v) for v in vs])
-        # the four trapezoids meet along the corner diagonals: the ring is covered
-        tris = [tr for tr in tris if len({tr[0], tr[1], tr[2]}) == 3]
+def _eval_u_strip(out, n_upper, v_upper, upper, n_lower, v_lower, lower):
+    """glsurfeval.cc's evalUStrip: fans between two rows of u values (upper above lower)."""
+    if upper[0] <= lower[0]:
+        i, j, left = 1, 0, (upper[0], v_upper)
     else:
-        ring = bottom[:-1] + right[:-1] + top[::-1][:-1] + left[::-1][:-1]
-        centre = ((s0 + s1) / 2, (t0 + t1) / 2)
-        for k in range(len(ring)):
-            tris.append((centre, ring[k], ring[(k + 1) % len(ring)]))
-    if tris:
-        out.prim(E.GL_TRIANGLES, [c for tr in tris for c in _ccw(tr)])
+        i, j, left = 0, 1, (lower[0], v_lower)
+    while True:
+        if i >= n_upper:
+            if j < n_lower - 1:
+                out.prim(E.GL_TRIANGLE_FAN, [left] + [(lower[k], v_lower) for k in range(j, n_lower)])
+            return
+        if j >= n_lower:
+            if i < n_upper - 1:
+                out.prim(E.GL_TRIANGLE_FAN, [left] + [(upper[k], v_upper) for k in range(n_upper - 1, i - 1, -1)])
+            return
+        if upper[i] <= lower[j]:
+            k = i
+            while k < n_upper and upper[k] <= lower[j]:
+                k += 1
+            k -= 1
+            out.prim(E.GL_TRIANGLE_FAN, [(lower[j], v_lower)] + [(upper[m], v_upper) for m in range(k, i - 1, -1)]
+                     + [left])
+            i = k + 1
+            left = (upper[k], v_upper)
+        else:
+            fan = [(upper[i], v_upper), left]
+            k = j
+            while k < n_lower and lower[k] < upper[i]:
+                fan.append((lower[k], v_lower))
+                k += 1
+            out.prim(E.GL_TRIANGLE_FAN, fan)
+            j = k
+            left = (lower[j - 1], v_lower)
 
 
-def _trimmed_patch(out, s, t, s0, s1, t0, t1, loops):
-    """A patch the trim curves cross: its grid cells, whole where inside, cut where crossed."""
+def _eval_v_strip(out, n_left, u_left, left_vals, n_right, u_right, right_vals):
+    """glsurfeval.cc's evalVStrip: fans between two columns of v values (left of right)."""
+    if left_vals[0] <= right_vals[0]:
+        i, j, bot = 1, 0, (u_left, left_vals[0])
+    else:
+        i, j, bot = 0, 1, (u_right, right_vals[0])
+    while True:
+        if i >= n_left:
+            if j < n_right - 1:
+                out.prim(E.GL_TRIANGLE_FAN, [bot] + [(u_right, right_vals[k]) for k in range(j, n_right)])
+            return
+        if j >= n_right:
+            if i < n_left - 1:
+                out.prim(E.GL_TRIANGLE_FAN, [bot] + [(u_left, left_vals[k]) for k in range(n_left - 1, i - 1, -1)])
+            return
+        if left_vals[i] <= right_vals[j]:
+            k = i
+            while k < n_left and left_vals[k] <= right_vals[j]:
+                k += 1
+            k -= 1
+            out.prim(E.GL_TRIANGLE_FAN, [(u_right, right_vals[j])]
+                     + [(u_left, left_vals[m]) for m in range(k, i - 1, -1)] + [bot])
+            i = k + 1
+            bot = (u_left, left_vals[k])
+        else:
+            fan = [(u_left, left_vals[i]), bot]
+            k = j
+            while k < n_right and right_vals[k] < left_vals[i]:
+                fan.append((u_right, right_vals[k]))
+                k += 1
+            out.prim(E.GL_TRIANGLE_FAN, fan)
+            j = k
+            bot = (u_right, right_vals[j - 1])
+
+
+def _arc_points(lo, hi, rate):
+    """arctess.cc's pwl_bottom/pwl_right: lo to hi in steps_function(hi, lo, rate) steps,
+    accumulated as there."""
+    n = _pwl_steps(hi - lo, rate)
+    step = (hi - lo) / n
+    pts, x = [], lo
+    for _ in range(n):
+        pts.append(x)
+        x += step
+    return pts + [hi]
+
+
+def _arc_points_down(hi, lo, rate):
+    """pwl_top/pwl_left: from hi down to lo, the points placed from lo upwards."""
+    n = _pwl_steps(hi - lo, rate)
+    step = (hi - lo) / n
+    pts = [0.0] * (n + 1)
+    x = lo
+    for i in range(n, 0, -1):
+        pts[i] = x
+        x += step
+    pts[0] = hi
+    return pts
+
+
+def _rect_aux(out, top, bot, left, right):
+    """slicer.cc's triangulateRectAux over four arcs of (u, v) points (loop order)."""
+    prim = out.prim
+    if len(top) == 2:
+        prim(E.GL_TRIANGLE_FAN, [top[0]] + left + bot[1:len(bot) - 1])
+        prim(E.GL_TRIANGLE_FAN, [bot[len(bot) - 2]] + right)
+        return
+    if len(bot) == 2:
+        prim(E.GL_TRIANGLE_FAN, [bot[0]] + right + top[1:len(top) - 1])
+        prim(E.GL_TRIANGLE_FAN, [top[len(top) - 2]] + left)
+        return
+    d = len(left) // 2
+    prim(E.GL_TRIANGLE_FAN, [top[-2]] + left[:d + 1])
+    prim(E.GL_TRIANGLE_FAN, [bot[1], top[-2]] + left[d:])
+    d = len(right) // 2
+    if d < len(right) - 1:
+        prim(E.GL_TRIANGLE_FAN, [top[1]] + right[d:])
+    prim(E.GL_TRIANGLE_FAN, [bot[-2]] + right[:d + 1] + [top[1]])
+    topd_left, topd_right = len(top) - 2, 1
+    botd_left, botd_right = 1, len(bot) - 2
+    if len(top) < len(bot):
+        delta = len(bot) - len(top)
+        u = delta // 2
+        botd_left = 1 + u
+        botd_right = len(bot) - 2 - (delta - u)
+        if botd_left > 1:
+            prim(E.GL_TRIANGLE_FAN, [top[-2]] + bot[1:botd_left + 1])
+        if botd_right < len(bot) - 2:
+            prim(E.GL_TRIANGLE_FAN, [top[1]] + bot[botd_right:len(bot) - 1])
+    elif len(top) > len(bot):
+        delta = len(top) - len(bot)
+        u = delta // 2
+        topd_left = len(top) - 2 - u
+        topd_right = 1 + delta - u
+        if topd_left < len(top) - 2:
+            prim(E.GL_TRIANGLE_FAN, [bot[1]] + top[topd_left:len(top) - 1])
+        if topd_right > 1:
+            prim(E.GL_TRIANGLE_FAN, [bot[-2]] + top[1:topd_right + 1])
+    if topd_left <= topd_right:
+        return
+    strip = []
+    j = botd_left
+    for i in range(topd_left, topd_right - 1, -1):
+        strip += [top[i], bot[j]]
+        j += 1
+    prim(E.GL_QUAD_STRIP, strip)
+
+
+def _rect_patch(out, s, t, s0, s1, t0, t1, ulinear=False, vlinear=False, sides=None):
+    """One patch rectangle as slicer.cc's slice_new does a rectangular loop: an interior grid
+    (glEvalMesh2) stitched to the four boundary arcs (triangulateRectGen), or with too few
+    grid lines the arcs alone (triangulateRect)."""
+    # the loop's arcs, counter-clockwise: bottom left to right, right upwards, top right to
+    # left, left downwards (arctess.cc's pwl_bottom/right/top/left)
+    sides = sides or {}
+    bot_u = sides.get("bottom") or _arc_points(s0, s1, s.side0)
+    right_v = sides.get("right") or _arc_points(t0, t1, t.side1)
+    top_u = sides.get("top") or _arc_points_down(s1, s0, s.side1)
+    left_v = sides.get("left") or _arc_points_down(t1, t0, t.side0)
+    bot = [(u, t0) for u in bot_u]
+    right = [(s1, v) for v in right_v]
+    top = [(u, t1) for u in top_u]
+    left = [(s0, v) for v in left_v]
+    rng_u, rng_v = s1 - s0, t1 - t0
+    num_u = 2 if s.step > rng_u else 3 + int(rng_u / s.step)
+    num_v = 2 if t.step >= rng_v else 2 + int(rng_v / t.step)
+    if num_u <= 2 or num_v <= 2:
+        if vlinear:
+            _rect_aux(out, top, bot, left, right)
+        elif ulinear:
+            _rect_aux(out, left, right, bot, top)
+        elif len(top) + len(bot) < len(left) + len(right):
+            _rect_aux(out, left, right, bot, top)
+        else:
+            _rect_aux(out, top, bot, left, right)
+        return
+    n_u, n_v = num_u - 2, num_v - 2
+    du, dv = rng_u / (n_u + 1), rng_v / (n_v + 1)
+    us, x = [], s0 + du
+    for _ in range(n_u):
+        us.append(x)
+        x += du
+    vs, x = [], t0 + dv
+    for _ in range(n_v):
+        vs.append(x)
+        x += dv
+    # triangulateRectTopGen for top, bottom, left, right, then the centre
+    _eval_u_strip(out, len(top), t1, [p[0] for p in reversed(top)], n_u, vs[-1], us)
+    _eval_u_strip(out, n_u, vs[0], us, len(bot), t0, [p[0] for p in bot])
+    _eval_v_strip(out, len(left), s0, [p[1] for p in reversed(left)], n_v, us[0], vs)
+    _eval_v_strip(out, n_v, us[-1], vs, len(right), s1, [p[1] for p in right])
+    if n_u > 1 and n_v > 1:
+        out.mesh2(us, vs)
+
+
+_EPS = 1e-9
+
+
+def _crosses_interior(loops, u0, u1, v0, v1):
+    """Whether a trim edge passes through the open rectangle (not only along its sides)."""
+    for loop in loops:
+        for p, q in zip(loop, np.roll(loop, -1, axis=0)):
+            # Liang-Barsky: the part of pq inside the closed rectangle
+            t0, t1 = 0.0, 1.0
+            d = q - p
+            ok = True
+            for pk, qk in ((-d[0], p[0] - u0), (d[0], u1 - p[0]), (-d[1], p[1] - v0), (d[1], v1 - p[1])):
+                if pk == 0:
+                    if qk < 0:
+                        ok = False
+                        break
+                    continue
+                r = qk / pk
+                if pk < 0:
+                    t0 = max(t0, r)
+                else:
+                    t1 = min(t1, r)
+                if t0 > t1:
+                    ok = False
+                    break
+            if not ok:
+                continue
+            for tm in (t0, t1, (t0 + t1) / 2):
+                x, y = p + tm * d
+                if u0 + _EPS < x < u1 - _EPS and v0 + _EPS < y < v1 - _EPS:
+                    return True
+    return False
+
+
+def _side_points(loops, axis, fixed, lo, hi):
+    """Where trim edges run along a side (the coordinate `axis` constant at `fixed`, the other
+    from lo to hi): the side's points are then the corners and the trim's vertices on it, as
+    libGLU keeps a trim's own points; None when no trim edge lies along the side."""
+    other = 1 - axis
+    covered = False
+    values = {lo, hi}
+    for loop in loops:
+        for p, q in zip(loop, np.roll(loop, -1, axis=0)):
+            if abs(p[axis] - fixed) < _EPS and abs(q[axis] - fixed) < _EPS:
+                a, b = sorted((p[other], q[other]))
+                if b - a > _EPS and a < hi - _EPS and b > lo + _EPS:
+                    covered = True
+                    values.update(x for x in (a, b) if lo < x < hi)
+    return sorted(values) if covered else None
+
+
+def _trimmed_rect(out, s, t, s0, s1, t0, t1, loops, ulinear, vlinear):
+    """A patch rectangle of a trimmed surface: skipped outside the trim region, drawn as a
+    rectangle inside it (its sides along trim edges keep only the trim's points), or, where
+    trim curves cross it, cut by them: the whole grid cells inside stay, the rest is the
+    tessellation of (rectangle with its boundary points) x (trim region) - (those cells)."""
+    if not _crosses_interior(loops, s0, s1, t0, t1):
+        if _winding(loops, (s0 + s1) / 2, (t0 + t1) / 2) <= 0:
+            return
+        sides = {}
+        bottom = _side_points(loops, 1, t0, s0, s1)
+        top = _side_points(loops, 1, t1, s0, s1)
+        left = _side_points(loops, 0, s0, t0, t1)
+        right = _side_points(loops, 0, s1, t0, t1)
+        if bottom:
+            sides["bottom"] = bottom
+        if right:
+            sides["right"] = right
+        if top:
+            sides["top"] = top[::-1]
+        if left:
+            sides["left"] = left[::-1]
+        _rect_patch(out, s, t, s0, s1, t0, t1, ulinear, vlinear, sides)
+        return
+    covered = {side: _side_points(loops, axis, fixed, lo, hi) for side, axis, fixed, lo, hi in
+               (("bottom", 1, t0, s0, s1), ("right", 0, s1, t0, t1), ("top", 1, t1, s0, s1), ("left", 0, s0, t0, t1))}
+    bottom = covered["bottom"] or _arc_points(s0, s1, s.side0)
+    right = covered["right"] or _arc_points(t0, t1, t.side1)
+    top = covered["top"] or _arc_points(s0, s1, s.side1)
+    left = covered["left"] or _arc_points(t0, t1, t.side0)
+    outline = ([(u, t0) for u in bottom[:-1]] + [(s1, v) for v in right[:-1]]
+               + [(u, t1) for u in top[:0:-1]] + [(s0, v) for v in left[:0:-1]])
     us = [s0] + _grid(s0, s1, s.step, 3) + [s1]
     vs = [t0] + _grid(t0, t1, t.step, 2) + [t1]
-    whole = []
-    for i in range(len(us) - 1):
-        for j in range(len(vs) - 1):
+    last_i, last_j = len(us) - 2, len(vs) - 2
+    # Cells are drawn whole or cut by the trims one by one, with the patch's boundary points
+    # on their outer edges; along a side that runs on a trim edge only the trim's own points
+    # may appear (libGLU keeps them), so the cells there are tessellated together as
+    # (outline) x (trim region) - (the other cells).
+    quads, holes = [], []
+    for i in range(last_i + 1):
+        for j in range(last_j + 1):
+            if ((j == 0 and covered["bottom"]) or (j == last_j and covered["top"])
+                    or (i == 0 and covered["left"]) or (i == last_i and covered["right"])):
+                continue
             a, b, c, d = us[i], us[i + 1], vs[j], vs[j + 1]
+            holes.append([(a, c), (a, d), (b, d), (b, c)])  # clockwise
+            poly = [(a, c)]
+            poly += [(u, c) for u in bottom if a < u < b] if j == 0 else []
+            poly += [(b, c)]
+            poly += [(b, v) for v in right if c < v < d] if i == last_i else []
+            poly += [(b, d)]
+            poly += [(u, d) for u in reversed(top) if a < u < b] if j == last_j else []
+            poly += [(a, d)]
+            poly += [(a, v) for v in reversed(left) if c < v < d] if i == 0 else []
             if not _segments_touch_rect(loops, a, b, c, d):
                 if _winding(loops, (a + b) / 2, (c + d) / 2) > 0:
-                    whole += [(a, c), (b, c), (b, d), (a, c), (b, d), (a, d)]
+                    if len(poly) == 4:
+                        quads += poly
+                    else:
+                        out.prim(E.GL_TRIANGLE_FAN, poly)
                 continue
-            _cut_cell(out, loops, a, b, c, d)
-    if whole:
-        out.prim(E.GL_TRIANGLES, whole)
+            _tessellate_region(out, [poly] + _clipped(loops, a, b, c, d))
+    if any(covered.values()):
+        _tessellate_region(out, [outline] + _clipped(loops, s0, s1, t0, t1) + holes)
+    if quads:
+        out.prim(E.GL_QUADS, quads)
 
 
-def _cut_cell(out, loops, a, b, c, d):
-    contours = [p for p in (_clip_loop(loop, a, b, c, d) for loop in loops) if len(p) >= 3]
-    if not contours:
+def _clipped(loops, a, b, c, d):
+    return [p for p in (_clip_loop(loop, a, b, c, d) for loop in loops) if len(p) >= 3]
+
+
+def _tessellate_region(out, contours):
+    """glenv.glu.tess over a counter-clockwise outline, the trim loops clipped to it (+1
+    inside the trim region) and clockwise holes: winding 2 is what is drawn."""
+    if len(contours) < 2:
         return
     prims = []
     tess = _tess.gluNewTess()
     _tess.gluTessCallback(tess, E.GLU_TESS_BEGIN, lambda mode: prims.append((mode, [])))
     _tess.gluTessCallback(tess, E.GLU_TESS_VERTEX, lambda uv: prims[-1][1].append(uv))
     _tess.gluTessCallback(tess, E.GLU_TESS_COMBINE, lambda xyz, data, w: (float(xyz[0]), float(xyz[1])))
-    _tess.gluTessProperty(tess, E.GLU_TESS_WINDING_RULE, E.GLU_TESS_WINDING_POSITIVE)
+    _tess.gluTessProperty(tess, E.GLU_TESS_WINDING_RULE, E.GLU_TESS_WINDING_ABS_GEQ_TWO)
     _tess.gluTessNormal(tess, 0.0, 0.0, 1.0)
     _tess.gluTessBeginPolygon(tess, None)
     for contour in contours:
@@ -1057,6 +1306,21 @@ def _sampled_rects(nurb, pts, s0, s1, t0, t1, smat, subdivisions=_MAX_SUBDIVISIO
     return [(s0, s1, t0, t1, s, t)]
 
 
+_DEF_PATCH_STEPSIZE = 0.4
+
+
+def _trim_rate(pieces, sbreaks, tbreaks, rects):
+    """quilt.cc's findRates: the step (per unit of patch size) trim curves are cut at."""
+    rate = [_DEF_PATCH_STEPSIZE * (sbreaks[-1] - sbreaks[0]), _DEF_PATCH_STEPSIZE * (tbreaks[-1] - tbreaks[0])]
+    for (i, j) in pieces:
+        s, t = rects[(i, j)][0][4], rects[(i, j)][0][5]
+        len_s = min(abs(sbreaks[i + 1] - sbreaks[i]), 1.0)
+        len_t = min(abs(tbreaks[j + 1] - tbreaks[j]), 1.0)
+        rate[0] = min(rate[0], s.step / len_s)
+        rate[1] = min(rate[1], t.step / len_t)
+    return min(rate)
+
+
 def _draw_surface(nurb, vertex, others, trims):
     type_, sknots, sorder, tknots, torder, ctrl = vertex
     sbreaks = _breakpoints(sknots, sorder, ctrl.shape[0])
@@ -1073,7 +1337,7 @@ def _draw_surface(nurb, vertex, others, trims):
                                  tbreaks[key[1] + 1], smat) for key, pts in pieces.items()}
     loops = []
     if trims:
-        step = min(min(r[4].step, r[5].step) for rs in rects.values() for r in rs)
+        step = _trim_rate(pieces, sbreaks, tbreaks, rects)
         loops = _trim_loops(nurb, trims, step)
     mode = int(nurb.prop(E.GLU_DISPLAY_MODE))
     out = _output(nurb)
@@ -1093,12 +1357,9 @@ def _draw_surface(nurb, vertex, others, trims):
                     _outline_patch(out, s, t, r0, r1, q0, q1, loops)
                     continue
                 if loops:
-                    if _segments_touch_rect(loops, r0, r1, q0, q1):
-                        _trimmed_patch(out, s, t, r0, r1, q0, q1, loops)
-                        continue
-                    if _winding(loops, (r0 + r1) / 2, (q0 + q1) / 2) <= 0:
-                        continue  # trimmed away
-                _rect_patch(out, s, t, r0, r1, q0, q1)
+                    _trimmed_rect(out, s, t, r0, r1, q0, q1, loops, sorder == 2, torder == 2)
+                    continue
+                _rect_patch(out, s, t, r0, r1, q0, q1, sorder == 2, torder == 2)
     finally:
         out.end()
         if gl_polygon_mode is not None:
