@@ -210,6 +210,27 @@ SCENES = {
         record("order after", order)
         record("grid after", glGetIntegerv(GL_MAP2_GRID_SEGMENTS))
     ''',
+    "display_list_eval_coords": '''
+        view(); lit()
+        glEnable(GL_AUTO_NORMAL)
+        # as libGLU's NURBS compile into a list: the list sets up and evaluates its own maps
+        lst = glGenLists(1)
+        glNewList(lst, GL_COMPILE)
+        glPushAttrib(GL_EVAL_BIT)
+        glMap2f(GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, patch(4, 0.9))
+        glEnable(GL_MAP2_VERTEX_3)
+        for j in range(8):
+            glBegin(GL_TRIANGLE_STRIP)
+            for i in range(9):
+                glEvalCoord2f(i / 8.0, j / 8.0)
+                glEvalCoord2f(i / 8.0, (j + 1) / 8.0)
+            glEnd()
+        glPopAttrib()
+        glEndList()
+        record("vertex map enabled before", glIsEnabled(GL_MAP2_VERTEX_3))
+        glCallList(lst)
+        record("vertex map enabled after", glIsEnabled(GL_MAP2_VERTEX_3))
+    ''',
 }
 
 

@@ -7,18 +7,23 @@ the vertex map emits glVertex; without an enabled vertex map nothing is emitted.
 issues the glBegin/glEvalCoord/glEnd sequence Mesa's vbo_exec_EvalMesh does (GL_FILL as
 triangle strips, the parameters stepped in float32 as there).
 
-In display lists glMap, glMapGrid and glEvalMesh are compiled and run when the list runs;
-glEvalCoord and glEvalPoint go into the list's vertices with the maps current while it is
-compiled (glenv records vertices, not the glBegin/glEnd command stream).
+In display lists glMap, glMapGrid and glEvalMesh are compiled and run when the list runs.
+glEvalCoord and glEvalPoint become the list's vertices when it is compiled (glenv records
+vertices, not the glBegin/glEnd command stream), evaluated with the maps, grids and enables
+the list itself has set up to that point (a shadow of what they will be when it runs), so a
+list that defines its maps and evaluates them, as libGLU's NURBS do, draws what Mesa draws.
 """
 import numpy as np
 
 from .. import bezier
 from .. import enums as E
 from ..context import current
-from ..state import MAP1_TARGETS, MAP2_TARGETS, MAP_COMPONENTS, MAX_EVAL_ORDER, EvalMap
-from ._entry import _entry, _enum, _fail, _outside_begin, _recorded
+from ..errors import GLError
+from ..state import EVAL_CAPS, MAP1_TARGETS, MAP2_TARGETS, MAP_COMPONENTS, MAX_EVAL_ORDER, EvalMap
+from ._entry import _entry, _enum, _fail, _outside_begin, _recorded, _Silenced
+from .enable import glDisable, glEnable
 from .immediate import glBegin, glEnd, glVertex3f, glVertex4f
+from .raster import glPopAttrib, glPushAttrib
 
 __all__ = ["glMap1f", "glMap1d", "glMap2f", "glMap2d", "glMapGrid1f", "glMapGrid1d", "glMapGrid2f",
            "glMapGrid2d", "glEvalCoord1f", "glEvalCoord1d", "glEvalCoord2f", "glEvalCoord2d",
@@ -53,9 +58,64 @@ def _normalized(x, a, b):
     return (np.asarray(x, dtype=np.float64) - a) * float(_f32(1.0) / (_f32(b) - _f32(a)))
 
 
+class _Shadow:
+    """The evaluator state a list compiled under GL_COMPILE will see when it runs: the real
+    state's, changed by the list's own glMap, glMapGrid, glEnable/glDisable and
+    glPushAttrib/glPopAttrib so far (those are not executed while compiling)."""
+
+    def __init__(self, state):
+        self.maps = dict(state.maps)
+        self.map_grid1, self.map_grid2 = state.map_grid1, state.map_grid2
+        self.enables = {cap: state.enabled(cap) for cap in EVAL_CAPS}
+        self.active_texture = state.active_texture
+        self.stack = []
+        self.state = self  # the raw glMap functions take a context and use .state
+
+    def enabled(self, cap):
+        return self.enables.get(cap, False)
+
+    def apply(self, op):
+        if not isinstance(op, tuple):
+            return
+        fn, args = op
+        if fn in _SHADOWED:
+            try:
+                fn(self, *args)
+            except (GLError, _Silenced):
+                pass  # the error happens when the list runs
+        elif fn in (glEnable.apply, glDisable.apply) and int(args[0]) in self.enables:
+            self.enables[int(args[0])] = fn is glEnable.apply
+        elif fn is glPushAttrib.apply:
+            self.stack.append((int(args[0]), dict(self.enables), self.map_grid1, self.map_grid2))
+        elif fn is glPopAttrib.apply and self.stack:
+            mask, enables, grid1, grid2 = self.stack.pop()
+            if mask & (E.GL_EVAL_BIT | E.GL_ENABLE_BIT):
+                self.enables = enables
+            if mask & E.GL_EVAL_BIT:
+                self.map_grid1, self.map_grid2 = grid1, grid2
+
+
+_shadows = {}  # id(context) -> [compiler, _Shadow, ops already applied]
+
+
+def _eval_state(ctx):
+    compiler = ctx.compiler
+    if compiler is None or compiler.executes:
+        _shadows.pop(id(ctx), None)
+        return ctx.state
+    cached = _shadows.get(id(ctx))
+    if cached is None or cached[0] is not compiler:
+        cached = _shadows[id(ctx)] = [compiler, _Shadow(ctx.state), 0]
+    ops = compiler.list.ops
+    for op in ops[cached[2]:]:
+        cached[1].apply(op)
+    cached[2] = len(ops)
+    return cached[1]
+
+
 def _evaluate(ctx, us, vs=None):
     """Per point: {"color", "normal", "texcoord", "vertex"} arrays for the enabled maps."""
-    state = ctx.state
+    state = _eval_state(ctx)
     two = vs is not None
     active = _active(state, _MAP2_CHOICES if two else _MAP1_CHOICES)
     if "vertex" not in active:
@@ -289,14 +349,14 @@ glEvalCoord1d, glEvalCoord2d, glEvalCoord1dv, glEvalCoord2dv = glEvalCoord1f, gl
 
 def glEvalPoint1(i):
     ctx = current()
-    n, u1, u2 = ctx.state.map_grid1
+    n, u1, u2 = _eval_state(ctx).map_grid1
     u = _f32(int(i)) * _grid_step(n, u1, u2) + _f32(u1)
     _eval_points(ctx, [float(u)])
 
 
 def glEvalPoint2(i, j):
     ctx = current()
-    un, u1, u2, vn, v1, v2 = ctx.state.map_grid2
+    un, u1, u2, vn, v1, v2 = _eval_state(ctx).map_grid2
     u = _f32(int(i)) * _grid_step(un, u1, u2) + _f32(u1)
     v = _f32(int(j)) * _grid_step(vn, v1, v2) + _f32(v1)
     _eval_points(ctx, [float(u)], [float(v)])
@@ -386,6 +446,9 @@ def _eval_mesh2(ctx, mode, i1, i2, j1, j2):
                 _emit(ctx, values, j * nu + i)
             glEnd()
     _unlisted(ctx, draw)
+
+
+_SHADOWED = (_map1.apply, _map2.apply, _map_grid1.apply, _map_grid2.apply)
 
 
 @_entry

@@ -1198,49 +1198,82 @@ def _trimmed_rect(out, s, t, s0, s1, t0, t1, loops, ulinear, vlinear):
             sides["left"] = left[::-1]
         _rect_patch(out, s, t, s0, s1, t0, t1, ulinear, vlinear, sides)
         return
-    covered = {side: _side_points(loops, axis, fixed, lo, hi) for side, axis, fixed, lo, hi in
-               (("bottom", 1, t0, s0, s1), ("right", 0, s1, t0, t1), ("top", 1, t1, s0, s1), ("left", 0, s0, t0, t1))}
-    bottom = covered["bottom"] or _arc_points(s0, s1, s.side0)
-    right = covered["right"] or _arc_points(t0, t1, t.side1)
-    top = covered["top"] or _arc_points(s0, s1, s.side1)
-    left = covered["left"] or _arc_points(t0, t1, t.side0)
-    outline = ([(u, t0) for u in bottom[:-1]] + [(s1, v) for v in right[:-1]]
-               + [(u, t1) for u in top[:0:-1]] + [(s0, v) for v in left[:0:-1]])
-    us = [s0] + _grid(s0, s1, s.step, 3) + [s1]
-    vs = [t0] + _grid(t0, t1, t.step, 2) + [t1]
-    last_i, last_j = len(us) - 2, len(vs) - 2
-    # Cells are drawn whole or cut by the trims one by one, with the patch's boundary points
-    # on their outer edges; along a side that runs on a trim edge only the trim's own points
-    # may appear (libGLU keeps them), so the cells there are tessellated together as
-    # (outline) x (trim region) - (the other cells).
-    quads, holes = [], []
-    for i in range(last_i + 1):
-        for j in range(last_j + 1):
-            if ((j == 0 and covered["bottom"]) or (j == last_j and covered["top"])
-                    or (i == 0 and covered["left"]) or (i == last_i and covered["right"])):
-                continue
-            a, b, c, d = us[i], us[i + 1], vs[j], vs[j + 1]
-            holes.append([(a, c), (a, d), (b, d), (b, c)])  # clockwise
-            poly = [(a, c)]
-            poly += [(u, c) for u in bottom if a < u < b] if j == 0 else []
-            poly += [(b, c)]
-            poly += [(b, v) for v in right if c < v < d] if i == last_i else []
-            poly += [(b, d)]
-            poly += [(u, d) for u in reversed(top) if a < u < b] if j == last_j else []
-            poly += [(a, d)]
-            poly += [(a, v) for v in reversed(left) if c < v < d] if i == 0 else []
-            if not _segments_touch_rect(loops, a, b, c, d):
-                if _winding(loops, (a + b) / 2, (c + d) / 2) > 0:
-                    if len(poly) == 4:
-                        quads += poly
-                    else:
-                        out.prim(E.GL_TRIANGLE_FAN, poly)
-                continue
-            _tessellate_region(out, [poly] + _clipped(loops, a, b, c, d))
-    if any(covered.values()):
-        _tessellate_region(out, [outline] + _clipped(loops, s0, s1, t0, t1) + holes)
-    if quads:
-        out.prim(E.GL_QUADS, quads)
+    sides = {}
+    for side, axis, fixed, lo, hi in (("bottom", 1, t0, s0, s1), ("right", 0, s1, t0, t1),
+                                      ("top", 1, t1, s0, s1), ("left", 0, s0, t0, t1)):
+        points = _side_points(loops, axis, fixed, lo, hi)
+        if points:
+            sides[side] = points[::-1] if side in ("top", "left") else points
+    # the untrimmed triangulation, then each triangle kept, dropped or cut by the trims
+    shapes = _Shapes()
+    _rect_patch(shapes, s, t, s0, s1, t0, t1, ulinear, vlinear, sides)
+    keep = []
+    for tri in shapes.triangles:
+        xs, ys = [p[0] for p in tri], [p[1] for p in tri]
+        if not _segments_touch_rect(loops, min(xs), max(xs), min(ys), max(ys)):
+            if _winding(loops, sum(xs) / 3, sum(ys) / 3) > 0:
+                keep += tri
+            continue
+        _tessellate_region(out, [list(tri)] + [c for c in (_clip_convex(loop, tri) for loop in loops) if len(c) >= 3])
+    if keep:
+        out.prim(E.GL_TRIANGLES, keep)
+
+
+class _Shapes:
+    """An output that only collects the counter-clockwise triangles it is given."""
+
+    def __init__(self):
+        self.triangles = []
+
+    def mesh2(self, us, vs):
+        for i in range(len(us) - 1):
+            for j in range(len(vs) - 1):
+                a, b, c, d = us[i], us[i + 1], vs[j], vs[j + 1]
+                self.triangles += [((a, c), (b, c), (b, d)), ((a, c), (b, d), (a, d))]
+
+    def prim(self, mode, coords):
+        c = [tuple(x) for x in coords]
+        if mode == E.GL_TRIANGLE_FAN:
+            tris = [(c[0], c[k], c[k + 1]) for k in range(1, len(c) - 1)]
+        elif mode == E.GL_QUAD_STRIP:
+            tris = []
+            for k in range(0, len(c) - 3, 2):
+                tris += [(c[k], c[k + 1], c[k + 3]), (c[k], c[k + 3], c[k + 2])]
+        else:
+            tris = [tuple(c[k:k + 3]) for k in range(0, len(c) - 2, 3)]
+        for tri in tris:
+            (ax, ay), (bx, by), (cx, cy) = tri
+            area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay)
+            if area > 0:
+                self.triangles.append(tri)
+            elif area < 0:
+                self.triangles.append((tri[0], tri[2], tri[1]))
+
+
+def _clip_convex(loop, poly):
+    """Sutherland-Hodgman of a loop against a convex counter-clockwise polygon."""
+    pts = [tuple(p) for p in loop]
+    for k in range(len(poly)):
+        if not pts:
+            break
+        (ax, ay), (bx, by) = poly[k], poly[(k + 1) % len(poly)]
+
+        def side(p):
+            return (bx - ax) * (p[1] - ay) - (by - ay) * (p[0] - ax)
+        out = []
+        for m in range(len(pts)):
+            p, q = pts[m - 1], pts[m]
+            sp, sq = side(p), side(q)
+            if sq >= 0:
+                if sp < 0:
+                    w = sp / (sp - sq)
+                    out.append((p[0] + w * (q[0] - p[0]), p[1] + w * (q[1] - p[1])))
+                out.append(q)
+            elif sp >= 0:
+                w = sp / (sp - sq)
+                out.append((p[0] + w * (q[0] - p[0]), p[1] + w * (q[1] - p[1])))
+        pts = out
+    return pts
 
 
 def _clipped(loops, a, b, c, d):
