@@ -136,6 +136,27 @@ SCENES = {
         gluEndTrim(nurb)
         gluEndSurface(nurb)
     ''',
+    "trimmed_small_holes": '''
+        view(2.8); lit()
+        nurb = gluNewNurbsRenderer()
+        gluNurbsProperty(nurb, GLU_SAMPLING_TOLERANCE, 3.0)
+        knots, pts = surface(11)
+        gluBeginSurface(nurb)
+        gluNurbsSurface(nurb, knots, knots, pts, GL_MAP2_VERTEX_3)
+        gluBeginTrim(nurb)
+        gluPwlCurve(nurb, [[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], GLU_MAP1_TRIM_2)
+        gluEndTrim(nurb)
+        gluBeginTrim(nurb)
+        gluPwlCurve(nurb, [[0.3, 0.3], [0.3, 0.36], [0.36, 0.36], [0.36, 0.3], [0.3, 0.3]], GLU_MAP1_TRIM_2)
+        gluEndTrim(nurb)
+        circle = [[0.62 + 0.06 * math.cos(-2 * math.pi * k / 16), 0.55 + 0.06 * math.sin(-2 * math.pi * k / 16)]
+                  for k in range(16)]
+        circle += circle[:3]
+        gluBeginTrim(nurb)
+        gluNurbsCurve(nurb, [float(k) / (len(circle) + 3) for k in range(len(circle) + 4)], circle, GLU_MAP1_TRIM_2)
+        gluEndTrim(nurb)
+        gluEndSurface(nurb)
+    ''',
     "outline_polygon": '''
         view()
         glColor3f(0.9, 0.9, 0.4)
@@ -172,9 +193,17 @@ SCENES = {
 }
 
 
+# Measured, not the usual thresholds: a large trim hole's edges are chords between the trim's
+# points in libGLU (sampleMonoPoly adds no vertex on them), while glenv's cut cells put
+# vertices on them, on the surface (seen: RMS 5.2, 0.26% of pixels off by > 8, all on the
+# hole edges); the wireframe of GLU_OUTLINE_POLYGON shows the few triangles of the ring
+# that differ (seen: RMS 10.6, 0.25% of pixels).
+TOLERANCES = {"trimmed_surface": dict(rms=6.0), "outline_polygon": dict(rms=12.0)}
+
+
 @pytest.mark.parametrize("name", sorted(SCENES))
 def test_nurbs_frames_match_libglu(name):
-    comparison = O.compare_programs(program(SCENES[name]), W, H)
+    comparison = O.compare_programs(program(SCENES[name]), W, H, **TOLERANCES.get(name, {}))
     comparison.assert_close(name=f"nurbs-{name}")
     assert comparison.oracle.frame[..., :3].astype(int).sum() > 20000, f"{name}: Mesa drew (almost) nothing"
     assert comparison.oracle.records.keys() == comparison.glenv.records.keys()

@@ -159,6 +159,14 @@ def _emit(ctx, values, i):
         state.color, state.normal, state.texcoords = saved
 
 
+def eval_coords(us, vs=None):
+    """glEvalCoord1f/2f for many parameters at once (one vectorized evaluation), between
+    glBegin and glEnd; glenv's NURBS use it. Not part of PyOpenGL's namespace."""
+    ctx = current()
+    f32 = lambda x: np.asarray(x, dtype=_f32).astype(np.float64)  # noqa: E731
+    _eval_points(ctx, f32(us), None if vs is None else f32(vs))
+
+
 def _eval_points(ctx, us, vs=None):
     values = _evaluate(ctx, us, vs)
     if values is None:

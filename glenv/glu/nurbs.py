@@ -512,14 +512,26 @@ class _GLOut:
         self.gl = _GL()
         # GLU_OUTLINE_POLYGON draws the interior grid as lines (Backend::surfmesh's wireframe quads)
         self.mesh_mode = E.GL_LINE if int(nurb.prop(E.GLU_DISPLAY_MODE)) == E.GLU_OUTLINE_POLYGON else E.GL_FILL
+        # glenv's GL evaluates many coordinates at once; on another GL, one glEvalCoord each
+        self.eval_coords = getattr(getattr(self.gl, "eval", None), "eval_coords", None)
+        self.triangles = []
 
     def begin(self):
         self.gl.glPushAttrib(E.GL_EVAL_BIT)
 
     def end(self):
+        self.flush()
         self.gl.glPopAttrib()
 
+    def flush(self):
+        """libGLU's fans and separate triangles go out as one GL_TRIANGLES: the same triangles,
+        vertices and provoking vertices, in fewer draws."""
+        if self.triangles:
+            coords, self.triangles = self.triangles, []
+            self._emit(E.GL_TRIANGLES, coords)
+
     def maps(self, maps):
+        self.flush()
         gl = self.gl
         for target, domain, points in maps:
             pts = np.ascontiguousarray(points, dtype=np.float32)
@@ -534,15 +546,33 @@ class _GLOut:
         self.gl.glEvalMesh1(E.GL_LINE, 0, nu)
 
     def mesh2(self, us, vs):
+        self.flush()
         # libGLU's grid runs v downwards so glEvalMesh2's strips come out counter-clockwise
         gl = self.gl
         gl.glMapGrid2f(len(us) - 1, us[0], us[-1], len(vs) - 1, vs[-1], vs[0])
         gl.glEvalMesh2(self.mesh_mode, 0, len(us) - 1, 0, len(vs) - 1)
 
     def prim(self, mode, coords):
+        if mode == E.GL_TRIANGLE_FAN:
+            for k in range(1, len(coords) - 1):
+                self.triangles += (coords[0], coords[k], coords[k + 1])
+        elif mode == E.GL_TRIANGLE_STRIP:
+            for k in range(len(coords) - 2):
+                self.triangles += (coords[k], coords[k + 1], coords[k + 2]) if k % 2 == 0 else \
+                    (coords[k + 1], coords[k], coords[k + 2])
+        elif mode == E.GL_TRIANGLES:
+            self.triangles += coords
+        else:  # quads and lines keep their primitive (GL_LINE polygon mode draws their edges)
+            self.flush()
+            self._emit(mode, coords)
+
+    def _emit(self, mode, coords):
         gl = self.gl
         gl.glBegin(mode)
-        if coords and len(coords[0]) == 1:
+        if self.eval_coords is not None and coords:
+            cols = list(zip(*coords))
+            self.eval_coords(cols[0], cols[1] if len(cols) > 1 else None)
+        elif coords and len(coords[0]) == 1:
             for (u,) in coords:
                 gl.glEvalCoord1f(u)
         else:
