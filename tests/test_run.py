@@ -30,6 +30,8 @@ CASES = {
     "display_lists_attrib.py": (4, "lf", ""),
     "solids_keys_timer.py": (5, "+", "UP"),
     "bezier_wave.py": (2, "", ""),
+    "nurbs_pond.py": (2, "", ""),
+    "nurbs_curves.py": (2, "-", ""),
 }
 
 ORACLE_SHIM = textwrap.dedent("""
