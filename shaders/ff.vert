@@ -28,6 +28,11 @@ uniform mat3 u_normal_matrix;  // upper 3x3 of the inverse-transpose modelview
 uniform float u_normal_rescale;
 #endif
 
+#if CLIP_PLANES
+uniform vec4 u_clip_planes[8];  // eye space
+out float gl_ClipDistance[8];
+#endif
+
 #if POINT_SNAP
 uniform vec4 u_viewport;  // x, y, width, height
 uniform float u_point_snap;  // 0.5: odd point size, 0.0: even
@@ -79,8 +84,35 @@ vec3 eye_normal(vec3 n_obj) {
                  : texgen(attribute, vertex_modes, unit, a_position, eye, n))
 
 void main() {
+#if PIXELS
+    // A pixel rectangle's window-aligned quad, already in clip coordinates; its fragments take
+    // the attributes glRasterPos latched (colour, texcoords after the texture matrix, fog).
+    gl_Position = a_position;
+    v_color = a_color;
+#if FOG
+    v_fog_coord = 0.0;  // as Mesa's st_DrawPixels/st_Bitmap: their pass-through vertex shader has no fog coordinate
+#endif
+#if NUM_UNITS > 0
+    v_texcoord0 = a_texcoord0;
+#endif
+#if NUM_UNITS > 1
+    v_texcoord1 = a_texcoord1;
+#endif
+#if NUM_UNITS > 2
+    v_texcoord2 = a_texcoord2;
+#endif
+#if NUM_UNITS > 3
+    v_texcoord3 = a_texcoord3;
+#endif
+#else
     vec4 eye = u_modelview * a_position;
     gl_Position = u_projection * eye;
+#if CLIP_PLANES
+    // user clip planes: only the enabled ones are written, and only those are enabled in GL
+    for (int i = 0; i < 8; i++) {
+        if ((CLIP_PLANES & (1 << i)) != 0) gl_ClipDistance[i] = dot(eye, u_clip_planes[i]);
+    }
+#endif
 #if POINT_SNAP
     // Legacy GL points (compat profile, no sprites) are squares centred at floor(xw) + 1/2
     // for odd sizes and at floor(xw + 1/2) for even ones; core points centre at xw itself.
@@ -136,4 +168,5 @@ void main() {
 #if NUM_UNITS > 3
     v_texcoord3 = UNIT_TEXCOORD(3, a_texcoord3, UNIT3_VERTEX_TEXGEN, !UNIT3_FRAGMENT);
 #endif
+#endif  // PIXELS
 }
