@@ -325,3 +325,46 @@ def test_map_state_and_errors_match_mesa():
         np.testing.assert_allclose(np.asarray(ours.records[key], dtype=np.float64),
                                    np.asarray(expected, dtype=np.float64), rtol=1e-6, atol=1e-6, err_msg=key)
     assert mesa.records["error stride"] == 0x501 and mesa.records["error target"] == 0x500
+
+
+# -- no oracle needed ------------------------------------------------------------------------
+
+
+def test_errors_inside_begin_leave_the_map(glenv_ctx):
+    """glMap2f, glMapGrid2f and glEvalMesh2 between glBegin and glEnd: GL_INVALID_OPERATION,
+    the map untouched (PyOpenGL defers errors inside glBegin, so Mesa is not asked here)."""
+    import glenv.gl as gl
+    from glenv.errors import GLError
+
+    pts = np.arange(2 * 2 * 3, dtype=np.float32).reshape(2, 2, 3)
+    gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, pts)
+    gl.glBegin(gl.GL_POINTS)
+    for call in (lambda: gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 2.0, 0.0, 1.0, pts * 2),
+                 lambda: gl.glMapGrid2f(4, 0.0, 1.0, 4, 0.0, 1.0),
+                 lambda: gl.glEvalMesh2(gl.GL_FILL, 0, 1, 0, 1)):
+        with pytest.raises(GLError) as info:
+            call()
+        assert info.value.err == gl.GL_INVALID_OPERATION
+    gl.glEnd()
+    assert np.array_equal(gl.glGetMapfv(gl.GL_MAP2_VERTEX_3, gl.GL_COEFF), pts.ravel())
+    assert list(gl.glGetMapfv(gl.GL_MAP2_VERTEX_3, gl.GL_DOMAIN)) == [0.0, 1.0, 0.0, 1.0]
+    assert list(gl.glGetIntegerv(gl.GL_MAP2_GRID_SEGMENTS)) == [1, 1]
+
+
+def test_eval_coord_restores_the_current_attributes(glenv_ctx):
+    """An evaluated colour and normal belong to that vertex only (Mesa's vbo restores them)."""
+    import glenv.gl as gl
+
+    gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, np.array([[0, 0, 0], [1, 1, 0]], np.float32))
+    gl.glMap1f(gl.GL_MAP1_COLOR_4, 0.0, 1.0, np.array([[1, 0, 0, 1], [0, 0, 1, 1]], np.float32))
+    gl.glMap1f(gl.GL_MAP1_NORMAL, 0.0, 1.0, np.array([[1, 0, 0], [0, 1, 0]], np.float32))
+    for cap in (gl.GL_MAP1_VERTEX_3, gl.GL_MAP1_COLOR_4, gl.GL_MAP1_NORMAL):
+        gl.glEnable(cap)
+    gl.glColor4f(0.25, 0.5, 0.75, 1.0)
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    gl.glBegin(gl.GL_LINES)
+    gl.glEvalCoord1f(0.0)
+    gl.glEvalCoord1f(1.0)
+    gl.glEnd()
+    np.testing.assert_allclose(gl.glGetFloatv(gl.GL_CURRENT_COLOR), (0.25, 0.5, 0.75, 1.0))
+    np.testing.assert_allclose(gl.glGetFloatv(gl.GL_CURRENT_NORMAL), (0.0, 0.0, 1.0))
