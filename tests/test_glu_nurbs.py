@@ -2,8 +2,9 @@
 
 Frames: a rational NURBS circle (GL_MAP1_VERTEX_4) and a cubic curve at several sampling
 tolerances, a lit NURBS surface (GL_AUTO_NORMAL), the same trimmed by a piecewise-linear
-boundary, a square hole and a NURBS circle hole, GLU_OUTLINE_POLYGON, and a surface with a
-texture-coordinate NURBS.  GLU_NURBS_TESSELLATOR: a curve's vertices must be libGLU's
+boundary, a square hole and a NURBS circle hole (small and large ones), GLU_OUTLINE_POLYGON
+and GLU_OUTLINE_PATCH wireframes (which show every triangle: libGLU's exactly), and a
+surface with a texture-coordinate NURBS.  GLU_NURBS_TESSELLATOR: a curve's vertices must be libGLU's
 (same count per primitive, the same points), and a surface's interior grid (its
 GL_QUAD_STRIPs) the same strips.  Properties and the error callback are compared as records.
 """
@@ -169,6 +170,17 @@ SCENES = {
         gluEndSurface(nurb)
         record("polygon mode after", glGetIntegerv(GL_POLYGON_MODE))
     ''',
+    "outline_patch": '''
+        view()
+        glColor3f(0.4, 0.9, 0.9)
+        nurb = gluNewNurbsRenderer()
+        gluNurbsProperty(nurb, GLU_SAMPLING_TOLERANCE, 30.0)
+        gluNurbsProperty(nurb, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH)
+        knots, pts = surface(5)
+        gluBeginSurface(nurb)
+        gluNurbsSurface(nurb, knots, knots, pts, GL_MAP2_VERTEX_3)
+        gluEndSurface(nurb)
+    ''',
     "textured_surface": '''
         view()
         img = np.zeros((8, 8, 3), np.uint8)
@@ -193,12 +205,10 @@ SCENES = {
 }
 
 
-# Measured, not the usual thresholds: a large trim hole's edges are chords between the trim's
-# points in libGLU (sampleMonoPoly adds no vertex on them), while glenv's cut cells put
-# vertices on them, on the surface (seen: RMS 5.2, 0.26% of pixels off by > 8, all on the
-# hole edges); the wireframe of GLU_OUTLINE_POLYGON shows the few triangles of the ring
-# that differ (seen: RMS 10.6, 0.25% of pixels).
-TOLERANCES = {"trimmed_surface": dict(rms=6.0), "outline_polygon": dict(rms=12.0)}
+# Measured, not the usual RMS: where large trim holes cross the patches libGLU triangulates
+# with sampleMonoPoly and glenv cuts the untrimmed triangles, so a few pixels along the hole
+# edges differ (seen: RMS 5.2, 0.26% of pixels off by > 8, all on the hole edges).
+TOLERANCES = {"trimmed_surface": dict(rms=6.0)}
 
 
 @pytest.mark.parametrize("name", sorted(SCENES))

@@ -17,9 +17,11 @@ are followed, the rest is done more simply.
   curve.cc's formulas the same way.
 * The interior of a piece is one glMapGrid2f/glEvalMesh2(GL_FILL); the ring between it and
   the boundary is stitched with triangles (libGLU's evalUStrip/evalVStrip, simplified).
-* Trimmed pieces: grid cells inside the trim region are drawn whole, cells the trim curves
-  cross are cut by the trim loops with glenv.glu.tess (libGLU's sampleMonoPoly differs
-  there, so pixels along trim curves may differ).
+* Trimmed surfaces: pieces inside the trim region are drawn as above (their sides along
+  trim edges keep only the trim's points, as libGLU keeps them); in pieces the trim curves
+  cross, each triangle of that triangulation is kept, dropped or cut by the trim loops with
+  glenv.glu.tess (libGLU's sampleMonoPoly triangulates there differently, so pixels along
+  the trim curves can differ).
 * GLU_NURBS_TESSELLATOR mode evaluates the same tessellation on the CPU and hands the
   vertices (and normals, colours, texture coordinates of the other maps) to the
   GLU_NURBS_* callbacks, PyOpenGL's way (arrays; the _DATA forms get the user data).
@@ -483,25 +485,6 @@ def _pwl_steps(length, rate):
     return max(1, 1 + int(length / rate)) if rate > 0 else 1
 
 
-def _edge(a, b, rate):
-    n = _pwl_steps(b - a, rate)
-    step = (b - a) / n
-    return [a + i * step for i in range(n)] + [b]
-
-
-def _grid(lo, hi, step, extra):
-    """slicer.cc: interior lines of a rectangle (num_lines = extra + int(range / step), the
-    boundary two of them), placed as triangulateRectGen does."""
-    rng = hi - lo
-    if step > rng or (extra == 2 and step >= rng):
-        return []
-    n = extra + int(rng / step) - 2
-    if n <= 0:
-        return []
-    du = rng / (n + 1)
-    return [lo + (i + 1) * du for i in range(n)]
-
-
 # -- output: GL evaluators or the GLU_NURBS_TESSELLATOR callbacks -------------------------------
 
 
@@ -936,34 +919,6 @@ def _segments_touch_rect(loops, u0, u1, v0, v1):
     return False
 
 
-def _clip_loop(loop, u0, u1, v0, v1):
-    """Sutherland-Hodgman of one loop against the rectangle."""
-    pts = [tuple(p) for p in loop]
-    for axis, bound, keep_ge in ((0, u0, True), (0, u1, False), (1, v0, True), (1, v1, False)):
-        if not pts:
-            break
-        out = []
-        for k in range(len(pts)):
-            p, q = pts[k - 1], pts[k]
-            pin = p[axis] >= bound if keep_ge else p[axis] <= bound
-            qin = q[axis] >= bound if keep_ge else q[axis] <= bound
-            if qin:
-                if not pin:
-                    out.append(_cut(p, q, axis, bound))
-                out.append(q)
-            elif pin:
-                out.append(_cut(p, q, axis, bound))
-        pts = out
-    return pts
-
-
-def _cut(p, q, axis, bound):
-    t = (bound - p[axis]) / (q[axis] - p[axis])
-    r = [p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]
-    r[axis] = bound
-    return tuple(r)
-
-
 def _eval_u_strip(out, n_upper, v_upper, upper, n_lower, v_lower, lower):
     """glsurfeval.cc's evalUStrip: fans between two rows of u values (upper above lower)."""
     if upper[0] <= lower[0]:
@@ -1034,27 +989,30 @@ def _eval_v_strip(out, n_left, u_left, left_vals, n_right, u_right, right_vals):
             bot = (u_right, right_vals[j - 1])
 
 
+_f32 = np.float32  # libGLU's REAL: the accumulated parameters round as there
+
+
 def _arc_points(lo, hi, rate):
     """arctess.cc's pwl_bottom/pwl_right: lo to hi in steps_function(hi, lo, rate) steps,
-    accumulated as there."""
+    accumulated in float as there."""
     n = _pwl_steps(hi - lo, rate)
-    step = (hi - lo) / n
-    pts, x = [], lo
+    step = _f32(_f32(hi) - _f32(lo)) / _f32(n)
+    pts, x = [], _f32(lo)
     for _ in range(n):
-        pts.append(x)
-        x += step
+        pts.append(float(x))
+        x = _f32(x + step)
     return pts + [hi]
 
 
 def _arc_points_down(hi, lo, rate):
     """pwl_top/pwl_left: from hi down to lo, the points placed from lo upwards."""
     n = _pwl_steps(hi - lo, rate)
-    step = (hi - lo) / n
+    step = _f32(_f32(hi) - _f32(lo)) / _f32(n)
     pts = [0.0] * (n + 1)
-    x = lo
+    x = _f32(lo)
     for i in range(n, 0, -1):
-        pts[i] = x
-        x += step
+        pts[i] = float(x)
+        x = _f32(x + step)
     pts[0] = hi
     return pts
 
@@ -1136,15 +1094,16 @@ def _rect_patch(out, s, t, s0, s1, t0, t1, ulinear=False, vlinear=False, sides=N
             _rect_aux(out, top, bot, left, right)
         return
     n_u, n_v = num_u - 2, num_v - 2
-    du, dv = rng_u / (n_u + 1), rng_v / (n_v + 1)
-    us, x = [], s0 + du
+    du = _f32(_f32(s1) - _f32(s0)) / _f32(n_u + 1)
+    dv = _f32(_f32(t1) - _f32(t0)) / _f32(n_v + 1)
+    us, x = [], _f32(_f32(s0) + du)
     for _ in range(n_u):
-        us.append(x)
-        x += du
-    vs, x = [], t0 + dv
+        us.append(float(x))
+        x = _f32(x + du)
+    vs, x = [], _f32(_f32(t0) + dv)
     for _ in range(n_v):
-        vs.append(x)
-        x += dv
+        vs.append(float(x))
+        x = _f32(x + dv)
     # triangulateRectTopGen for top, bottom, left, right, then the centre
     _eval_u_strip(out, len(top), t1, [p[0] for p in reversed(top)], n_u, vs[-1], us)
     _eval_u_strip(out, n_u, vs[0], us, len(bot), t0, [p[0] for p in bot])
@@ -1306,10 +1265,6 @@ def _clip_convex(loop, poly):
     return pts
 
 
-def _clipped(loops, a, b, c, d):
-    return [p for p in (_clip_loop(loop, a, b, c, d) for loop in loops) if len(p) >= 3]
-
-
 def _tessellate_region(out, contours):
     """glenv.glu.tess over a counter-clockwise outline, the trim loops clipped to it (+1
     inside the trim region) and clockwise holes: winding 2 is what is drawn."""
@@ -1433,8 +1388,8 @@ def _draw_surface(nurb, vertex, others, trims):
 
 def _outline_patch(out, s, t, s0, s1, t0, t1, loops):
     """GLU_OUTLINE_PATCH: the patch's boundary and the trim curves inside it, as lines."""
-    edges = ([(u, t0) for u in _edge(s0, s1, s.side0)], [(s1, v) for v in _edge(t0, t1, t.side1)],
-             [(u, t1) for u in _edge(s0, s1, s.side1)][::-1], [(s0, v) for v in _edge(t0, t1, t.side0)][::-1])
+    edges = ([(u, t0) for u in _arc_points(s0, s1, s.side0)], [(s1, v) for v in _arc_points(t0, t1, t.side1)],
+             [(u, t1) for u in _arc_points_down(s1, s0, s.side1)], [(s0, v) for v in _arc_points_down(t1, t0, t.side0)])
     for edge in edges:
         if not loops or all(_winding(loops, (p[0] + q[0]) / 2, (p[1] + q[1]) / 2) > 0
                             for p, q in zip(edge[:-1], edge[1:])):
