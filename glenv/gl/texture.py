@@ -6,17 +6,18 @@ no side effect, then mutates the texture objects (glenv.texture). Image data is 
 glPixelStore unpack state (pixels.py), converted to RGBA as GL's pixel transfer does, and handed
 to the texture object as its base-format texel.
 """
-import ctypes
 
 import numpy as np
 
 from .. import enums as E
 from ..context import current
 from ..texture import BASE_FORMATS, CUBE_FACES, MAG_FILTERS, MIN_FILTERS, WRAP_MODES, LevelImage, expand
-from ._entry import _entry, _enum, _fail, _outside_begin, _recorded, _scalar_or_vector, _unit, _unit_of
+from ._entry import (_entry, _enum, _fail, _gen_names, _into, _names, _output, _outside_begin,
+                     _padded, _recorded, _scalar_or_vector, _unit, _unit_of)
 from .pixels import _FORMATS, _PIXEL_STORE, _TYPES, _check_format_type, _pack, decode_pixels
 
 MAX_TEXTURE_SIZE = 16384
+MAX_ANISOTROPY = 16.0  # as llvmpipe
 
 MAX_TEXTURE_LEVELS = 15  # 16384 = 2^14, as llvmpipe
 MAX_SIZE = 1 << (MAX_TEXTURE_LEVELS - 1)
@@ -44,32 +45,7 @@ def glGenTextures(n, textures=None):
     n = int(n)
     if n < 0:
         _fail(E.GL_INVALID_VALUE, "glGenTextures", "negative count")
-    names = ctx.textures.generate(n)
-    if textures is not None:
-        target = np.asarray(textures) if not isinstance(textures, ctypes.Array) else None
-        if target is None:
-            for i, name in enumerate(names):
-                textures[i] = name
-        else:
-            target.ravel()[:n] = names
-        return textures
-    if n == 1:
-        return names[0]
-    return np.asarray(names, dtype=np.uint32)
-
-
-def _names(args, function):
-    if len(args) == 2:
-        count, names = int(args[0]), args[1]
-        if count < 0:
-            _fail(E.GL_INVALID_VALUE, function, "negative count")
-        return [int(v) for v in np.asarray(names).ravel()[:count]]
-    if len(args) != 1:
-        raise TypeError(f"{function}(textures) or {function}(n, textures)")
-    names = args[0]
-    if isinstance(names, ctypes.Array):
-        names = list(names)
-    return [int(v) for v in np.atleast_1d(np.asarray(names)).ravel()]
+    return _gen_names(ctx.textures.generate(n), textures)
 
 
 @_entry
@@ -112,7 +88,8 @@ def texture_query(ctx, pname):
     if which is not None:
         group, field = which
         return (int(getattr(ctx.textures, group)[field]),)
-    limits = {E.GL_MAX_3D_TEXTURE_SIZE: 1 << (MAX_3D_LEVELS - 1), E.GL_MAX_TEXTURE_LOD_BIAS: 16.0}
+    limits = {E.GL_MAX_3D_TEXTURE_SIZE: 1 << (MAX_3D_LEVELS - 1), E.GL_MAX_TEXTURE_LOD_BIAS: 16.0,
+              E.GL_MAX_TEXTURE_MAX_ANISOTROPY: MAX_ANISOTROPY}
     value = limits.get(int(pname))
     return None if value is None else (value,)
 
@@ -521,6 +498,8 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
         texels = texels.reshape(image.depth * image.height, image.width, 4)
     rgba = _texel_to_rgba(texels, image.base_format)
     data, values = _pack(rgba, fmt, gl_type, pack)
+    if array is not None:  # PyOpenGL's output array: GL's packed bytes written into it
+        return _into(array, np.frombuffer(data, values.dtype))
     if gl_type == E.GL_UNSIGNED_BYTE and outputType is bytes:
         return data
     # PyOpenGL allocates (width, height[, components]) and lets GL fill it row by row
@@ -568,11 +547,13 @@ def _level_parameter(function, target, level, pname):
     return 8 if _LEVEL_SIZES[pname] in _CHANNELS[image.base_format] else 0
 
 
+@_output
 @_entry
 def glGetTexLevelParameteriv(target, level, pname):
     return int(_level_parameter("glGetTexLevelParameteriv", target, level, pname))
 
 
+@_output
 @_entry
 def glGetTexLevelParameterfv(target, level, pname):
     return float(_level_parameter("glGetTexLevelParameterfv", target, level, pname))
@@ -586,7 +567,8 @@ glGetTexLevelParameterf = glGetTexLevelParameterfv
 _WRAP_PNAMES = {E.GL_TEXTURE_WRAP_S: 0, E.GL_TEXTURE_WRAP_T: 1, E.GL_TEXTURE_WRAP_R: 2}
 _SCALAR_PNAMES = (E.GL_TEXTURE_MIN_FILTER, E.GL_TEXTURE_MAG_FILTER, E.GL_TEXTURE_WRAP_S, E.GL_TEXTURE_WRAP_T,
                   E.GL_TEXTURE_WRAP_R, E.GL_TEXTURE_MIN_LOD, E.GL_TEXTURE_MAX_LOD, E.GL_TEXTURE_BASE_LEVEL,
-                  E.GL_TEXTURE_MAX_LEVEL, E.GL_GENERATE_MIPMAP, E.GL_TEXTURE_PRIORITY, E.GL_TEXTURE_LOD_BIAS)
+                  E.GL_TEXTURE_MAX_LEVEL, E.GL_GENERATE_MIPMAP, E.GL_TEXTURE_PRIORITY, E.GL_TEXTURE_LOD_BIAS,
+                  E.GL_TEXTURE_MAX_ANISOTROPY)
 
 
 @_recorded
@@ -596,8 +578,7 @@ def _tex_parameter(ctx, function, target, pname, values, vector, integer):
     if pname == E.GL_TEXTURE_BORDER_COLOR:
         if not vector:
             _fail(E.GL_INVALID_ENUM, function, "GL_TEXTURE_BORDER_COLOR needs the vector form")
-        if len(values) < 4:
-            raise TypeError(f"{function}(GL_TEXTURE_BORDER_COLOR) needs 4 values")
+        values = _padded(values, (0.0, 0.0, 0.0, 0.0), function)  # short: GL's default for the rest
         color = [v / 2147483647.0 for v in values[:4]] if integer else list(values[:4])
         setting = ("border_color", tuple(min(max(float(v), 0.0), 1.0) for v in color))
     elif pname in _SCALAR_PNAMES:
@@ -620,6 +601,10 @@ def _tex_parameter(ctx, function, target, pname, values, vector, integer):
             setting = ("lod_bias", float(value))
         elif pname == E.GL_GENERATE_MIPMAP:
             setting = ("generate_mipmap", bool(value))
+        elif pname == E.GL_TEXTURE_MAX_ANISOTROPY:
+            if value < 1.0:  # as Mesa's set_tex_parameterf
+                _fail(E.GL_INVALID_VALUE, function, "GL_TEXTURE_MAX_ANISOTROPY must be at least 1")
+            setting = ("max_anisotropy", min(float(value), MAX_ANISOTROPY))
         else:
             setting = ("priority", min(max(float(value), 0.0), 1.0))
     else:
@@ -646,6 +631,8 @@ def glTexParameteriv(target, pname, params):
 
 
 def glTexParameterfv(target, pname, params):
+    """glTexParameter with a vector; a vector shorter than GL reads gets GL's default for the missing components
+    (PyOpenGL passes the short array on and Mesa reads past it)."""
     _tex_parameter("glTexParameterfv", target, pname, _scalar_or_vector(params), True, False)
 
 
@@ -670,19 +657,21 @@ def _get_tex_parameter(function, target, pname):
         E.GL_TEXTURE_MAX_LOD: obj.max_lod, E.GL_TEXTURE_BASE_LEVEL: obj.base_level,
         E.GL_TEXTURE_MAX_LEVEL: obj.max_level, E.GL_GENERATE_MIPMAP: int(obj.generate_mipmap),
         E.GL_TEXTURE_PRIORITY: obj.priority, E.GL_TEXTURE_LOD_BIAS: obj.lod_bias,
-        E.GL_TEXTURE_RESIDENT: 1,
+        E.GL_TEXTURE_RESIDENT: 1, E.GL_TEXTURE_MAX_ANISOTROPY: obj.max_anisotropy,
     }
     if pname not in table:
         _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texture parameter")
     return table[pname]
 
 
+@_output
 @_entry
 def glGetTexParameterfv(target, pname):
     value = _get_tex_parameter("glGetTexParameterfv", target, pname)
     return np.asarray(value, np.float32) if isinstance(value, tuple) else np.float32(value)
 
 
+@_output
 @_entry
 def glGetTexParameteriv(target, pname):
     value = _get_tex_parameter("glGetTexParameteriv", target, pname)
