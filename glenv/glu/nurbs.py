@@ -624,9 +624,14 @@ class _CallbackOut:
         self._emit(E.GL_LINE_STRIP, [a + (b - a) * i / nu for i in range(nu + 1)])
 
     def mesh2(self, us, vs):
-        for i in range(len(us) - 1):
-            coords = [(u, v) for v in vs for u in (us[i], us[i + 1])]
-            self.prim(E.GL_QUAD_STRIP, coords)
+        # glsurfeval.cc's mapmesh2f: quad strips along the longer side of the grid
+        if len(us) >= len(vs):
+            for i in range(len(us) - 1):
+                self.prim(E.GL_QUAD_STRIP, [(u, v) for v in vs for u in (us[i], us[i + 1])])
+        else:
+            top = vs[::-1]
+            for i in range(len(vs) - 1):
+                self.prim(E.GL_QUAD_STRIP, [(u, v) for u in reversed(us) for v in (top[i + 1], top[i])])
 
     def prim(self, mode, coords):
         if not coords:
