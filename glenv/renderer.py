@@ -175,6 +175,58 @@ def _stippled_lines(state, batch):
                  triples[:, :2], triples[:, 2])
 
 
+def _smooth_line_quads(state, batch):
+    """Per line of a LINES batch, Mesa's aaline quad (draw_pipe_aaline.c) as two triangles,
+    de-indexed: the endpoints' attributes (the provoking vertex's under GL_FLAT, as its
+    flatshade stage copies them), the corners in clip coordinates, and the coverage attribute.
+    The quad reaches 0.5 pixel past each end and half_width to each side (1 for lines up to 1
+    wide, else width / 2 + 0.5)."""
+    segments = batch.indices
+    clip = batch.positions.astype(np.float64) @ (state.projection.top @ state.modelview.top).T
+    a, b = segments[:, 0], segments[:, 1]
+    keep = (clip[a, 3] > 0.0) & (clip[b, 3] > 0.0)  # (a line through the eye plane is dropped)
+    a, b, provoking = a[keep], b[keep], batch.provoking[keep]
+    if not len(a):
+        return None
+    x, y, width, height = state.viewport
+    scale, offset = 0.5 * np.array([width, height], np.float64), np.array([x, y], np.float64)
+    window = clip[:, :2] / clip[:, 3:4] * scale + offset + scale
+    delta = window[b] - window[a]
+    length = np.hypot(delta[:, 0], delta[:, 1])
+    safe = np.where(length > 0.0, length, 1.0)
+    c, s = delta[:, 0] / safe, delta[:, 1] / safe
+    half_width = 1.0 if state.line_width <= 1.0 else 0.5 * state.line_width + 0.5
+    half_length = 0.5 * length + 0.5
+    ends = (a, a, b, b)
+    along = (-0.5, -0.5, 0.5, 0.5)
+    across = (half_width, -half_width, half_width, -half_width)
+    corners, coverage = [], []
+    for end, t_l, t_w in zip(ends, along, across):
+        corner = window[end] + np.stack([t_l * c - t_w * s, t_l * s + t_w * c], axis=1)
+        ndc = (corner - offset - scale) / scale
+        w = clip[end, 3:4]
+        corners.append(np.column_stack([ndc * w, clip[end, 2], w[:, 0]]))
+        coverage.append(np.column_stack([np.full(len(a), -t_w), np.full(len(a), half_width),
+                                         np.sign(t_l) * half_length, half_length]))
+    order = (2, 1, 0, 3, 1, 2)  # the stage's triangles (v2, v1, v0), (v3, v1, v2)
+    flat = state.shade_model == E.GL_FLAT
+    source = [provoking if flat else ends[k] for k in order]
+
+    def per_corner(values):
+        return np.stack([values[index] for index in source], axis=1).reshape(-1, values.shape[-1])
+
+    inputs = {
+        "a_position": np.stack([batch.positions[ends[k]] for k in order], axis=1).reshape(-1, 4),
+        "a_normal": per_corner(batch.normals), "a_color": per_corner(batch.colors),
+        "a_lit_position": per_corner(batch.positions), "a_lit_normal": per_corner(batch.normals),
+        "a_clip_position": np.stack([corners[k] for k in order], axis=1).reshape(-1, 4),
+        "a_aaline": np.stack([coverage[k] for k in order], axis=1).reshape(-1, 4),
+    }
+    for unit in range(batch.texcoords.shape[0]):
+        inputs[f"a_texcoord{unit}"] = per_corner(batch.texcoords[unit])
+    return inputs
+
+
 def _needs_draw_pipeline(state):
     """Whether Mesa sends this state's triangles through its draw module's pipeline stages
     (draw_need_pipeline: polygon stipple, unfilled modes, polygon offset, two-sided lighting),
@@ -311,8 +363,14 @@ class Renderer:
         key = key_of(state, textures, self.context.texgen)
         if batch.kind == POINTS:
             key = self._point_key(state, key)
-        elif batch.kind == LINES and state.enables.get(E.GL_LINE_STIPPLE):
-            batch = _stippled_lines(state, batch)
+        elif batch.kind == LINES:
+            if state.enables.get(E.GL_LINE_STIPPLE):
+                batch = _stippled_lines(state, batch)
+            if state.enables.get(E.GL_LINE_SMOOTH):
+                self._draw_smooth_lines(state, replace(key, line_smooth=True), batch)
+                if state.enables.get(E.GL_LINE_STIPPLE):
+                    batch.release()
+                return
         elif batch.kind == TRIANGLES and state.enables.get(E.GL_POLYGON_STIPPLE):
             key = replace(key, polygon_stipple=True)
         if key.units:
@@ -357,6 +415,33 @@ class Renderer:
         """GL_CLIP_DISTANCEi on for the planes the program writes (and off for the others)."""
         self._apply("clip_planes", mask,
                     lambda m: [self._enable(E.GL_CLIP_DISTANCE0 + i, m >> i & 1) for i in range(8)])
+
+    def _draw_smooth_lines(self, state, key, batch):
+        """GL_LINE_SMOOTH as Mesa's aaline stage draws it: each line a quad of triangles with a
+        coverage attribute, culling off (draw_get_rasterizer_no_cull)."""
+        program = self.programs.get(key)
+        self.apply_draw_state(state)
+        self._apply_clip_planes(key.clip_planes)
+        self._enable(E.GL_CULL_FACE, False)
+        self.applied.pop("cull", None)
+        self._set_uniforms(state, key, program)
+        textures = self.context.textures
+        for index, unit in enumerate(key.units):
+            if unit.target:
+                textures.resolve(unit.target, state.units[index].bindings[unit.target]).bind(index)
+        inputs = _smooth_line_quads(state, batch)
+        if inputs is None:
+            return
+        used = program.extra["uniforms"]
+        buffers = [(self.mgl.buffer(np.ascontiguousarray(value, _F32).tobytes()), f"{value.shape[1]}f", name)
+                   for name, value in inputs.items() if name in used]
+        vao = self.mgl.vertex_array(program, buffers)
+        try:
+            vao.render(moderngl.TRIANGLES, vertices=len(inputs["a_position"]))
+            self.draw_calls += 1
+        finally:
+            for item in (vao, *(buffer for buffer, _, _ in buffers)):
+                item.release()
 
     def _affine_key(self, key, batch):
         """`key` with `affine` set on the units whose q is exactly 1 at every vertex of `batch`

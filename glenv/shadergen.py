@@ -60,6 +60,7 @@ class ShaderKey:
     fog: int = 0
     point_snap: bool = False  # drawing points: centre them as legacy (non-sprite) GL points
     point_smooth: bool = False  # GL_POINT_SMOOTH points: Mesa's aapoint discs
+    line_smooth: bool = False  # GL_LINE_SMOOTH lines: Mesa's aaline quads (made by the renderer)
     point_attenuated: bool = False  # glPointParameter distance attenuation: a size per vertex
     sprite_units: int = 0  # GL_POINT_SPRITE: bit i when unit i's coordinates are replaced
     shininess_zero: bool = False  # Mesa's material_shininess_is_zero: the degenerate specular term
@@ -93,6 +94,8 @@ class ShaderKey:
             parts.append(f"alpha={self.alpha_func:#x}")
         if self.polygon_stipple:
             parts.append("polygon-stipple")
+        if self.line_smooth:
+            parts.append("smooth-lines")
         if self.point_smooth or self.point_attenuated or self.sprite_units:
             parts.append("points:" + "/".join(name for name, on in (
                 ("smooth", self.point_smooth), ("attenuated", self.point_attenuated),
@@ -195,6 +198,7 @@ def preamble(key):
         "FOG": key.fog,
         "POINT_SNAP": int(key.point_snap),
         "POINT_SMOOTH": int(key.point_smooth),
+        "LINE_SMOOTH": int(key.line_smooth),
         "POINT_ATTENUATED": int(key.point_attenuated),
         "SPRITE_UNITS": key.sprite_units,
         "PIXELS": key.pixels,

@@ -117,6 +117,9 @@ uniform sampler2D u_pixels;  // the rectangle's RGBA image, its bitmap mask or d
 uniform vec4 u_pixel_rect;   // window x, y of the image's corner; zoom x, y
 #endif
 
+#if LINE_SMOOTH
+in vec4 v_aaline;
+#endif
 #if POINT_SMOOTH && POINT_ATTENUATED
 flat in float v_point_radius;
 #define POINT_RADIUS v_point_radius
@@ -279,6 +282,12 @@ void main() {
     fog_factor = exp(-(u_fog_params.x * v_fog_coord) * (u_fog_params.x * v_fog_coord));
 #endif
     color.rgb = mix(u_fog_color.rgb, color.rgb, clamp(fog_factor, 0.0, 1.0));
+#endif
+#if LINE_SMOOTH
+    // Mesa's aaline stage (nir_lower_aaline_fs): coverage from the distances to the quad's
+    // long sides and to its ends (the line's own length, 2 * half length - 1, caps the latter)
+    vec2 edge = clamp(v_aaline.yw - abs(v_aaline.xz), 0.0, 1.0);
+    color.a *= edge.x * min(edge.y, v_aaline.w * 2.0 - 1.0);
 #endif
 #if POINT_SMOOTH
     // Mesa's aapoint stage (nir_lower_aapoint_fs): a disc of the point's radius; its "coverage"

@@ -44,6 +44,12 @@ uniform float u_normal_rescale;
 in vec4 a_texcoord8;  // the fog-coordinate slot (state.FOG_COORD_SLOT): glFogCoord in .x
 #endif
 
+#if LINE_SMOOTH
+in vec4 a_clip_position;  // a corner of Mesa's aaline quad around the line (renderer._smooth_line_quads)
+in vec4 a_aaline;         // its distances across (x of y) and along (z of w) the quad
+out vec4 v_aaline;
+#endif
+
 #if CLIP_PLANES
 uniform vec4 u_clip_planes[8];  // eye space
 out float gl_ClipDistance[8];
@@ -155,6 +161,10 @@ void main() {
 #else
     vec4 eye = u_modelview * a_position;
     gl_Position = u_projection * eye;
+#if LINE_SMOOTH
+    gl_Position = a_clip_position;  // the endpoint's attributes, at the quad's corner
+    v_aaline = a_aaline;
+#endif
 #if CLIP_PLANES
     // user clip planes: only the enabled ones are written, and only those are enabled in GL
     for (int i = 0; i < 8; i++) {
