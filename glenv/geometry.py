@@ -286,7 +286,8 @@ class Immediate:
     (first vertex, value) started whenever the current value object changes.
     """
 
-    __slots__ = ("mode", "vertices", "normals", "color_runs", "texcoord_runs", "color", "texcoords")
+    __slots__ = ("mode", "vertices", "normals", "color_runs", "texcoord_runs", "color", "texcoords",
+                 "material_runs")
 
     def __init__(self, mode):
         self.mode = mode
@@ -295,6 +296,7 @@ class Immediate:
         self.color_runs = []
         self.texcoord_runs = []
         self.color = self.texcoords = None  # the value objects of the current runs
+        self.material_runs = None  # glMaterial inside: [(first vertex, (front, back))], see gl/immediate.py
 
     def add(self, state, x, y, z, w):
         """One vertex with the current attributes (glVertex's slow path; gl/immediate.py inlines this)."""

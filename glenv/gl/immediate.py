@@ -1,6 +1,9 @@
 """glBegin/glEnd, the current vertex attributes (colour, normal, texture coordinates) and
 glRect: immediate mode, as Mesa's vbo_exec."""
+import copy
 import math
+
+import numpy as np
 
 from .. import enums as E
 from ..context import _local, current
@@ -37,11 +40,47 @@ def glEnd():
     ctx.immediate = None
     normal = ctx.state.normal
     ctx.state.normal = (float(normal[0]), float(normal[1]), float(normal[2]))  # glNormal3f stored it raw
-    if immediate.vertices:
+    if immediate.vertices and immediate.material_runs:
+        _draw_by_material(ctx, immediate.to_batch(TEXCOORD_SLOTS), immediate.material_runs)
+    elif immediate.vertices:
         _submit(ctx, immediate.to_batch(TEXCOORD_SLOTS), immediate.mode)
         if ctx.compiler is not None:
             state = ctx.state
             _record_current(ctx, state.color, state.normal, state.texcoords)
+
+
+def note_material(ctx, before):
+    """glMaterial between glBegin and glEnd (not compiling): the new material holds from the
+    next vertex on; `before` is the (front, back) material the earlier vertices had."""
+    immediate = ctx.immediate
+    state = ctx.state
+    if immediate.material_runs is None:
+        immediate.material_runs = [(0, before)]
+    immediate.material_runs.append((len(immediate.normals) // 3,
+                                    (copy.copy(state.front_material), copy.copy(state.back_material))))
+
+
+def _draw_by_material(ctx, batch, runs):
+    """A primitive whose material changed between its vertices: GL lights each vertex with the
+    material current at its glVertex; glenv draws each decomposed primitive with its provoking
+    vertex's material, in order (exact when the changes fall between primitives, as programs
+    that colour faces or patches make them)."""
+    state = ctx.state
+    final = (state.front_material, state.back_material)
+    starts = np.array([first for first, _ in runs])
+    which = np.searchsorted(starts, batch.provoking, side="right") - 1
+    edges, split = batch.edges, batch.pipeline_split
+    try:
+        for chunk in np.split(np.arange(len(which)), np.flatnonzero(np.diff(which)) + 1):
+            state.front_material, state.back_material = runs[which[chunk[0]]][1]
+            part = Batch(batch.kind, batch.positions, batch.normals, batch.colors, batch.texcoords,
+                         batch.indices[chunk], batch.provoking[chunk], None if edges is None else edges[chunk],
+                         None if split is None else (split[0][chunk], split[1][chunk]))
+            ctx.renderer.draw(state, part)
+            part.release()
+    finally:
+        state.front_material, state.back_material = final
+    batch.release()
 
 
 def _record_current(ctx, color, normal, texcoords):

@@ -1,9 +1,12 @@
 """Lights, materials, the light model and glColorMaterial, with their glGet* (Mesa's light.c)."""
+import copy
+
 import numpy as np
 
 from .. import enums as E
 from ..context import current
 from ..state import MAX_LIGHTS
+from .immediate import note_material
 from ._entry import (_FACES, _entry, _enum, _fail, _int_to_float, _output, _outside_begin, _padded, _recorded,
                      _recorded_anywhere, _scalar_or_vector)
 
@@ -95,8 +98,8 @@ _MATERIAL_DEFAULTS = {E.GL_AMBIENT: (0.2, 0.2, 0.2, 1.0), E.GL_DIFFUSE: (0.8, 0.
 
 @_recorded_anywhere
 def _material(ctx, face, pname, params):
-    # Between glBegin and glEnd GL changes the material per vertex; glenv applies the change
-    # to the whole primitive (the batch is drawn at glEnd with the material then current).
+    # Between glBegin and glEnd the change holds from the next vertex on: immediate mode records
+    # it (immediate.note_material) and draws each primitive with its provoking vertex's material.
     face = _enum(face, _FACES, "glMaterial", "face")
     pname = int(pname)
     if pname not in _MATERIAL_VECTOR and pname not in (E.GL_SHININESS, E.GL_AMBIENT_AND_DIFFUSE,
@@ -107,6 +110,7 @@ def _material(ctx, face, pname, params):
     if pname != E.GL_SHININESS and pname != E.GL_COLOR_INDEXES:  # a short colour: GL's default for the rest
         params = _padded(params, _MATERIAL_DEFAULTS.get(pname, (0.2, 0.2, 0.2, 1.0)), "glMaterial")
     state = ctx.state
+    before = (copy.copy(state.front_material), copy.copy(state.back_material))
     targets = {E.GL_FRONT: (state.front_material,), E.GL_BACK: (state.back_material,),
                E.GL_FRONT_AND_BACK: (state.front_material, state.back_material)}[face]
     for material in targets:
@@ -116,6 +120,8 @@ def _material(ctx, face, pname, params):
             material.ambient = material.diffuse = tuple(params[:4])
         elif pname in _MATERIAL_VECTOR:
             setattr(material, _MATERIAL_VECTOR[pname], tuple(params[:4]))
+    if ctx.immediate is not None and ctx.compiler is None:
+        note_material(ctx, before)
 
 
 def glMaterialf(face, pname, param):
