@@ -23,6 +23,7 @@ What the rewrite does:
   renamed `glenv_id_<name>`; `user_name()` maps an active name back.
 Refusals raise TranslationError with a log in Mesa's format ("0:line(column): error: …").
 """
+import functools
 import re
 from dataclasses import dataclass, field
 
@@ -292,6 +293,12 @@ def translate(source, stage, key=StageKey()):
         raise TranslationError(f"GLSL {version}{' ' + profile if profile else ''} is not supported by glenv "
                                f"(GLSL 1.10, 1.20 and core 1.40+ are)", 1, 1)
     return _Rewriter(tokens, directives, in_directive, stage, key, version, hoisted).run()
+
+
+@functools.lru_cache(maxsize=512)
+def translated(source, stage, key=StageKey()):
+    """translate(), cached: draws ask for the same (source, stage, key) again and again."""
+    return translate(source, stage, key)
 
 
 def _blank(tokens, first, end):

@@ -1,0 +1,116 @@
+"""One draw with the user's GLSL program: the variant for the state, its uniforms (built-ins
+from State, the user's from the program object, fixed function's for a missing stage), the
+textures its samplers read, and the vertex attributes it declares.
+
+Called by the renderer (which owns raster state and the batches' buffers); this module never
+imports the renderer.
+"""
+import numpy as np
+
+from .. import enums as E
+from ..geometry import POINTS
+from .builtins import values as builtin_values
+from .program import FRAGMENT, SAMPLER_TARGETS, VERTEX, variant_for_draw
+from .translate import MAX_TEXTURE_COORDS
+
+_F32 = np.float32
+# built-in attributes with no array in a batch: their current values (GL's defaults)
+_DEFAULTS = {"a_secondary_color": (0.0, 0.0, 0.0, 1.0), "a_fog_coord": (0.0, 0.0, 0.0, 1.0),
+             **{f"a_texcoord{i}": (0.0, 0.0, 0.0, 1.0) for i in range(MAX_TEXTURE_COORDS)}}
+
+
+def draw(renderer, state, batch, program, modes):
+    ctx = renderer.context
+    stages = program.sources
+    ff_key = None
+    if VERTEX not in stages or FRAGMENT not in stages:
+        from ..shadergen import key_of
+        from dataclasses import replace
+        ff_key = key_of(state, ctx.textures, ctx.texgen)
+        if batch.kind == POINTS and VERTEX not in stages:
+            ff_key = replace(ff_key, point_snap=True)
+    variant = variant_for_draw(renderer.mgl, renderer.programs, program, state, ff_key)
+    mp = variant.program
+    renderer.apply_draw_state(state)
+    fixed = variant.key.fixed
+    if fixed is not None:
+        renderer._set_uniforms(state, fixed, mp)
+        if variant.key.fixed_stage == "fragment":
+            renderer._bind_units(state, fixed)
+    present = mp.extra["uniforms"]
+    for name, value in builtin_values(state, variant.builtins).items():
+        if name in present:
+            _write(mp[name], value)
+    if variant.key.stage_key.alpha_func and "u_alpha_ref" in present:
+        mp["u_alpha_ref"].value = float(state.alpha_func[1])
+    if variant.values_version != program.values_version:
+        for glsl, uniform in variant.user_uniforms.items():
+            data = program.values.get(glsl)
+            if data is not None:
+                count = uniform.array_length
+                dtype = np.int32 if uniform.fmt[-1] == "i" else _F32
+                uniform.write(np.ascontiguousarray(data[:count], dtype).tobytes())
+        variant.values_version = program.values_version
+    for glsl, uniform in variant.user_uniforms.items():
+        target = SAMPLER_TARGETS.get(uniform.gl_type)
+        if target is None:
+            continue
+        units = program.values[glsl][:, 0]
+        for unit in units[:uniform.array_length]:
+            unit = int(unit)
+            if 0 <= unit < len(state.units):
+                texture = ctx.textures.resolve(target, state.units[unit].bindings[target])
+                if texture is not None:
+                    texture.bind(unit)
+    # ff.vert lights GL_FLAT's provoking vertex from its de-indexed arrays; a user vertex
+    # shader's colours are flat by their interpolation qualifier instead
+    flat = state.shade_model == E.GL_FLAT and VERTEX not in stages
+    gpu = renderer._gpu(batch, flat)
+    feeds = _feeds(variant, program, gpu)
+    vao = gpu.vao(mp, feeds)
+    for name, attribute in variant.attributes.items():
+        if name in feeds:
+            continue
+        value = _current_attribute(state, program, name)
+        renderer.raw.glVertexAttrib4f(attribute.location, *value)
+    vao.render(renderer.mode_of(batch), vertices=gpu.count)
+    renderer.draw_calls += 1
+
+
+def _feeds(variant, program, gpu):
+    """attribute name in the program -> the batch source that feeds it."""
+    from .translate import user_name
+    feeds = {}
+    for name in variant.attributes:
+        if name in gpu.sources:
+            feeds[name] = name
+            continue
+        index = program.attributes.get(user_name(name), (None,))[0]
+        if index == 0:
+            feeds[name] = "a_position"  # generic attribute 0 is the vertex position (GL 2.x aliasing)
+        elif index is not None and f"g{index}" in gpu.sources:
+            feeds[name] = f"g{index}"
+    return feeds
+
+
+def _current_attribute(state, program, name):
+    from .translate import user_name
+    if name in _DEFAULTS:
+        if name.startswith("a_texcoord"):
+            unit = int(name[len("a_texcoord"):])
+            if unit < len(state.texcoords):
+                return tuple(state.texcoords[unit])
+        return _DEFAULTS[name]
+    index = program.attributes.get(user_name(name), (None,))[0]
+    return tuple(getattr(state, "vertex_attribs", {}).get(index, (0.0, 0.0, 0.0, 1.0)))
+
+
+_MATRIX_TYPES = (0x8B5A, 0x8B5B, 0x8B5C)  # GL_FLOAT_MAT2, 3, 4
+
+
+def _write(uniform, value):
+    array = np.asarray(value, dtype=np.float64)
+    if uniform.gl_type in _MATRIX_TYPES:  # math layout: GL reads columns
+        array = np.swapaxes(array, -1, -2)
+    data = array.astype(np.int32 if uniform.fmt[-1] == "i" else _F32).ravel()
+    uniform.write(data[:uniform.array_length * uniform.dimension].tobytes())

@@ -1,0 +1,330 @@
+"""GL 2.0 shader and program objects over translated GLSL, and the per-draw program variants.
+
+A `Shader` keeps its source and compile result; glCompileShader translates it (translate.py)
+and compiles the translation with the driver, so status and log are the driver's, on the
+user's lines. A `Program` links copies of its shaders' sources: it owns the user's uniform
+values and attribute locations (GL-visible numbers glenv assigns), independent of the
+moderngl programs that draw it. Those are `variants`: one per (program, StageKey bits, the
+fixed-function ShaderKey of a missing stage), cached like ShaderKeys and built on first use.
+"""
+import ctypes
+import re
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .. import enums as E
+from ..shadergen import _TEXGEN_CAPS, TEXGEN_CODES, preamble
+from ..state import MAX_TEXTURE_UNITS, State
+from .translate import FRAGMENT, VERTEX, StageKey, TranslationError, translated as translate, user_name
+
+GL_VERTEX_SHADER, GL_FRAGMENT_SHADER = 0x8B31, 0x8B30
+GL_VERTEX_PROGRAM_TWO_SIDE = 0x8643
+STAGES = {GL_VERTEX_SHADER: VERTEX, GL_FRAGMENT_SHADER: FRAGMENT}
+MAX_VERTEX_ATTRIBS = 16
+
+# sampler uniform GL type -> texture target
+SAMPLER_TARGETS = {0x8B5D: E.GL_TEXTURE_1D, 0x8B5E: E.GL_TEXTURE_2D, 0x8B5F: E.GL_TEXTURE_3D,
+                   0x8B60: E.GL_TEXTURE_CUBE_MAP, 0x8B61: E.GL_TEXTURE_1D, 0x8B62: E.GL_TEXTURE_2D}
+_INTERNAL = re.compile(r"(a|v|u)_\w+\Z|glenv_(?!id_)")
+
+
+def is_user_name(name):
+    """A name the user's code declared (as opposed to a built-in or fixed-function one)."""
+    return not _INTERNAL.match(name)
+
+
+class Shader:
+    def __init__(self, name, shader_type):
+        self.name = name
+        self.type = shader_type
+        self.stage = STAGES[shader_type]
+        self.source = ""
+        self.compiled = False
+        self.log = ""
+        self.delete_pending = False
+        self.attached_to = set()  # program names
+
+
+@dataclass
+class UniformInfo:
+    name: str  # the user's name of the base ("light.color", "weights")
+    glsl: str  # the translated name moderngl lists
+    gl_type: int
+    size: int  # array length (1 for a non-array)
+    location: int  # of element 0
+    components: int
+    integer: bool  # stored as ints (int, bool, sampler types)
+
+
+class Program:
+    def __init__(self, name):
+        self.name = name
+        self.shaders = []  # attached Shader objects
+        self.bound_attributes = {}  # glBindAttribLocation: name -> index (applied at the next link)
+        self.linked = False
+        self.validated = False
+        self.log = ""
+        self.delete_pending = False
+        self.link_count = 0
+        self._reset_link()
+
+    def _reset_link(self):
+        self.sources = {}  # stage -> user source, as linked
+        self.uniforms = {}  # user base name -> UniformInfo
+        self.locations = {}  # location -> (UniformInfo, element)
+        self.values = {}  # glsl base name -> np array (size, components)
+        self.attributes = {}  # user name -> (index, gl type)
+        self.values_version = 0
+        self.variants = {}
+
+    # -- uniforms -------------------------------------------------------------------------
+    def uniform_location(self, name):
+        m = re.fullmatch(r"(.*?)(?:\[(\d+)\])?", name)
+        base, index = m.group(1), int(m.group(2) or 0)
+        info = self.uniforms.get(base)
+        if info is None:
+            info = self.uniforms.get(name)  # "lights[1].color" is listed per element
+            base, index = name, 0
+        if info is None or index >= info.size:
+            return -1
+        return info.location + index
+
+    def set_uniform(self, location, values):
+        info, element = self.locations[location]
+        array = self.values[info.glsl]
+        count = len(values) // info.components
+        count = min(count, info.size - element)
+        array[element:element + count] = np.asarray(values[:count * info.components]).reshape(count, -1)
+        self.values_version += 1
+
+    def uniform_value(self, location):
+        info, element = self.locations[location]
+        return self.values[info.glsl][element]
+
+    def release(self):
+        for variant in self.variants.values():
+            variant.program.release()
+        self.variants.clear()
+
+
+def compile_shader(raw, shader):
+    """glCompileShader: translate, then compile the translation with the driver for its log."""
+    try:
+        translation = translate(shader.source, shader.stage)
+    except TranslationError as exc:
+        shader.compiled, shader.log = False, exc.log
+        return
+    ok, log = driver_compile(raw, shader.type, translation.source)
+    shader.compiled, shader.log = ok, log
+
+
+def driver_compile(raw, shader_type, source):
+    name = raw.glCreateShader(shader_type)
+    try:
+        data = source.encode()
+        text = ctypes.c_char_p(data)
+        length = ctypes.c_int(len(data))
+        raw.glShaderSource(name, 1, ctypes.byref(text), ctypes.byref(length))
+        raw.glCompileShader(name)
+        status, size = ctypes.c_int(0), ctypes.c_int(0)
+        raw.glGetShaderiv(name, 0x8B81, ctypes.byref(status))  # GL_COMPILE_STATUS
+        raw.glGetShaderiv(name, 0x8B84, ctypes.byref(size))  # GL_INFO_LOG_LENGTH
+        buffer = ctypes.create_string_buffer(max(size.value, 1))
+        raw.glGetShaderInfoLog(name, len(buffer), None, buffer)
+        return bool(status.value), buffer.value.decode("utf-8", "replace")
+    finally:
+        raw.glDeleteShader(name)
+
+
+def _link_error_log(exc):
+    text = str(exc)
+    for header in ("GLSL Linker failed", "GLSL Compiler failed"):
+        text = text.replace(header, "")
+    return text.strip() + "\n"
+
+
+@dataclass(frozen=True)
+class VariantKey:
+    """What one moderngl program of a GL program is specialized for (shown by glenv info --shaders)."""
+
+    program: int
+    link: int
+    stage_key: StageKey
+    fixed: object = None  # the ShaderKey of the fixed-function stage, if one is
+    fixed_stage: str = ""
+
+    def describe(self):
+        parts = [f"GLSL program {self.program}"]
+        if self.fixed is not None:
+            parts.append(f"fixed-function {self.fixed_stage} ({self.fixed.describe()})")
+        bits = [name for name, value in vars(self.stage_key).items() if value]
+        if bits:
+            parts.append(" ".join(f"{b}" for b in bits))
+        return ", ".join(parts)
+
+
+class Variant:
+    def __init__(self, program, key, translations):
+        self.program = program
+        self.key = key
+        self.translations = translations  # stage -> Translation
+        self.builtins = frozenset().union(*(t.uniforms for t in translations.values()))
+        names = {name for name in program}
+        self.user_uniforms = {name: program[name] for name in names
+                              if is_user_name(name) and isinstance(program[name], _uniform_type())}
+        self.attributes = {name: program[name] for name in names
+                           if isinstance(program[name], _attribute_type())}
+        self.values_version = -1
+
+
+def _uniform_type():
+    import moderngl
+    return moderngl.Uniform
+
+
+def _attribute_type():
+    import moderngl
+    return moderngl.Attribute
+
+
+def link_program(mgl, cache, program):
+    """glLinkProgram: Mesa's result (status, log) and, on success, uniforms and attributes."""
+    program.release()
+    program._reset_link()
+    program.link_count += 1
+    program.linked = program.validated = False
+    by_stage = {}
+    for shader in program.shaders:
+        by_stage.setdefault(shader.stage, []).append(shader)
+    for stage, shaders in by_stage.items():
+        if len(shaders) > 1:
+            program.log = (f"error: glenv links one {stage} shader object per program "
+                           f"({len(shaders)} are attached)\n")
+            return False
+        if not shaders[0].compiled:
+            program.log = f"error: linking with uncompiled/unspecialized shader\n"
+            return False
+    program.sources = {stage: shaders[0].source for stage, shaders in by_stage.items()}
+    if not program.sources:
+        program.linked = True  # the compatibility profile links an empty program: fixed function
+        return True
+    for stage, source in program.sources.items():
+        translation = translate(source, stage)
+        if not re.search(r"\bglenv_main\b", translation.source.split("#line 1", 1)[-1]):
+            program.log = f"error: {stage} shader lacks `main'\n"
+            return False
+    try:
+        variant = build_variant(mgl, cache, program, StageKey(), None)
+    except Exception as exc:  # moderngl.Error: the driver's link log
+        import moderngl
+        if not isinstance(exc, moderngl.Error):
+            raise
+        program.log = _link_error_log(exc)
+        return False
+    location = 0
+    for glsl in sorted(variant.user_uniforms, key=lambda n: variant.user_uniforms[n].location):
+        uniform = variant.user_uniforms[glsl]
+        gl_type = uniform.gl_type
+        integer = uniform.fmt[-1] == "i"
+        info = UniformInfo(user_name(glsl), glsl, gl_type, uniform.array_length, location,
+                           uniform.dimension, integer)
+        program.uniforms[info.name] = info
+        program.values[glsl] = np.zeros((info.size, info.components), np.int32 if integer else np.float64)
+        for element in range(info.size):
+            program.locations[location + element] = (info, element)
+        location += info.size
+    used = set()
+    generic = [(user_name(n), a) for n, a in variant.attributes.items() if is_user_name(n)]
+    for name, attribute in generic:
+        index = program.bound_attributes.get(name)
+        if index is not None:
+            program.attributes[name] = (index, attribute.gl_type)
+            used.add(index)
+    free = (i for i in range(1, MAX_VERTEX_ATTRIBS) if i not in used)
+    for name, attribute in sorted(generic, key=lambda item: item[1].location):
+        if name not in program.attributes:
+            program.attributes[name] = (next(free), attribute.gl_type)
+    program.variants[variant.key] = variant
+    program.linked = True
+    return True
+
+
+def fixed_fragment_key(key, two_side):
+    """ff.frag's key under a user vertex shader: texturing, fog and alpha test as the state says;
+    lighting, texgen and texture matrices belong to the (replaced) vertex stage."""
+    units = tuple(replace(u, texgen=(0, 0, 0, 0), fragment=False, texture_matrix=False, affine=False)
+                  for u in key.units)
+    return replace(key, lights=None, local_viewer=False, two_side=two_side, color_material=0,
+                   color_material_sides=0, normal_mode=0, flat_lit=False, fragment_lighting=False,
+                   units=units, point_snap=False, shininess_zero=False)
+
+
+def fixed_vertex_key(key, state, translation):
+    """ff.vert's key under a user fragment shader: lighting per vertex, and texture coordinates
+    for every unit the shader reads (Mesa passes those whether or not the unit is enabled)."""
+    from ..shadergen import UnitKey
+    count = max(translation.texcoords, default=-1) + 1
+    count = min(count, MAX_TEXTURE_UNITS)
+    units = []
+    for i in range(max(count, len(key.units))):
+        unit = key.units[i] if i < len(key.units) else None
+        if unit is None or not unit.target:
+            codes = tuple(TEXGEN_CODES[state.units[i].texgen[c].mode] if state.enables.get((cap, i)) else 0
+                          for c, cap in enumerate(_TEXGEN_CAPS))
+            # a stand-in target: ff.vert only needs to know that the unit's coordinates go out
+            unit = replace(unit, target=E.GL_TEXTURE_2D, texgen=codes) if unit else \
+                UnitKey(E.GL_TEXTURE_2D, E.GL_RGBA, E.GL_MODULATE, codes, False)
+        units.append(replace(unit, fragment=False, affine=False,
+                             texture_matrix=not state.texture_matrices[i].is_identity))
+    fog = key.fog or (E.GL_EXP if "v_fog_coord" in translation.outputs else 0)
+    return replace(key, fragment_lighting=False, units=tuple(units), fog=fog, alpha_func=0)
+
+
+def build_variant(mgl, cache, program, stage_key, fixed):
+    """The moderngl program for `program` under `stage_key`, with `fixed` (a ShaderKey) for a
+    missing stage (None: the default key)."""
+    from ..shadergen import ShaderKey
+    translations = {stage: translate(source, stage, stage_key) for stage, source in program.sources.items()}
+    head = cache.VERSION
+    fixed_stage = ""
+    if VERTEX not in translations:
+        fixed_stage = "vertex"
+        fixed = fixed or fixed_vertex_key(ShaderKey(), State(), translations[FRAGMENT])
+        vertex, fragment = head + preamble(fixed) + cache._vertex, translations[FRAGMENT].source
+    elif FRAGMENT not in translations:
+        fixed_stage = "fragment"
+        fixed = fixed or fixed_fragment_key(ShaderKey(), False)
+        vertex, fragment = translations[VERTEX].source, head + preamble(fixed) + cache._fragment
+    else:
+        fixed = None
+        vertex, fragment = translations[VERTEX].source, translations[FRAGMENT].source
+    moderngl_program = mgl.program(vertex_shader=vertex, fragment_shader=fragment)
+    key = VariantKey(program.name, program.link_count, stage_key, fixed, fixed_stage)
+    moderngl_program.extra = {"uniforms": {name for name in moderngl_program}, "key": fixed}
+    variant = Variant(moderngl_program, key, translations)
+    return variant
+
+
+def variant_for_draw(mgl, cache, program, state, ff_key):
+    """The variant drawing `program` under `state`; `ff_key` is key_of(state) for a missing stage."""
+    flat = state.shade_model == E.GL_FLAT
+    stages = program.sources
+    if VERTEX in stages:
+        two_side = bool(state.enables.get(GL_VERTEX_PROGRAM_TWO_SIDE))
+    else:
+        two_side = ff_key.two_side if ff_key.lights is not None else False
+    alpha = state.alpha_func[0] if state.enables.get(E.GL_ALPHA_TEST) and FRAGMENT in stages else 0
+    clip = sum(1 << i for i in range(8) if state.enables.get(E.GL_CLIP_PLANE0 + i)) if VERTEX in stages else 0
+    stage_key = StageKey(two_side=two_side, flat=flat and VERTEX in stages, alpha_func=alpha, clip_planes=clip)
+    fixed = None
+    if VERTEX not in stages:
+        fixed = fixed_vertex_key(ff_key, state, translate(stages[FRAGMENT], FRAGMENT, stage_key))
+    elif FRAGMENT not in stages:
+        fixed = fixed_fragment_key(ff_key, two_side)
+    key = VariantKey(program.name, program.link_count, stage_key, fixed,
+                     "vertex" if VERTEX not in stages else "fragment" if FRAGMENT not in stages else "")
+    variant = program.variants.get(key)
+    if variant is None:
+        variant = program.variants[key] = build_variant(mgl, cache, program, stage_key, fixed)
+    return variant
