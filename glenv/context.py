@@ -196,7 +196,7 @@ class Context:
     def client_enabled(self):
         """The GL client-array capabilities enabled now (texture arrays of the client-active unit)."""
         unit = self.state.client_active_texture
-        kinds = {k if not isinstance(k, tuple) else ("texcoord" if k[1] == unit else None) for k in self.client_enables}
+        kinds = {k if not isinstance(k, tuple) else ("texcoord" if k == ("texcoord", unit) else None) for k in self.client_enables}
         return {cap for cap, kind in CLIENT_CAPS.items() if kind in kinds}
 
     def check_usable(self):

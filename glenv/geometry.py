@@ -114,9 +114,9 @@ class Batch:
     """
 
     __slots__ = ("kind", "positions", "normals", "colors", "texcoords", "indices", "provoking", "gpu",
-                 "edges", "__weakref__")
+                 "edges", "attribs", "__weakref__")
 
-    def __init__(self, kind, positions, normals, colors, texcoords, indices, provoking, edges=None):
+    def __init__(self, kind, positions, normals, colors, texcoords, indices, provoking, edges=None, attribs=None):
         self.kind = kind
         self.positions = np.ascontiguousarray(positions, dtype=np.float32)
         self.normals = np.ascontiguousarray(normals, dtype=np.float32)
@@ -126,6 +126,8 @@ class Batch:
         self.indices = np.ascontiguousarray(indices, dtype=np.int32)
         self.provoking = np.ascontiguousarray(provoking, dtype=np.int32)
         self.edges = edges  # (triangles, 3) bool from edge_flags, or None: every edge is real
+        # GLSL generic vertex attributes with per-vertex values: index -> (n, 4) float32
+        self.attribs = {i: np.ascontiguousarray(a, dtype=np.float32) for i, a in (attribs or {}).items()}
         self.gpu = {}
 
     @classmethod
@@ -139,7 +141,8 @@ class Batch:
         return len(self.indices) == 0
 
     def can_merge(self, other):
-        return self.kind == other.kind and self.texcoords.shape[0] == other.texcoords.shape[0]
+        return (self.kind == other.kind and self.texcoords.shape[0] == other.texcoords.shape[0]
+                and self.attribs.keys() == other.attribs.keys())
 
     def merged(self, other):
         """One batch drawing self then other (display lists merge consecutive draws)."""
@@ -152,7 +155,8 @@ class Batch:
                      np.concatenate([self.indices, other.indices + offset]),
                      np.concatenate([self.provoking, other.provoking + offset]),
                      None if self.edges is None and other.edges is None else
-                     np.concatenate([self.edge_mask(), other.edge_mask()]))
+                     np.concatenate([self.edge_mask(), other.edge_mask()]),
+                     {i: np.concatenate([a, other.attribs[i]]) for i, a in self.attribs.items()})
 
     @classmethod
     def concatenate(cls, batches):
@@ -170,13 +174,13 @@ class Batch:
                    np.concatenate([b.texcoords for b in batches], axis=1),
                    np.concatenate([b.indices + o for b, o in zip(batches, offsets)]),
                    np.concatenate([b.provoking + o for b, o in zip(batches, offsets)]),
-                   edges)
+                   edges, {i: np.concatenate([b.attribs[i] for b in batches]) for i in batches[0].attribs})
 
     def welded(self):
         """The same primitives with identical vertices stored once (a display list's meshes
         arrive de-indexed; welding them saves the vertex stage up to 6x on a grid mesh)."""
         n = len(self.positions)
-        if n == 0:
+        if n == 0 or self.attribs:
             return self
         rows = np.concatenate([self.positions, self.normals, self.colors,
                                self.texcoords.transpose(1, 0, 2).reshape(n, -1)], axis=1)
@@ -214,7 +218,8 @@ class Batch:
                 keep = edges[chosen]
                 kind, indices = POINTS, tris[keep][:, None]
                 prov = np.broadcast_to(provoking[:, None], keep.shape)[keep]
-            out.append(Batch(kind, self.positions, self.normals, self.colors, self.texcoords, indices, prov))
+            out.append(Batch(kind, self.positions, self.normals, self.colors, self.texcoords, indices, prov,
+                             attribs=self.attribs))
         return out
 
     def release(self):
@@ -229,7 +234,7 @@ class Immediate:
     (first vertex, value) started whenever the current value object changes.
     """
 
-    __slots__ = ("mode", "vertices", "normals", "color_runs", "texcoord_runs", "color", "texcoords")
+    __slots__ = ("mode", "vertices", "normals", "color_runs", "texcoord_runs", "color", "texcoords", "attrib_runs")
 
     def __init__(self, mode):
         self.mode = mode
@@ -238,6 +243,14 @@ class Immediate:
         self.color_runs = []
         self.texcoord_runs = []
         self.color = self.texcoords = None  # the value objects of the current runs
+        self.attrib_runs = None  # glVertexAttrib inside glBegin/glEnd: index -> runs
+
+    def set_attrib(self, index, previous, value):
+        """glVertexAttrib(index ≥ 1) between glBegin and glEnd: `value` from the next vertex on,
+        `previous` (the current value at glBegin) before it."""
+        runs = self.attrib_runs = self.attrib_runs or {}
+        first = len(self.vertices) // 4
+        runs.setdefault(index, [(0, previous)]).append((first, value))
 
     def add(self, state, x, y, z, w):
         """One vertex with the current attributes (glVertex's slow path; gl/immediate.py inlines this)."""
@@ -259,7 +272,11 @@ class Immediate:
             raise TypeError(f"glVertex/glNormal: coordinates must be numbers ({exc})") from None
         colors = _expand_runs(self.color_runs, n, lambda value: value)
         texcoords = _expand_runs(self.texcoord_runs, n, lambda value: value[:units])
-        return Batch.from_primitive(self.mode, positions, normals, colors, texcoords.transpose(1, 0, 2))
+        batch = Batch.from_primitive(self.mode, positions, normals, colors, texcoords.transpose(1, 0, 2))
+        if self.attrib_runs:
+            batch.attribs = {i: np.ascontiguousarray(_expand_runs(runs, n, lambda value: value), dtype=np.float32)
+                             for i, runs in self.attrib_runs.items()}
+        return batch
 
 
 def _expand_runs(runs, n, pick):

@@ -59,7 +59,7 @@ class DrawOp:
             colors = np.where(np.isnan(b.colors), np.float32(state.color), b.colors)
             current = np.asarray(state.texcoords, dtype=np.float32)[:b.texcoords.shape[0], None, :]
             texcoords = np.where(np.isnan(b.texcoords), current, b.texcoords)
-            batch = Batch(b.kind, b.positions, normals, colors, texcoords, b.indices, b.provoking, b.edges)
+            batch = Batch(b.kind, b.positions, normals, colors, texcoords, b.indices, b.provoking, b.edges, b.attribs)
             self.filled[key] = batch
         return batch
 

@@ -65,6 +65,14 @@ _SIGNATURES = {
     "glGetTexImage": (None, [_u, _i, _u, _u, _p]),
     "glTexImage3D": (None, [_u, _i, _i, _i, _i, _i, _i, _u, _u, _p]),
     "glTexSubImage3D": (None, [_u, _i, _i, _i, _i, _i, _i, _i, _u, _u, _p]),
+    # glenv.glsl compiles translated shaders itself for the driver's compile log
+    "glCreateShader": (_u, [_u]),
+    "glShaderSource": (None, [_u, _i, ctypes.POINTER(ctypes.c_char_p), ctypes.POINTER(_i)]),
+    "glCompileShader": (None, [_u]),
+    "glGetShaderiv": (None, [_u, _u, ctypes.POINTER(_i)]),
+    "glGetShaderInfoLog": (None, [_u, _i, ctypes.POINTER(_i), ctypes.c_char_p]),
+    "glDeleteShader": (None, [_u]),
+    "glVertexAttrib4f": (None, [_u, _f, _f, _f, _f]),
 }
 
 

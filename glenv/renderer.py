@@ -14,6 +14,7 @@ import numpy as np
 
 from . import enums as E
 from .geometry import LINES, POINTS, TRIANGLES
+from .glsl.draw import draw as glsl_draw
 from .matrix import safe_inverse
 from .shadergen import ProgramCache, key_of
 
@@ -49,6 +50,8 @@ class GpuBatch:
             self.index = None if identity else mgl.buffer(indices.astype(np.int32).tobytes())
         for unit in range(batch.texcoords.shape[0]):
             self.sources[f"a_texcoord{unit}"] = functools.partial(texcoord, unit)
+        for index, values in batch.attribs.items():  # GLSL generic attributes, fed by glenv.glsl.draw
+            self.sources[f"g{index}"] = (lambda v: (lambda: v[order]))(values) if flat else (lambda v: lambda: v)(values)
         self.buffers = {}
         self.count = batch.indices.size
         self.vaos = {}
@@ -61,11 +64,14 @@ class GpuBatch:
             entry = self.buffers[name] = (self.mgl.buffer(array.tobytes()), array.shape[1])
         return entry
 
-    def vao(self, program):
+    def vao(self, program, feeds=None):
+        """`feeds`: attribute name -> source name where they differ (a GLSL program's generic attributes)."""
         vao = self.vaos.get(program.glo)
         if vao is None:
             used = program.extra["uniforms"]
-            content = [(*self._buffer(name), name) for name in self.sources if name in used]
+            if feeds is None:
+                feeds = {name: name for name in self.sources if name in used}
+            content = [(*self._buffer(source), name) for name, source in feeds.items()]
             content = [(buffer, f"{size}f", name) for buffer, size, name in content]
             vao = self.mgl.vertex_array(program, content, index_buffer=self.index, index_element_size=4)
             self.vaos[program.glo] = vao
@@ -206,6 +212,11 @@ class Renderer:
 
     def _draw(self, state, batch):
         self.context.check_usable()
+        if state.program:
+            program = self.context.glsl_objects.objects.get(state.program)
+            if program is not None and program.sources:  # an empty linked program is fixed function
+                glsl_draw(self, state, batch, program)
+                return
         textures = self.context.textures
         key = key_of(state, textures, self.context.texgen)
         if batch.kind == POINTS:
@@ -215,17 +226,28 @@ class Renderer:
         program = self.programs.get(key)
         self.apply_draw_state(state)
         self._set_uniforms(state, key, program)
+        self._bind_units(state, key)
+        # GL_POINTS are their own provoking vertices; points from glPolygonMode(GL_POINT) take
+        # their polygon's (Mesa's unfilled stage runs after flat shading)
+        gpu = self._gpu(batch, state.shade_model == E.GL_FLAT)
+        gpu.vao(program).render(_MODES[batch.kind], vertices=gpu.count)
+        self.draw_calls += 1
+
+    def _bind_units(self, state, key):
+        textures = self.context.textures
         for index, unit in enumerate(key.units):
             if unit.target:
                 textures.resolve(unit.target, state.units[index].bindings[unit.target]).bind(index)
-        # GL_POINTS are their own provoking vertices; points from glPolygonMode(GL_POINT) take
-        # their polygon's (Mesa's unfilled stage runs after flat shading)
-        flat = state.shade_model == E.GL_FLAT
+
+    @staticmethod
+    def mode_of(batch):
+        return _MODES[batch.kind]
+
+    def _gpu(self, batch, flat):
         gpu = batch.gpu.get(flat)
         if gpu is None:
             gpu = batch.gpu[flat] = GpuBatch(self.mgl, batch, flat)
-        gpu.vao(program).render(_MODES[batch.kind], vertices=gpu.count)
-        self.draw_calls += 1
+        return gpu
 
     def _affine_key(self, key, batch):
         """`key` with `affine` set on the units whose q is exactly 1 at every vertex of `batch`

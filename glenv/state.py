@@ -35,6 +35,7 @@ GLOBAL_CAPS = frozenset({
     E.GL_CLIP_PLANE2, E.GL_CLIP_PLANE3, E.GL_CLIP_PLANE4, E.GL_CLIP_PLANE5, E.GL_CLIP_PLANE0 + 6,
     E.GL_CLIP_PLANE0 + 7,
     E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_COVERAGE, E.GL_MAP2_VERTEX_3,
+    E.GL_VERTEX_PROGRAM_TWO_SIDE, E.GL_VERTEX_PROGRAM_POINT_SIZE,
 }) | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)}
 DEFAULT_ON = frozenset({E.GL_DITHER, E.GL_MULTISAMPLE})
 # client-array capabilities -> the array they enable (glEnableClientState)
@@ -162,6 +163,9 @@ class State:
     fog_end: float = 1.0
     fog_color: tuple = (0.0, 0.0, 0.0, 0.0)
     hints: dict = field(default_factory=dict)
+    # GLSL (glenv.gl.shader): the program in use (0: fixed function), generic attributes' current values
+    program: int = 0
+    vertex_attribs: dict = field(default_factory=dict)
     # glPushAttrib's stack of (mask, saved fields)
     attrib_stack: list = field(default_factory=list)
 

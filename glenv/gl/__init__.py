@@ -30,6 +30,7 @@ from .pixels import *  # noqa: F401,F403
 from .texture import *  # noqa: F401,F403
 from .texenv import *  # noqa: F401,F403
 from .texgen import *  # noqa: F401,F403
+from .shader import *  # noqa: F401,F403
 
 # What `import *` exports: every public name, but not the chapter modules themselves (a
 # program's own `texture` or `lists` variable must not meet them).

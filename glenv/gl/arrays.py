@@ -122,7 +122,7 @@ def _gather(ctx, order):
     n = len(order)
     positions = np.zeros((n, 4))
     positions[:, 3] = 1.0
-    rows = arrays["vertex"].rows()[order]
+    rows = arrays[_position_array(ctx)].rows()[order]
     positions[:, :rows.shape[1]] = rows
 
     def attribute(kind, current_value, width, normalized):
@@ -141,6 +141,32 @@ def _gather(ctx, order):
     colors = attribute("color", state.color, 4, True)
     texcoords = np.stack([attribute(("texcoord", u), state.texcoords[u], 4, False) for u in range(MAX_TEXTURE_UNITS)])
     return positions, normals, colors, texcoords
+
+
+def _position_array(ctx):
+    """GL 2.x: an enabled generic array 0 is the vertex position (it aliases glVertexPointer)."""
+    generic = ("generic", 0)
+    return generic if generic in ctx.client_enables and generic in ctx.client_arrays else "vertex"
+
+
+def _has_positions(ctx):
+    return "vertex" in ctx.client_enables or ("generic", 0) in ctx.client_enables
+
+
+def _with_generic(ctx, batch, order):
+    """The batch with the enabled generic attribute arrays (glVertexAttribPointer, index >= 1)."""
+    normalized = getattr(ctx, "generic_normalized", {})
+    attribs = {}
+    for key in ctx.client_enables:
+        if isinstance(key, tuple) and key[0] == "generic" and key[1] > 0 and key in ctx.client_arrays:
+            values = ctx.client_arrays[key].rows(normalized.get(key[1], False))[order]
+            out = np.zeros((len(order), 4), dtype=np.float32)
+            out[:, 3] = 1.0
+            out[:, :values.shape[1]] = values
+            attribs[key[1]] = out
+    if attribs:
+        batch.attribs = attribs
+    return batch
 
 
 def _check_draw(ctx, mode, count, function):
@@ -162,10 +188,10 @@ def glDrawArrays(mode, first, count):
     mode = _check_draw(ctx, mode, count, "glDrawArrays")
     # A negative first is no error in Mesa's compatibility profile (it reads before the array:
     # undefined); glenv accepts it too and draws nothing, having nothing there to read.
-    if "vertex" not in ctx.client_enables or int(count) == 0 or int(first) < 0:
+    if not _has_positions(ctx) or int(count) == 0 or int(first) < 0:
         return
     order = np.arange(int(first), int(first) + int(count))
-    _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order)), mode)
+    _submit(ctx, _with_generic(ctx, Batch.from_primitive(mode, *_gather(ctx, order)), order), mode)
 
 
 @_entry
@@ -175,10 +201,10 @@ def glDrawElements(mode, count, type, indices):
     dtype = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_UNSIGNED_SHORT: np.uint16, E.GL_UNSIGNED_INT: np.uint32}.get(int(type))
     if dtype is None:
         _fail(E.GL_INVALID_ENUM, "glDrawElements", f"{int(type):#x} is not an index type")
-    if "vertex" not in ctx.client_enables or int(count) == 0:
+    if not _has_positions(ctx) or int(count) == 0:
         return
     order = np.frombuffer(_as_bytes(indices, dtype), dtype=dtype)[:int(count)].astype(np.int64)
-    _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order), indexed=True))
+    _submit(ctx, _with_generic(ctx, Batch.from_primitive(mode, *_gather(ctx, order), indexed=True), order))
 
 
 def _draw_elements_typed(gl_type, dtype):

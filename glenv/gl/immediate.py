@@ -80,6 +80,7 @@ def _submit(ctx, batch, mode=None):
     if mode == E.GL_QUADS:
         recorded = Batch.from_primitive(mode, batch.positions, batch.normals, batch.colors, batch.texcoords,
                                         indexed=True)
+        recorded.attribs = batch.attribs
     op = DrawOp(recorded)
     if compiler.executes:
         now = op if recorded is batch else DrawOp(batch)

@@ -138,6 +138,8 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_POLYGON_OFFSET_FACTOR: lambda ctx, state: (state.polygon_offset[0],),
     E.GL_POLYGON_OFFSET_UNITS: lambda ctx, state: (state.polygon_offset[1],),
     E.GL_MAX_TEXTURE_COORDS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
+    E.GL_CURRENT_PROGRAM: lambda ctx, state: (state.program,),
+    E.GL_MAX_VERTEX_ATTRIBS: lambda ctx, state: (16,),
     E.GL_MAX_TEXTURE_IMAGE_UNITS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
     E.GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
     E.GL_RGBA_MODE: lambda ctx, state: (1,), E.GL_INDEX_MODE: lambda ctx, state: (0,), E.GL_DOUBLEBUFFER: lambda ctx, state: (0,),

@@ -81,10 +81,9 @@ def values(state, uniforms):
     need = set(uniforms)
     base = None
     for name in need:
-        if name.endswith(("Matrix", "MatrixInverse", "MatrixTranspose", "MatrixInverseTranspose")) and \
-                not name.startswith("gl_Texture"):
+        stem, _, suffix = name[3:].partition("Matrix")
+        if stem in ("ModelView", "Projection", "ModelViewProjection") and _:
             base = base or _matrices(state)
-            stem, _, suffix = name[3:].partition("Matrix")
             out["glenv_" + name[3:]] = _variants(base[stem], suffix)
         elif name.startswith("gl_TextureMatrix"):
             suffix = name[len("gl_TextureMatrix"):]

@@ -19,7 +19,7 @@ _DEFAULTS = {"a_secondary_color": (0.0, 0.0, 0.0, 1.0), "a_fog_coord": (0.0, 0.0
              **{f"a_texcoord{i}": (0.0, 0.0, 0.0, 1.0) for i in range(MAX_TEXTURE_COORDS)}}
 
 
-def draw(renderer, state, batch, program, modes):
+def draw(renderer, state, batch, program):
     ctx = renderer.context
     stages = program.sources
     ff_key = None

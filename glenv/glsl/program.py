@@ -75,6 +75,7 @@ class Program:
         self.locations = {}  # location -> (UniformInfo, element)
         self.values = {}  # glsl base name -> np array (size, components)
         self.attributes = {}  # user name -> (index, gl type)
+        self.builtin_uniforms = []  # gl_ uniforms the shaders read (active in GL, location -1)
         self.values_version = 0
         self.variants = {}
 
@@ -245,6 +246,7 @@ def link_program(mgl, cache, program):
     for name, attribute in sorted(generic, key=lambda item: item[1].location):
         if name not in program.attributes:
             program.attributes[name] = (next(free), attribute.gl_type)
+    program.builtin_uniforms = sorted(set().union(*(t.reported_uniforms for t in variant.translations.values())))
     program.variants[variant.key] = variant
     program.linked = True
     return True

@@ -183,6 +183,9 @@ class Translation:
     texcoords: frozenset = frozenset()  # gl_TexCoord indices read (fragment) or written (vertex)
     outputs: frozenset = frozenset()  # interface varyings written (vertex) or read (fragment)
     builtins: frozenset = field(default_factory=frozenset)  # every gl_ name the source uses
+    # the built-in uniforms Mesa counts as active (GL_ACTIVE_UNIFORMS): those named, and for
+    # ftransform() the gl_ModelViewProjectionMatrix Mesa's ftransform reads
+    reported_uniforms: frozenset = frozenset()
 
 
 def user_name(name):
@@ -315,7 +318,7 @@ class _Rewriter:
         self.lookups = set()
         self.texcoords = set()
         self.texcoord_dynamic = False
-        self.frag_outputs = set()
+        self.named = set()  # gl_ names written in the source itself
 
     def error(self, token, message):
         raise TranslationError(message, token.line, token.column)
@@ -410,6 +413,7 @@ class _Rewriter:
         vertex = self.stage == VERTEX
         if word in UNIFORMS or word in CONSTANTS or word in _STRUCTS:
             self.used.add(word)
+            self.named.add(word)
             t.text = "glenv_" + word[3:]
         elif vertex and word in ATTRIBUTES:
             self.used.add(word)
@@ -537,6 +541,7 @@ class _Rewriter:
                              f"    if (!({_ALPHA_TESTS[self.key.alpha_func]})) discard;"]
         for name in sorted(self.lookups):
             head += _lookup_helpers(name, vertex)
+        head.append("void glenv_main();")  # a shader without main compiles; linking it reports that
         head.append("#line 1")
         body = "".join(t.text for t in self.tokens)
         main = ["", "void main() {"] + prologue + ["    glenv_main();"] + epilogue + ["}", ""]
@@ -546,7 +551,9 @@ class _Rewriter:
             uniforms=frozenset(used & set(UNIFORMS)),
             attributes=frozenset(used & set(ATTRIBUTES)) if vertex else frozenset(),
             texcoords=texcoords, outputs=frozenset(outputs),
-            builtins=frozenset(n for n in used if n.startswith("gl_")))
+            builtins=frozenset(n for n in used if n.startswith("gl_")),
+            reported_uniforms=frozenset(self.named & set(UNIFORMS)) | (
+                {"gl_ModelViewProjectionMatrix"} if "ftransform" in used else frozenset()))
 
 
 def _lookup_helpers(name, vertex):

@@ -1,0 +1,673 @@
+"""GL 2.0 shader and program objects (Mesa's shaderapi.c, uniforms.c, varray.c's generic
+attributes), and ARB_shader_objects' spellings of them.
+
+Sources are GLSL 1.10 / 1.20 with the compatibility built-ins; glenv.glsl translates them to
+core GLSL, and the renderer draws with the program in use (a missing stage is fixed
+function). Errors follow Mesa's: a name of the wrong kind is GL_INVALID_OPERATION, an
+unknown one GL_INVALID_VALUE; glUseProgram and glUniform* are compiled into display lists
+(Mesa's save_UseProgram, save_Uniform*), the object commands are not.
+"""
+import numpy as np
+
+from .. import enums as E
+from ..context import current
+from ..glsl.program import (GL_FRAGMENT_SHADER, GL_VERTEX_SHADER, MAX_VERTEX_ATTRIBS, SAMPLER_TARGETS, Program,
+                            Shader, compile_shader, link_program)
+from ._entry import _entry, _entry_zero, _fail, _outside_begin, _recorded
+
+GL_SHADER_OBJECT_ARB, GL_PROGRAM_OBJECT_ARB = 0x8B48, 0x8B40
+GL_OBJECT_TYPE_ARB, GL_OBJECT_SUBTYPE_ARB = 0x8B4E, 0x8B4F
+GL_OBJECT_DELETE_STATUS_ARB, GL_OBJECT_COMPILE_STATUS_ARB, GL_OBJECT_LINK_STATUS_ARB = 0x8B80, 0x8B81, 0x8B82
+GL_OBJECT_VALIDATE_STATUS_ARB, GL_OBJECT_INFO_LOG_LENGTH_ARB = 0x8B83, 0x8B84
+GL_OBJECT_ATTACHED_OBJECTS_ARB, GL_OBJECT_ACTIVE_UNIFORMS_ARB = 0x8B85, 0x8B86
+GL_OBJECT_ACTIVE_UNIFORM_MAX_LENGTH_ARB, GL_OBJECT_SHADER_SOURCE_LENGTH_ARB = 0x8B87, 0x8B88
+GL_VERTEX_SHADER_ARB, GL_FRAGMENT_SHADER_ARB = GL_VERTEX_SHADER, GL_FRAGMENT_SHADER
+MAX_TEXTURE_IMAGE_UNITS = 16  # what a sampler uniform may name (Mesa's MaxCombinedTextureImageUnits check)
+
+__all__ = [name for name in dir() if name.startswith("GL_")] + ["MAX_TEXTURE_IMAGE_UNITS"]
+
+
+class Objects:
+    """One context's shader and program objects: one name space, as Mesa's (names from 1)."""
+
+    def __init__(self):
+        self.objects = {}
+        self.next_name = 1
+
+    def add(self, make):
+        name = self.next_name
+        self.next_name += 1
+        obj = self.objects[name] = make(name)
+        return obj
+
+
+def objects(ctx):
+    registry = getattr(ctx, "glsl_objects", None)
+    if registry is None:
+        registry = ctx.glsl_objects = Objects()
+    return registry
+
+
+def _shader(ctx, name, function):
+    obj = objects(ctx).objects.get(int(name))
+    if isinstance(obj, Shader):
+        return obj
+    if isinstance(obj, Program):
+        _fail(E.GL_INVALID_OPERATION, function, f"{int(name)} is a program, not a shader")
+    _fail(E.GL_INVALID_VALUE, function, f"{int(name)} is not a shader")
+
+
+def _program(ctx, name, function):
+    obj = objects(ctx).objects.get(int(name))
+    if isinstance(obj, Program):
+        return obj
+    if isinstance(obj, Shader):
+        _fail(E.GL_INVALID_OPERATION, function, f"{int(name)} is a shader, not a program")
+    _fail(E.GL_INVALID_VALUE, function, f"{int(name)} is not a program")
+
+
+def _text(value):
+    if isinstance(value, (bytes, bytearray)):
+        return bytes(value).decode("utf-8", "replace")
+    return str(value)
+
+
+def _export(fn):
+    __all__.append(fn.__name__)
+    return fn
+
+
+# -- shader objects -------------------------------------------------------------------------
+@_export
+@_entry_zero
+def glCreateShader(shaderType):
+    ctx = current()
+    _outside_begin(ctx, "glCreateShader")
+    if int(shaderType) not in (GL_VERTEX_SHADER, GL_FRAGMENT_SHADER):
+        _fail(E.GL_INVALID_ENUM, "glCreateShader", f"{int(shaderType):#x} is not a shader type")
+    return objects(ctx).add(lambda name: Shader(name, int(shaderType))).name
+
+
+@_export
+@_entry
+def glShaderSource(shader, string, *rest):
+    """glShaderSource(shader, source) as PyOpenGL has it (str, bytes or a list of them), or
+    C's glShaderSource(shader, count, strings, lengths)."""
+    ctx = current()
+    obj = _shader(ctx, shader, "glShaderSource")
+    if rest:  # (count, strings, lengths)
+        count, strings = int(string), rest[0]
+        if count < 0:
+            _fail(E.GL_INVALID_VALUE, "glShaderSource", "negative count")
+        lengths = rest[1] if len(rest) > 1 else None
+        pieces = [strings] if isinstance(strings, (str, bytes)) else list(strings)[:count]
+        if lengths is not None:
+            pieces = [_text(p)[:int(n)] if int(n) >= 0 else _text(p) for p, n in zip(pieces, lengths)]
+    else:
+        pieces = [string] if isinstance(string, (str, bytes, bytearray)) else list(string)
+    obj.source = "".join(_text(piece) for piece in pieces)
+
+
+@_export
+@_entry
+def glCompileShader(shader):
+    ctx = current()
+    obj = _shader(ctx, shader, "glCompileShader")
+    compile_shader(ctx.raw, obj)
+
+
+@_export
+@_entry
+def glDeleteShader(shader):
+    ctx = current()
+    if int(shader) == 0:
+        return
+    obj = _shader(ctx, shader, "glDeleteShader")
+    obj.delete_pending = True
+    _collect(ctx, obj)
+
+
+def _collect(ctx, obj):
+    """Free an object marked for deletion once nothing holds it (attached, or in use)."""
+    registry = objects(ctx)
+    if isinstance(obj, Shader):
+        if obj.delete_pending and not obj.attached_to:
+            registry.objects.pop(obj.name, None)
+    elif obj.delete_pending and ctx.state.program != obj.name:
+        registry.objects.pop(obj.name, None)
+        for shader in obj.shaders:
+            shader.attached_to.discard(obj.name)
+            _collect(ctx, shader)
+        obj.release()
+
+
+@_export
+@_entry_zero
+def glIsShader(shader):
+    return isinstance(objects(current()).objects.get(int(shader)), Shader)
+
+
+_SHADER_QUERIES = {
+    E.GL_SHADER_TYPE: lambda s: s.type,
+    E.GL_DELETE_STATUS: lambda s: int(s.delete_pending),
+    E.GL_COMPILE_STATUS: lambda s: int(s.compiled),
+    E.GL_INFO_LOG_LENGTH: lambda s: len(s.log) + 1 if s.log else 0,
+    E.GL_SHADER_SOURCE_LENGTH: lambda s: len(s.source) + 1 if s.source else 0,
+}
+
+
+@_export
+@_entry_zero
+def glGetShaderiv(shader, pname, params=None):
+    obj = _shader(current(), shader, "glGetShaderiv")
+    query = _SHADER_QUERIES.get(int(pname))
+    if query is None:
+        _fail(E.GL_INVALID_ENUM, "glGetShaderiv", f"{int(pname):#x} is not a shader parameter")
+    return _out(query(obj), params)
+
+
+def _out(value, params):
+    """A query's value: returned, and written into `params` when the caller passes an array."""
+    if params is not None:
+        try:
+            np.asarray(params).reshape(-1)[:np.size(value)] = np.ravel(value)
+            if hasattr(params, "value"):
+                params.value = value
+        except (TypeError, ValueError, AttributeError):
+            pass  # a ctypes scalar or a read-only object: the return value carries the answer
+    return value
+
+
+@_export
+@_entry
+def glGetShaderInfoLog(shader, *unused):
+    return _shader(current(), shader, "glGetShaderInfoLog").log.encode()
+
+
+@_export
+@_entry
+def glGetShaderSource(shader, *unused):
+    return _shader(current(), shader, "glGetShaderSource").source.encode()
+
+
+# -- program objects ------------------------------------------------------------------------
+@_export
+@_entry_zero
+def glCreateProgram():
+    ctx = current()
+    _outside_begin(ctx, "glCreateProgram")
+    return objects(ctx).add(Program).name
+
+
+@_export
+@_entry
+def glAttachShader(program, shader):
+    ctx = current()
+    p = _program(ctx, program, "glAttachShader")
+    s = _shader(ctx, shader, "glAttachShader")
+    if s in p.shaders:
+        _fail(E.GL_INVALID_OPERATION, "glAttachShader", f"shader {s.name} is already attached")
+    p.shaders.append(s)
+    s.attached_to.add(p.name)
+
+
+@_export
+@_entry
+def glDetachShader(program, shader):
+    ctx = current()
+    p = _program(ctx, program, "glDetachShader")
+    s = _shader(ctx, shader, "glDetachShader")
+    if s not in p.shaders:
+        _fail(E.GL_INVALID_OPERATION, "glDetachShader", f"shader {s.name} is not attached to program {p.name}")
+    p.shaders.remove(s)
+    s.attached_to.discard(p.name)
+    _collect(ctx, s)
+
+
+@_export
+@_entry
+def glDeleteProgram(program):
+    ctx = current()
+    if int(program) == 0:
+        return
+    p = _program(ctx, program, "glDeleteProgram")
+    p.delete_pending = True
+    _collect(ctx, p)
+
+
+@_export
+@_entry_zero
+def glIsProgram(program):
+    return isinstance(objects(current()).objects.get(int(program)), Program)
+
+
+@_export
+@_entry
+def glBindAttribLocation(program, index, name):
+    ctx = current()
+    p = _program(ctx, program, "glBindAttribLocation")
+    if not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
+        _fail(E.GL_INVALID_VALUE, "glBindAttribLocation", f"index {int(index)} >= GL_MAX_VERTEX_ATTRIBS")
+    name = _text(name)
+    if name.startswith("gl_"):
+        _fail(E.GL_INVALID_OPERATION, "glBindAttribLocation", "names starting with gl_ are reserved")
+    p.bound_attributes[name] = int(index)
+
+
+@_export
+@_entry
+def glLinkProgram(program):
+    ctx = current()
+    _outside_begin(ctx, "glLinkProgram")
+    p = _program(ctx, program, "glLinkProgram")
+    link_program(ctx.mgl, ctx.renderer.programs, p)
+
+
+@_export
+@_entry
+def glValidateProgram(program):
+    ctx = current()
+    p = _program(ctx, program, "glValidateProgram")
+    p.validated, log = _validate(p)
+    if log:
+        p.log = log
+
+
+def _validate(p):
+    """Mesa's _mesa_validate_shader_program: linked, and no texture unit read by samplers of two targets."""
+    if not p.linked:
+        return False, "error: program not linked\n"
+    targets = {}
+    for info in p.uniforms.values():
+        target = SAMPLER_TARGETS.get(info.gl_type)
+        if target is None:
+            continue
+        for unit in p.values[info.glsl][:, 0]:
+            if targets.setdefault(int(unit), target) != target:
+                return False, f"Texture unit {int(unit)} is accessed both as sampler of two types\n"
+    return True, ""
+
+
+def _program_queries():
+    return {
+        E.GL_DELETE_STATUS: lambda p: int(p.delete_pending),
+        E.GL_LINK_STATUS: lambda p: int(p.linked),
+        E.GL_VALIDATE_STATUS: lambda p: int(p.validated),
+        E.GL_INFO_LOG_LENGTH: lambda p: len(p.log) + 1 if p.log else 0,
+        E.GL_ATTACHED_SHADERS: lambda p: len(p.shaders),
+        E.GL_ACTIVE_UNIFORMS: lambda p: len(p.uniforms) + len(p.builtin_uniforms),
+        E.GL_ACTIVE_UNIFORM_MAX_LENGTH: lambda p: max((len(_active_name(i)) + 1 for i in p.uniforms.values()),
+                                                      default=0),
+        E.GL_ACTIVE_ATTRIBUTES: lambda p: len(p.attributes),
+        E.GL_ACTIVE_ATTRIBUTE_MAX_LENGTH: lambda p: max((len(n) + 1 for n in p.attributes), default=0),
+    }
+
+
+_PROGRAM_QUERIES = _program_queries()
+
+
+def _active_name(info):
+    return info.name + "[0]" if info.size > 1 else info.name
+
+
+@_export
+@_entry_zero
+def glGetProgramiv(program, pname, params=None):
+    p = _program(current(), program, "glGetProgramiv")
+    query = _PROGRAM_QUERIES.get(int(pname))
+    if query is None:
+        _fail(E.GL_INVALID_ENUM, "glGetProgramiv", f"{int(pname):#x} is not a program parameter")
+    return _out(query(p), params)
+
+
+@_export
+@_entry
+def glGetProgramInfoLog(program, *unused):
+    return _program(current(), program, "glGetProgramInfoLog").log.encode()
+
+
+@_export
+@_entry
+def glGetAttachedShaders(program, *unused):
+    p = _program(current(), program, "glGetAttachedShaders")
+    return np.array([s.name for s in p.shaders], dtype=np.uint32)
+
+
+def _use(ctx, program):
+    state = ctx.state
+    name = int(program)
+    if name:
+        p = _program(ctx, name, "glUseProgram")
+        if not p.linked:
+            _fail(E.GL_INVALID_OPERATION, "glUseProgram", f"program {name} is not linked")
+    previous = objects(ctx).objects.get(state.program)
+    state.program = name
+    if isinstance(previous, Program) and previous.name != name:
+        _collect(ctx, previous)
+
+
+@_export
+@_recorded
+def glUseProgram(ctx, program):
+    _use(ctx, program)
+
+
+# -- uniforms -------------------------------------------------------------------------------
+@_export
+@_entry
+def glGetUniformLocation(program, name):
+    p = _program(current(), program, "glGetUniformLocation")
+    if not p.linked:
+        _fail(E.GL_INVALID_OPERATION, "glGetUniformLocation", f"program {p.name} is not linked")
+    name = _text(name)
+    if name.startswith("gl_"):
+        return -1
+    return p.uniform_location(name)
+
+
+@_export
+@_entry
+def glGetActiveUniform(program, index, *unused):
+    p = _program(current(), program, "glGetActiveUniform")
+    infos = sorted(p.uniforms.values(), key=lambda i: i.location)
+    if not 0 <= int(index) < len(infos):
+        _fail(E.GL_INVALID_VALUE, "glGetActiveUniform", f"index {int(index)} is not an active uniform")
+    info = infos[int(index)]
+    return _active_name(info).encode(), info.size, info.gl_type
+
+
+@_export
+@_entry
+def glGetAttribLocation(program, name):
+    p = _program(current(), program, "glGetAttribLocation")
+    if not p.linked:
+        _fail(E.GL_INVALID_OPERATION, "glGetAttribLocation", f"program {p.name} is not linked")
+    name = _text(name)
+    return -1 if name.startswith("gl_") else p.attributes.get(name, (-1,))[0]
+
+
+@_export
+@_entry
+def glGetActiveAttrib(program, index, *unused):
+    p = _program(current(), program, "glGetActiveAttrib")
+    names = sorted(p.attributes, key=lambda n: p.attributes[n][0])
+    if not 0 <= int(index) < len(names):
+        _fail(E.GL_INVALID_VALUE, "glGetActiveAttrib", f"index {int(index)} is not an active attribute")
+    return names[int(index)].encode(), 1, p.attributes[names[int(index)]][1]
+
+
+_FLOAT_TYPES = {E.GL_FLOAT: 1, E.GL_FLOAT_VEC2: 2, E.GL_FLOAT_VEC3: 3, E.GL_FLOAT_VEC4: 4}
+_INT_TYPES = {E.GL_INT: 1, E.GL_INT_VEC2: 2, E.GL_INT_VEC3: 3, E.GL_INT_VEC4: 4}
+_BOOL_TYPES = {E.GL_BOOL: 1, E.GL_BOOL_VEC2: 2, E.GL_BOOL_VEC3: 3, E.GL_BOOL_VEC4: 4}
+_MATRIX_TYPES = {E.GL_FLOAT_MAT2: 2, E.GL_FLOAT_MAT3: 3, E.GL_FLOAT_MAT4: 4}
+
+
+def _set_uniform(ctx, function, location, count, values, components, integer, matrix=0, transpose=False):
+    """Mesa's _mesa_uniform / _mesa_uniform_matrix checks, in its order, then the store."""
+    p = objects(ctx).objects.get(ctx.state.program)
+    if not isinstance(p, Program):
+        _fail(E.GL_INVALID_OPERATION, function, "no program is in use")
+    if count < 0:
+        _fail(E.GL_INVALID_VALUE, function, "negative count")
+    location = int(location)
+    if location == -1:
+        return  # silently ignored, as GL says
+    entry = p.locations.get(location)
+    if entry is None:
+        _fail(E.GL_INVALID_OPERATION, function, f"location {location} is not a uniform of program {p.name}")
+    info, element = entry
+    if matrix:
+        if _MATRIX_TYPES.get(info.gl_type) != matrix:
+            _fail(E.GL_INVALID_OPERATION, function, f"`{info.name}' is not a mat{matrix}")
+    elif info.gl_type in SAMPLER_TARGETS:
+        if not integer or components != 1:
+            _fail(E.GL_INVALID_OPERATION, function, f"sampler `{info.name}' takes glUniform1i only")
+    elif info.gl_type in _BOOL_TYPES:
+        if _BOOL_TYPES[info.gl_type] != components:
+            _fail(E.GL_INVALID_OPERATION, function, f"`{info.name}' has {_BOOL_TYPES[info.gl_type]} components")
+    else:
+        table = _INT_TYPES if integer else _FLOAT_TYPES
+        if table.get(info.gl_type) != components:
+            _fail(E.GL_INVALID_OPERATION, function, f"`{info.name}' is not of the type {function} sets")
+    if count > 1 and info.size == 1:
+        _fail(E.GL_INVALID_OPERATION, function, f"`{info.name}' is not an array (count {count})")
+    per = matrix * matrix if matrix else components
+    data = np.asarray(values, dtype=np.float64).ravel()
+    if data.size < count * per:
+        raise TypeError(f"{function}: expected {count * per} values, got {data.size}")
+    data = data[:count * per]
+    if matrix:
+        # GL reads column-major (or row-major with transpose); store as GLSL's column-major
+        data = data.reshape(count, matrix, matrix)
+        if transpose:
+            data = np.swapaxes(data, 1, 2)
+        data = data.reshape(-1)
+    if info.gl_type in SAMPLER_TARGETS and ((data < 0) | (data >= MAX_TEXTURE_IMAGE_UNITS)).any():
+        _fail(E.GL_INVALID_VALUE, function, "sampler value out of range")
+    if info.gl_type in _BOOL_TYPES:
+        data = (data != 0).astype(np.float64)
+    p.set_uniform(location, data)
+
+
+def _make_uniform(components, integer, vector):
+    suffix = ("i" if integer else "f") + ("v" if vector else "")
+    name = f"glUniform{components}{suffix}"
+    if vector:
+        def apply(ctx, location, count, value):
+            _set_uniform(ctx, name, location, int(count), value, components, integer)
+    else:
+        def apply(ctx, location, *value):
+            if len(value) != components:
+                raise TypeError(f"{name} takes a location and {components} values")
+            _set_uniform(ctx, name, location, 1, value, components, integer)
+    apply.__name__ = apply.__qualname__ = name
+    return _recorded(apply)
+
+
+def _make_matrix(size):
+    name = f"glUniformMatrix{size}fv"
+
+    def apply(ctx, location, count, transpose, value):
+        _set_uniform(ctx, name, location, int(count), value, size * size, False, size, bool(transpose))
+    apply.__name__ = apply.__qualname__ = name
+    return _recorded(apply)
+
+
+for _components in (1, 2, 3, 4):
+    for _integer in (False, True):
+        for _vector in (False, True):
+            _fn = _make_uniform(_components, _integer, _vector)
+            globals()[_fn.__name__] = _fn
+            __all__.append(_fn.__name__)
+for _size in (2, 3, 4):
+    _fn = _make_matrix(_size)
+    globals()[_fn.__name__] = _fn
+    __all__.append(_fn.__name__)
+
+
+def _get_uniform(program, location, params, dtype, function):
+    p = _program(current(), program, function)
+    if not p.linked:
+        _fail(E.GL_INVALID_OPERATION, function, f"program {p.name} is not linked")
+    if int(location) not in p.locations:
+        _fail(E.GL_INVALID_OPERATION, function, f"location {int(location)} is not a uniform")
+    value = np.asarray(p.uniform_value(int(location)), dtype=dtype)
+    if params is not None:
+        _out(value, params)
+    return value if value.size > 1 else value.reshape(-1)[0].item()
+
+
+@_export
+@_entry
+def glGetUniformfv(program, location, params=None):
+    return _get_uniform(program, location, params, np.float32, "glGetUniformfv")
+
+
+@_export
+@_entry
+def glGetUniformiv(program, location, params=None):
+    return _get_uniform(program, location, params, np.int32, "glGetUniformiv")
+
+
+# -- generic vertex attributes --------------------------------------------------------------
+def _attrib_index(index, function):
+    if not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
+        _fail(E.GL_INVALID_VALUE, function, f"index {int(index)} >= GL_MAX_VERTEX_ATTRIBS")
+    return int(index)
+
+
+def _vertex_attrib(ctx, function, index, values, normalize=None):
+    index = _attrib_index(index, function)
+    value = [0.0, 0.0, 0.0, 1.0]
+    data = np.asarray(values, dtype=np.float64).ravel()
+    if normalize is not None:
+        data = data / normalize
+    value[:len(data)] = data.tolist()
+    if index == 0:
+        # generic attribute 0 is the vertex position (GL 2.x): inside glBegin it emits a vertex
+        from .immediate import glVertex4f
+        glVertex4f(*value)
+        return
+    previous = ctx.state.vertex_attribs.get(index, (0.0, 0.0, 0.0, 1.0))
+    ctx.state.vertex_attribs = {**ctx.state.vertex_attribs, index: tuple(value)}
+    if ctx.immediate is not None:
+        ctx.immediate.set_attrib(index, previous, tuple(value))
+
+
+def _make_vertex_attrib(components, kind, vector, normalize=None):
+    name = f"glVertexAttrib{components}{'N' if normalize else ''}{kind}{'v' if vector else ''}"
+
+    def apply(ctx, index, *values):
+        if vector:
+            values = values[0]
+        elif len(values) != components:
+            raise TypeError(f"{name} takes an index and {components} values")
+        _vertex_attrib(ctx, name, index, np.asarray(values, dtype=np.float64).ravel()[:components], normalize)
+    apply.__name__ = apply.__qualname__ = name
+    return _recorded(apply, inside_begin=True)
+
+
+_ATTRIB_FORMS = [(c, k, v, None) for c in (1, 2, 3, 4) for k in "fds" for v in (False, True)]
+_ATTRIB_FORMS += [(4, k, True, None) for k in ("b", "i", "ub", "ui", "us")]
+_ATTRIB_FORMS += [(4, k, True, scale) for k, scale in (("b", 127.0), ("i", 2147483647.0), ("s", 32767.0),
+                                                      ("ub", 255.0), ("ui", 4294967295.0), ("us", 65535.0))]
+_ATTRIB_FORMS += [(4, "ub", False, 255.0)]
+for _form in _ATTRIB_FORMS:
+    _fn = _make_vertex_attrib(*_form)
+    globals()[_fn.__name__] = _fn
+    __all__.append(_fn.__name__)
+
+
+@_export
+@_entry
+def glVertexAttribPointer(index, size, type, normalized, stride, pointer):
+    ctx = current()
+    index = _attrib_index(index, "glVertexAttribPointer")
+    if int(size) not in (1, 2, 3, 4):
+        _fail(E.GL_INVALID_VALUE, "glVertexAttribPointer", f"size {int(size)} is not 1-4")
+    from .arrays import _pointer
+    ctx.generic_normalized = {**getattr(ctx, "generic_normalized", {}), index: bool(normalized)}
+    _pointer(("generic", index), size, type, stride, pointer, "glVertexAttribPointer", (1, 2, 3, 4),
+             (E.GL_BYTE, E.GL_UNSIGNED_BYTE, E.GL_SHORT, E.GL_UNSIGNED_SHORT, E.GL_INT, E.GL_UNSIGNED_INT,
+              E.GL_FLOAT, E.GL_DOUBLE))
+
+
+@_export
+@_entry
+def glEnableVertexAttribArray(index):
+    ctx = current()
+    ctx.client_enables.add(("generic", _attrib_index(index, "glEnableVertexAttribArray")))
+
+
+@_export
+@_entry
+def glDisableVertexAttribArray(index):
+    ctx = current()
+    ctx.client_enables.discard(("generic", _attrib_index(index, "glDisableVertexAttribArray")))
+
+
+# -- ARB_shader_objects: one handle type for shaders and programs ---------------------------
+@_export
+def glCreateShaderObjectARB(shaderType):
+    return glCreateShader(shaderType)
+
+
+@_export
+def glCreateProgramObjectARB():
+    return glCreateProgram()
+
+
+@_export
+def glAttachObjectARB(containerObj, obj):
+    glAttachShader(containerObj, obj)
+
+
+@_export
+def glDetachObjectARB(containerObj, attachedObj):
+    glDetachShader(containerObj, attachedObj)
+
+
+@_export
+def glUseProgramObjectARB(programObj):
+    glUseProgram(programObj)
+
+
+@_export
+@_entry
+def glDeleteObjectARB(obj):
+    ctx = current()
+    found = objects(ctx).objects.get(int(obj))
+    if int(obj) == 0:
+        return
+    if isinstance(found, Program):
+        glDeleteProgram(obj)
+    elif isinstance(found, Shader):
+        glDeleteShader(obj)
+    else:
+        _fail(E.GL_INVALID_VALUE, "glDeleteObjectARB", f"{int(obj)} is not a shader or program object")
+
+
+@_export
+@_entry_zero
+def glGetHandleARB(pname):
+    if int(pname) != GL_PROGRAM_OBJECT_ARB:
+        _fail(E.GL_INVALID_ENUM, "glGetHandleARB", f"{int(pname):#x} is not GL_PROGRAM_OBJECT_ARB")
+    return current().state.program
+
+
+@_export
+@_entry_zero
+def glGetObjectParameterivARB(obj, pname, params=None):
+    ctx = current()
+    found = objects(ctx).objects.get(int(obj))
+    pname = int(pname)
+    if isinstance(found, Shader):
+        if pname == GL_OBJECT_TYPE_ARB:
+            return _out(GL_SHADER_OBJECT_ARB, params)
+        if pname == GL_OBJECT_SUBTYPE_ARB:
+            return _out(found.type, params)
+        return glGetShaderiv(obj, pname, params)
+    if isinstance(found, Program):
+        if pname == GL_OBJECT_TYPE_ARB:
+            return _out(GL_PROGRAM_OBJECT_ARB, params)
+        return glGetProgramiv(obj, pname, params)
+    _fail(E.GL_INVALID_VALUE, "glGetObjectParameterivARB", f"{int(obj)} is not a shader or program object")
+
+
+@_export
+def glGetObjectParameterfvARB(obj, pname, params=None):
+    return float(glGetObjectParameterivARB(obj, pname, params))
+
+
+@_export
+@_entry
+def glGetInfoLogARB(obj, *unused):
+    found = objects(current()).objects.get(int(obj))
+    if isinstance(found, (Shader, Program)):
+        return found.log.encode()
+    _fail(E.GL_INVALID_VALUE, "glGetInfoLogARB", f"{int(obj)} is not a shader or program object")
+
+
+@_export
+def glGetAttachedObjectsARB(containerObj, *unused):
+    return glGetAttachedShaders(containerObj)
