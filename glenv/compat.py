@@ -5,6 +5,8 @@ import sys
 import types
 
 _ALIASES = {"GL": "glenv.gl", "GLU": "glenv.glu", "GLUT": "glenv.glut"}
+# submodules a program imports by their PyOpenGL path (never loaded a second time under it)
+_SUBMODULES = {"GL.shaders": "glenv.gl.shaders"}
 
 
 @contextlib.contextmanager
@@ -33,5 +35,7 @@ def pyopengl_modules():
         module = importlib.import_module(target)
         setattr(package, name, module)
         mapping[f"OpenGL.{name}"] = module
+    for name, target in _SUBMODULES.items():
+        mapping[f"OpenGL.{name}"] = importlib.import_module(target)
     with mapped_modules(mapping):
         yield

@@ -29,6 +29,7 @@ CASES = {
     "multitexture.py": (1, "", ""),
     "display_lists_attrib.py": (4, "lf", ""),
     "solids_keys_timer.py": (5, "+", "UP"),
+    "glsl_shaders.py": (3, "t", ""),
 }
 
 ORACLE_SHIM = textwrap.dedent("""
