@@ -118,9 +118,16 @@ def _info_shaders(args):
     if path.endswith(".py"):
         from glenv import runner
 
-        seen = []
-        runner.run(path, frames=1, output=None, inspect=lambda ctx: seen.extend(ctx.renderer.programs.programs))
+        from glenv.glsl.program import variant_keys
+
+        seen, glsl = [], []
+        runner.run(path, frames=1, output=None, inspect=lambda ctx: (
+            seen.extend(ctx.renderer.programs.programs), glsl.extend(variant_keys(ctx))))
         _print_keys(seen, os.path.basename(path))
+        if glsl:
+            print(f"{os.path.basename(path)}: {len(glsl)} translated GLSL program(s) (glenv.glsl)")
+            for key in glsl:
+                print(f"  {key.describe()}")
         return 0
     from glenv import render
 

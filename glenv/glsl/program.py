@@ -155,13 +155,19 @@ class VariantKey:
     fixed: object = None  # the ShaderKey of the fixed-function stage, if one is
     fixed_stage: str = ""
 
+    builtins: tuple = ()  # the gl_ names the user's stages use
+
     def describe(self):
-        parts = [f"GLSL program {self.program}"]
+        """One line for `glenv info --shaders`."""
+        parts = [f"program {self.program}"]
         if self.fixed is not None:
-            parts.append(f"fixed-function {self.fixed_stage} ({self.fixed.describe()})")
-        bits = [name for name, value in vars(self.stage_key).items() if value]
+            parts.append(f"fixed-function {self.fixed_stage} stage: {self.fixed.describe()}")
+        bits = [f"{name}={value:#x}" if name == "alpha_func" else name
+                for name, value in vars(self.stage_key).items() if value]
         if bits:
-            parts.append(" ".join(f"{b}" for b in bits))
+            parts.append(" ".join(bits))
+        if self.builtins:
+            parts.append("built-ins " + " ".join(self.builtins))
         return ", ".join(parts)
 
 
@@ -247,7 +253,7 @@ def link_program(mgl, cache, program):
         if name not in program.attributes:
             program.attributes[name] = (next(free), attribute.gl_type)
     program.builtin_uniforms = sorted(set().union(*(t.reported_uniforms for t in variant.translations.values())))
-    program.variants[variant.key] = variant
+    program.variants[(StageKey(), None)] = variant  # link-time variant, keyed as variant_for_draw keys
     program.linked = True
     return True
 
@@ -302,7 +308,8 @@ def build_variant(mgl, cache, program, stage_key, fixed):
         fixed = None
         vertex, fragment = translations[VERTEX].source, translations[FRAGMENT].source
     moderngl_program = mgl.program(vertex_shader=vertex, fragment_shader=fragment)
-    key = VariantKey(program.name, program.link_count, stage_key, fixed, fixed_stage)
+    key = VariantKey(program.name, program.link_count, stage_key, fixed, fixed_stage,
+                     tuple(sorted(set().union(*(t.builtins for t in translations.values())))))
     moderngl_program.extra = {"uniforms": {name for name in moderngl_program}, "key": fixed}
     variant = Variant(moderngl_program, key, translations)
     return variant
@@ -324,9 +331,17 @@ def variant_for_draw(mgl, cache, program, state, ff_key):
         fixed = fixed_vertex_key(ff_key, state, translate(stages[FRAGMENT], FRAGMENT, stage_key))
     elif FRAGMENT not in stages:
         fixed = fixed_fragment_key(ff_key, two_side)
-    key = VariantKey(program.name, program.link_count, stage_key, fixed,
-                     "vertex" if VERTEX not in stages else "fragment" if FRAGMENT not in stages else "")
-    variant = program.variants.get(key)
+    lookup = (stage_key, fixed)
+    variant = program.variants.get(lookup)
     if variant is None:
-        variant = program.variants[key] = build_variant(mgl, cache, program, stage_key, fixed)
+        variant = program.variants[lookup] = build_variant(mgl, cache, program, stage_key, fixed)
     return variant
+
+
+def variant_keys(ctx):
+    """The VariantKeys of every GLSL program drawn on `ctx` so far (for `glenv info --shaders`)."""
+    registry = getattr(ctx, "glsl_objects", None)
+    if registry is None:
+        return []
+    return [variant.key for obj in registry.objects.values() if isinstance(obj, Program)
+            for variant in obj.variants.values()]

@@ -1,0 +1,176 @@
+"""The GL 2.0 shader entry points' error semantics (Mesa's codes, recorded on both sides),
+the ARB object forms, OpenGL.GL.shaders, and the translated-program cache."""
+import textwrap
+
+import numpy as np
+import pytest
+
+import glenv
+from glenv import cli
+from glenv import oracle as O
+from glenv.gl import shaders as S
+
+W, H = 64, 48
+
+ERRORS = '''
+from OpenGL.GL import *
+
+def attempt(name, call, *args):
+    try:
+        value = call(*args)
+        record(name, -1 if value is None else value)
+    except GLError as exc:
+        record(name, exc.err)
+
+def draw():
+    vs = glCreateShader(GL_VERTEX_SHADER)
+    glShaderSource(vs, "uniform float f; uniform int i; uniform vec3 v; uniform mat4 m; uniform float a[2];\\n"
+                       "uniform sampler2D s; uniform bool b;\\n"
+                       "void main() { gl_Position = ftransform() * f * float(i) * a[1] + m * vec4(v, 1.0)"
+                       " + texture2DLod(s, vec2(0.5), 0.0) * float(b); }")
+    glCompileShader(vs)
+    p = glCreateProgram()
+    attempt('use_unlinked', glUseProgram, p)
+    attempt('location_unlinked', glGetUniformLocation, p, 'f')
+    glAttachShader(p, vs)
+    attempt('attach_twice', glAttachShader, p, vs)
+    glLinkProgram(p)
+    record('linked', glGetProgramiv(p, GL_LINK_STATUS))
+    attempt('uniform_without_program', glUniform1f, glGetUniformLocation(p, 'f'), 1.0)
+    glUseProgram(p)
+    loc = lambda name: glGetUniformLocation(p, name)
+    attempt('float_as_int', glUniform1i, loc('f'), 1)
+    attempt('int_as_float', glUniform1f, loc('i'), 1.0)
+    attempt('vec3_as_vec2', glUniform2f, loc('v'), 1.0, 2.0)
+    attempt('count_on_scalar', glUniform1fv, loc('f'), 2, (1.0, 2.0))
+    attempt('negative_count', glUniform1fv, loc('a'), -1, (1.0,))
+    attempt('bad_location', glUniform1f, 9999, 1.0)
+    attempt('minus_one', glUniform1f, -1, 1.0)
+    attempt('matrix_on_vec', glUniformMatrix4fv, loc('v'), 1, GL_FALSE, [0.0] * 16)
+    attempt('sampler_float', glUniform1f, loc('s'), 1.0)
+    attempt('sampler_range', glUniform1i, loc('s'), 1000)
+    attempt('bool_from_float', glUniform1f, loc('b'), 1.0)
+    attempt('bool_from_int', glUniform1i, loc('b'), 2)
+    attempt('bind_gl_name', glBindAttribLocation, p, 1, 'gl_Vertex')
+    attempt('bind_index', glBindAttribLocation, p, 99, 'x')
+    attempt('detach_unattached', glDetachShader, p, glCreateShader(GL_FRAGMENT_SHADER))
+    attempt('shader_as_program', glLinkProgram, vs)
+    attempt('unknown_program', glUseProgram, 4242)
+    attempt('bad_pname', glGetShaderiv, vs, GL_LINK_STATUS)
+    attempt('attrib_index', glVertexAttrib1f, 16, 1.0)
+    record('type', glGetShaderiv(vs, GL_SHADER_TYPE))
+    record('source_length', glGetShaderiv(vs, GL_SHADER_SOURCE_LENGTH))
+    record('current', glGetIntegerv(GL_CURRENT_PROGRAM))
+    glDeleteProgram(p)
+    record('delete_pending', glGetProgramiv(p, GL_DELETE_STATUS))
+    record('still_program', int(glIsProgram(p)))
+    glUseProgram(0)
+    record('gone', int(glIsProgram(p)))
+    glClearColor(0.5, 0.25, 0.125, 1.0)
+    glClear(GL_COLOR_BUFFER_BIT)
+'''
+
+
+@pytest.mark.usefixtures("needs_oracle")
+def test_error_codes_match_mesa():
+    comparison = O.compare_programs(ERRORS, W, H)
+    comparison.assert_close(name="glsl-api-errors")
+    mesa, ours = comparison.oracle.records, comparison.glenv.records
+    assert mesa["linked"] == 1 and mesa["float_as_int"] == 0x0502
+    assert ours == mesa
+
+
+@pytest.fixture
+def ctx():
+    context = glenv.Context(W, H)
+    yield context
+    context.close()
+
+
+def test_shaders_module_raises_pyopengl_errors(ctx):
+    with pytest.raises(S.ShaderCompilationError) as info:
+        S.compileShader("void main() {\n  gl_FragColor = nothing;\n}", S.GL_FRAGMENT_SHADER)
+    message, source, kind = info.value.args  # PyOpenGL's (message, sources, type)
+    assert message.startswith("Shader compile failure (0): b") and "0:2(" in message and "`nothing' undeclared" in message
+    assert kind == S.GL_FRAGMENT_SHADER and source == [b"void main() {\n  gl_FragColor = nothing;\n}"]
+    vs = S.compileShader("varying float k; void main() { k = 1.0; gl_Position = ftransform(); }", S.GL_VERTEX_SHADER)
+    fs = S.compileShader("varying vec2 k; void main() { gl_FragColor = vec4(k, 0.0, 1.0); }", S.GL_FRAGMENT_SHADER)
+    with pytest.raises(S.ShaderLinkError, match="Link failure"):
+        S.compileProgram(vs, fs)
+    program = S.compileProgram(S.compileShader("void main() { gl_FragColor = gl_Color; }", S.GL_FRAGMENT_SHADER))
+    assert isinstance(program, S.ShaderProgram) and program.validated
+    with program:
+        assert ctx.state.program == program
+    assert ctx.state.program == 0
+
+
+def test_arb_object_forms(ctx):
+    from glenv import gl
+    shader = gl.glCreateShaderObjectARB(gl.GL_FRAGMENT_SHADER_ARB)
+    gl.glShaderSource(shader, [b"void main() ", "{ gl_FragColor = vec4(1.0); }"])
+    gl.glCompileShader(shader)
+    assert gl.glGetObjectParameterivARB(shader, gl.GL_OBJECT_COMPILE_STATUS_ARB) == 1
+    assert gl.glGetObjectParameterivARB(shader, gl.GL_OBJECT_TYPE_ARB) == gl.GL_SHADER_OBJECT_ARB
+    program = gl.glCreateProgramObjectARB()
+    gl.glAttachObjectARB(program, shader)
+    gl.glLinkProgram(program)
+    assert gl.glGetObjectParameterivARB(program, gl.GL_OBJECT_LINK_STATUS_ARB) == 1
+    assert gl.glGetInfoLogARB(program) == b""
+    gl.glUseProgramObjectARB(program)
+    assert gl.glGetHandleARB(gl.GL_PROGRAM_OBJECT_ARB) == program
+    assert list(gl.glGetAttachedObjectsARB(program)) == [shader]
+    gl.glUseProgramObjectARB(0)
+    gl.glDeleteObjectARB(program)
+    assert not gl.glIsProgram(program)
+
+
+def test_translated_programs_are_cached_per_state_bits(ctx):
+    from glenv import gl
+    program = S.compileProgram(S.compileShader("void main() { gl_FragColor = gl_Color; }", S.GL_FRAGMENT_SHADER))
+    gl.glUseProgram(program)
+    obj = ctx.glsl_objects.objects[program]
+
+    def triangle():
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex2f(-1, -1); gl.glVertex2f(1, -1); gl.glVertex2f(0, 1)
+        gl.glEnd()
+
+    triangle()
+    triangle()
+    before = len(obj.variants)
+    gl.glEnable(gl.GL_ALPHA_TEST)  # GL 2.x still alpha-tests after the fragment shader: a key bit
+    gl.glAlphaFunc(gl.GL_GREATER, 0.5)
+    triangle()
+    assert len(obj.variants) == before + 1
+    gl.glAlphaFunc(gl.GL_GREATER, 0.7)  # the reference is a uniform, not a key bit
+    triangle()
+    assert len(obj.variants) == before + 1
+
+
+def test_info_shaders_lists_translated_programs(capsys):
+    from pathlib import Path
+    path = Path(__file__).parent / "programs" / "glsl_shaders.py"
+    assert cli.main(["info", "--shaders", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "translated GLSL program(s)" in out
+    assert "gl_LightSource" in out and "fixed-function vertex stage" in out
+
+
+def test_uniform_values_survive_variants_and_queries(ctx):
+    from glenv import gl
+    vs = S.compileShader("uniform vec4 tint[2]; void main() { gl_FrontColor = tint[1]; gl_Position = ftransform(); }",
+                         S.GL_VERTEX_SHADER)
+    program = S.compileProgram(vs)
+    gl.glUseProgram(program)
+    location = gl.glGetUniformLocation(program, "tint[1]")
+    assert location == gl.glGetUniformLocation(program, "tint") + 1
+    gl.glUniform4f(location, 0.25, 0.5, 0.75, 1.0)
+    np.testing.assert_allclose(gl.glGetUniformfv(program, location), (0.25, 0.5, 0.75, 1.0))
+    gl.glClearColor(0, 0, 0, 0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    pixel = ctx.read_pixels()[H // 2, W // 2]
+    np.testing.assert_allclose(pixel, (64, 128, 191, 255), atol=1)
