@@ -433,3 +433,54 @@ def test_compile_and_link_errors_as_mesa_reports_them():
     mesa = comparison.oracle.records
     assert mesa["compiled"] == 0 and mesa["linked"] == 0 and mesa["mismatch"] == 0
     assert mesa["log_lines"] and mesa["undeclared_lines"] == [3]
+
+
+def test_lists_with_attributes_two_side_point_size_and_alpha_test():
+    run("""
+        glMatrixMode(GL_PROJECTION); glLoadIdentity(); glMatrixMode(GL_MODELVIEW); glLoadIdentity()
+        p = program('''
+            attribute float heat;
+            void main() {
+                gl_FrontColor = vec4(heat, 0.2, 1.0 - heat, heat);
+                gl_BackColor = vec4(0.1, heat, 0.1, 1.0);
+                gl_PointSize = 4.0 + 6.0 * heat;
+                gl_Position = ftransform();
+            }''', '''
+            void main() { gl_FragColor = gl_Color; }''')
+        heat = glGetAttribLocation(p, 'heat')
+        record('heat', int(heat > 0))
+        strip = glGenLists(1)
+        glNewList(strip, GL_COMPILE)
+        glUseProgram(p)
+        glBegin(GL_QUAD_STRIP)
+        for i in range(9):
+            glVertexAttrib1f(heat, i / 8.0)
+            glVertex2f(-0.9 + 0.2 * i, 0.3)
+            glVertex2f(-0.9 + 0.2 * i, 0.9)
+        glEnd()
+        glUseProgram(0)
+        glEndList()
+        glCallList(strip)
+        glUseProgram(p)
+        glEnable(GL_VERTEX_PROGRAM_TWO_SIDE)
+        glBegin(GL_TRIANGLES)  # clockwise: a back face, coloured by gl_BackColor
+        glVertexAttrib1f(heat, 0.9)
+        glVertex2f(-0.9, -0.2); glVertex2f(-0.3, 0.2); glVertex2f(-0.3, -0.2)
+        glEnd()
+        glDisable(GL_VERTEX_PROGRAM_TWO_SIDE)
+        glEnable(GL_VERTEX_PROGRAM_POINT_SIZE)
+        glBegin(GL_POINTS)
+        for i in range(6):
+            glVertexAttrib1f(heat, i / 5.0)
+            glVertex2f(0.0 + 0.15 * i, 0.0)
+        glEnd()
+        glDisable(GL_VERTEX_PROGRAM_POINT_SIZE)
+        glEnable(GL_ALPHA_TEST)
+        glAlphaFunc(GL_GREATER, 0.5)  # applies after the fragment shader in GL 2.x
+        glBegin(GL_QUADS)
+        glVertexAttrib1f(heat, 0.0); glVertex2f(-0.9, -0.9); glVertex2f(0.9, -0.9)
+        glVertexAttrib1f(heat, 1.0); glVertex2f(0.9, -0.4); glVertex2f(-0.9, -0.4)
+        glEnd()
+        glDisable(GL_ALPHA_TEST)
+        glUseProgram(0)
+    """, "attributes-lists-two-side")

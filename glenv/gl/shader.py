@@ -13,7 +13,7 @@ from .. import enums as E
 from ..context import current
 from ..glsl.program import (GL_FRAGMENT_SHADER, GL_VERTEX_SHADER, MAX_VERTEX_ATTRIBS, SAMPLER_TARGETS, Program,
                             Shader, compile_shader, link_program)
-from ._entry import _entry, _entry_zero, _fail, _outside_begin, _recorded
+from ._entry import _Silenced, _entry, _entry_zero, _fail, _outside_begin, _recorded
 
 GL_SHADER_OBJECT_ARB, GL_PROGRAM_OBJECT_ARB = 0x8B48, 0x8B40
 GL_OBJECT_TYPE_ARB, GL_OBJECT_SUBTYPE_ARB = 0x8B4E, 0x8B4F
@@ -544,7 +544,19 @@ def _make_vertex_attrib(components, kind, vector, normalize=None):
             raise TypeError(f"{name} takes an index and {components} values")
         _vertex_attrib(ctx, name, index, np.asarray(values, dtype=np.float64).ravel()[:components], normalize)
     apply.__name__ = apply.__qualname__ = name
-    return _recorded(apply, inside_begin=True)
+    recorded = _recorded(apply, inside_begin=True)
+
+    def entry(index, *values):
+        ctx = current()
+        if ctx.immediate is None:
+            return recorded(index, *values)  # a list command outside glBegin/glEnd
+        try:
+            apply(ctx, index, *values)  # inside glBegin/glEnd the batch captures it, as glColor
+        except _Silenced:
+            pass
+    entry.__name__ = entry.__qualname__ = name
+    entry.apply = apply
+    return entry
 
 
 _ATTRIB_FORMS = [(c, k, v, None) for c in (1, 2, 3, 4) for k in "fds" for v in (False, True)]

@@ -29,7 +29,7 @@ def draw(renderer, state, batch, program):
         ff_key = key_of(state, ctx.textures, ctx.texgen)
         if batch.kind == POINTS and VERTEX not in stages:
             ff_key = replace(ff_key, point_snap=True)
-    variant = variant_for_draw(renderer.mgl, renderer.programs, program, state, ff_key)
+    variant = variant_for_draw(renderer.mgl, renderer.programs, program, state, ff_key, batch.kind == POINTS)
     mp = variant.program
     renderer.apply_draw_state(state)
     fixed = variant.key.fixed
@@ -43,6 +43,10 @@ def draw(renderer, state, batch, program):
             _write(mp[name], value)
     if variant.key.stage_key.alpha_func and "u_alpha_ref" in present:
         mp["u_alpha_ref"].value = float(state.alpha_func[1])
+    if variant.key.stage_key.point_snap:
+        mp["u_viewport"].value = tuple(float(v) for v in state.viewport)
+        if "u_point_size" in present:
+            mp["u_point_size"].value = float(state.point_size)
     if variant.values_version != program.values_version:
         for glsl, uniform in variant.user_uniforms.items():
             data = program.values.get(glsl)
@@ -73,7 +77,13 @@ def draw(renderer, state, batch, program):
             continue
         value = _current_attribute(state, program, name)
         renderer.raw.glVertexAttrib4f(attribute.location, *value)
+    # GL_VERTEX_PROGRAM_POINT_SIZE: the vertex shader's gl_PointSize (fixed function never writes it)
+    point_size = bool(state.enables.get(E.GL_VERTEX_PROGRAM_POINT_SIZE)) and VERTEX in stages
+    if point_size:
+        renderer.raw.glEnable(E.GL_PROGRAM_POINT_SIZE)
     vao.render(renderer.mode_of(batch), vertices=gpu.count)
+    if point_size:
+        renderer.raw.glDisable(E.GL_PROGRAM_POINT_SIZE)
     renderer.draw_calls += 1
 
 

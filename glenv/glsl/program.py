@@ -315,7 +315,7 @@ def build_variant(mgl, cache, program, stage_key, fixed):
     return variant
 
 
-def variant_for_draw(mgl, cache, program, state, ff_key):
+def variant_for_draw(mgl, cache, program, state, ff_key, points=False):
     """The variant drawing `program` under `state`; `ff_key` is key_of(state) for a missing stage."""
     flat = state.shade_model == E.GL_FLAT
     stages = program.sources
@@ -325,7 +325,10 @@ def variant_for_draw(mgl, cache, program, state, ff_key):
         two_side = ff_key.two_side if ff_key.lights is not None else False
     alpha = state.alpha_func[0] if state.enables.get(E.GL_ALPHA_TEST) and FRAGMENT in stages else 0
     clip = sum(1 << i for i in range(8) if state.enables.get(E.GL_CLIP_PLANE0 + i)) if VERTEX in stages else 0
-    stage_key = StageKey(two_side=two_side, flat=flat and VERTEX in stages, alpha_func=alpha, clip_planes=clip)
+    snap = points and VERTEX in stages
+    stage_key = StageKey(two_side=two_side, flat=flat and VERTEX in stages, alpha_func=alpha, clip_planes=clip,
+                         point_snap=snap,
+                         program_point_size=snap and bool(state.enables.get(E.GL_VERTEX_PROGRAM_POINT_SIZE)))
     fixed = None
     if VERTEX not in stages:
         fixed = fixed_vertex_key(ff_key, state, translate(stages[FRAGMENT], FRAGMENT, stage_key))

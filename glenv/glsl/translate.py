@@ -171,6 +171,8 @@ class StageKey:
     flat: bool = False  # GL_FLAT: the colour varyings are not interpolated
     alpha_func: int = 0  # GL_ALPHA_TEST's function (0 = off): GL 2.x still tests after the shader
     clip_planes: int = 0  # enabled user clip planes (bit i): gl_ClipVertex is tested against them
+    point_snap: bool = False  # drawing points: centre them as legacy (non-sprite) GL points, as ff.vert does
+    program_point_size: bool = False  # GL_VERTEX_PROGRAM_POINT_SIZE: gl_PointSize sets the size
 
 
 @dataclass
@@ -498,6 +500,19 @@ class _Rewriter:
                 for i in range(MAX_CLIP_PLANES):
                     if self.key.clip_planes >> i & 1:
                         epilogue.append(f"    gl_ClipDistance[{i}] = dot(glenv_ClipVertex, glenv_ClipPlane[{i}]);")
+            if self.key.point_snap:
+                # legacy points are squares centred at floor(xw) + 1/2 for odd sizes and at
+                # floor(xw + 1/2) for even ones (ff.vert's POINT_SNAP, with the shader's size)
+                head += ["uniform vec4 u_viewport;", "uniform float u_point_size;"]
+                size = "gl_PointSize" if self.key.program_point_size else "u_point_size"
+                epilogue += [
+                    "    if (gl_Position.w > 0.0) {",
+                    "        vec2 half_size = 0.5 * u_viewport.zw;",
+                    "        vec2 window = gl_Position.xy * (1.0 / gl_Position.w) * half_size + (u_viewport.xy + half_size);",
+                    f"        float size = max(1.0, floor({size} + 0.5));",
+                    "        window = mod(size, 2.0) > 0.5 ? floor(window) + 0.5 : floor(window + 0.5);",
+                    "        gl_Position.xy = ((window - u_viewport.xy) / u_viewport.zw * 2.0 - 1.0) * gl_Position.w;",
+                    "    }"]
             if "ftransform" in used:
                 # the same expression as ff.vert, so multipass depth matches fixed function
                 head.append("vec4 glenv_ftransform() { return glenv_ProjectionMatrix * (glenv_ModelViewMatrix * "
