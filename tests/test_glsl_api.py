@@ -174,3 +174,35 @@ def test_uniform_values_survive_variants_and_queries(ctx):
     gl.glEnd()
     pixel = ctx.read_pixels()[H // 2, W // 2]
     np.testing.assert_allclose(pixel, (64, 128, 191, 255), atol=1)
+
+
+ACTIVE = '''
+from OpenGL.GL import *
+
+def draw():
+    s = glCreateShader(GL_VERTEX_SHADER)
+    glShaderSource(s, "uniform float k; uniform vec3 arr[3];\\n"
+                      "void main() { gl_FrontColor = gl_LightSource[0].diffuse + vec4(arr[2], 1.0)"
+                      " + gl_TextureMatrix[1][0]; gl_Position = ftransform() * k; }")
+    glCompileShader(s)
+    p = glCreateProgram()
+    glAttachShader(p, s)
+    glLinkProgram(p)
+    count = glGetProgramiv(p, GL_ACTIVE_UNIFORMS)
+    record('count', count)
+    active = [glGetActiveUniform(p, i) for i in range(count)]
+    record('active', sorted('%s %d %#x' % (name.decode(), int(size), int(kind)) for name, size, kind in active))
+    record('max_length', glGetProgramiv(p, GL_ACTIVE_UNIFORM_MAX_LENGTH))
+    record('arr2', glGetUniformLocation(p, 'arr[2]') - glGetUniformLocation(p, 'arr'))
+    glClearColor(0.2, 0.2, 0.2, 1.0)
+    glClear(GL_COLOR_BUFFER_BIT)
+'''
+
+
+@pytest.mark.usefixtures("needs_oracle")
+def test_active_uniforms_list_builtins_as_mesa_does():
+    comparison = O.compare_programs(ACTIVE, W, H)
+    comparison.assert_close(name="glsl-api-active")
+    mesa, ours = comparison.oracle.records, comparison.glenv.records
+    assert "gl_ModelViewProjectionMatrix 1 0x8b5c" in mesa["active"] and mesa["arr2"] == 2
+    assert ours == mesa

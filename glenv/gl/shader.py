@@ -296,7 +296,7 @@ def _program_queries():
         E.GL_INFO_LOG_LENGTH: lambda p: len(p.log) + 1 if p.log else 0,
         E.GL_ATTACHED_SHADERS: lambda p: len(p.shaders),
         E.GL_ACTIVE_UNIFORMS: lambda p: len(p.uniforms) + len(p.builtin_uniforms),
-        E.GL_ACTIVE_UNIFORM_MAX_LENGTH: lambda p: max((len(_active_name(i)) + 1 for i in p.uniforms.values()),
+        E.GL_ACTIVE_UNIFORM_MAX_LENGTH: lambda p: max((len(entry[0]) + 1 for entry in _active_uniforms(p)),
                                                       default=0),
         E.GL_ACTIVE_ATTRIBUTES: lambda p: len(p.attributes),
         E.GL_ACTIVE_ATTRIBUTE_MAX_LENGTH: lambda p: max((len(n) + 1 for n in p.attributes), default=0),
@@ -365,15 +365,22 @@ def glGetUniformLocation(program, name):
     return p.uniform_location(name)
 
 
+def _active_uniforms(p):
+    """(name, size, GL type) of the active uniforms: the user's, then the built-ins read
+    (GL lists those too, with location -1)."""
+    out = [(_active_name(i), i.size, i.gl_type) for i in sorted(p.uniforms.values(), key=lambda i: i.location)]
+    return out + list(p.builtin_uniforms)
+
+
 @_export
 @_entry
 def glGetActiveUniform(program, index, *unused):
     p = _program(current(), program, "glGetActiveUniform")
-    infos = sorted(p.uniforms.values(), key=lambda i: i.location)
-    if not 0 <= int(index) < len(infos):
+    active = _active_uniforms(p)
+    if not 0 <= int(index) < len(active):
         _fail(E.GL_INVALID_VALUE, "glGetActiveUniform", f"index {int(index)} is not an active uniform")
-    info = infos[int(index)]
-    return _active_name(info).encode(), info.size, info.gl_type
+    name, size, gl_type = active[int(index)]
+    return name.encode(), size, gl_type
 
 
 @_export

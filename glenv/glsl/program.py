@@ -252,10 +252,30 @@ def link_program(mgl, cache, program):
     for name, attribute in sorted(generic, key=lambda item: item[1].location):
         if name not in program.attributes:
             program.attributes[name] = (next(free), attribute.gl_type)
-    program.builtin_uniforms = sorted(set().union(*(t.reported_uniforms for t in variant.translations.values())))
+    program.builtin_uniforms = _active_builtins(variant)
     program.variants[(StageKey(), None)] = variant  # link-time variant, keyed as variant_for_draw keys
     program.linked = True
     return True
+
+
+def _active_builtins(variant):
+    """(gl_ name, size, GL type) of the built-in uniforms the program reads, as Mesa lists them:
+    the driver's own list for the translation (struct members per element read), except that
+    ftransform() reads gl_ModelViewProjectionMatrix in Mesa where glenv reads the two factors."""
+    reported = set().union(*(t.reported_uniforms for t in variant.translations.values()))
+    out = []
+    for name in variant.program:
+        member = variant.program[name]
+        if not (isinstance(member, _uniform_type()) and name.startswith("glenv_") and not name.startswith("glenv_id_")):
+            continue
+        gl = "gl_" + name[len("glenv_"):]
+        base = gl.split("[")[0].split(".")[0]
+        if base in ("gl_ModelViewMatrix", "gl_ProjectionMatrix") and base not in reported:
+            continue  # read only by ftransform()
+        out.append((gl + ("[0]" if member.array_length > 1 else ""), member.array_length, member.gl_type))
+    if "gl_ModelViewProjectionMatrix" in reported and not any(n == "gl_ModelViewProjectionMatrix" for n, _, _ in out):
+        out.append(("gl_ModelViewProjectionMatrix", 1, 0x8B5C))
+    return out
 
 
 def fixed_fragment_key(key, two_side):
