@@ -79,6 +79,27 @@ vec3 eye_normal(vec3 n_obj) {
                  : texgen(attribute, vertex_modes, unit, a_position, eye, n))
 
 void main() {
+#if PIXELS
+    // A pixel rectangle's window-aligned quad, already in clip coordinates; its fragments take
+    // the attributes glRasterPos latched (colour, texcoords after the texture matrix, fog).
+    gl_Position = a_position;
+    v_color = a_color;
+#if FOG
+    v_fog_coord = 0.0;  // as Mesa's st_DrawPixels/st_Bitmap: their pass-through vertex shader has no fog coordinate
+#endif
+#if NUM_UNITS > 0
+    v_texcoord0 = a_texcoord0;
+#endif
+#if NUM_UNITS > 1
+    v_texcoord1 = a_texcoord1;
+#endif
+#if NUM_UNITS > 2
+    v_texcoord2 = a_texcoord2;
+#endif
+#if NUM_UNITS > 3
+    v_texcoord3 = a_texcoord3;
+#endif
+#else
     vec4 eye = u_modelview * a_position;
     gl_Position = u_projection * eye;
 #if POINT_SNAP
@@ -136,4 +157,5 @@ void main() {
 #if NUM_UNITS > 3
     v_texcoord3 = UNIT_TEXCOORD(3, a_texcoord3, UNIT3_VERTEX_TEXGEN, !UNIT3_FRAGMENT);
 #endif
+#endif  // PIXELS
 }
