@@ -241,3 +241,43 @@ def test_alpha_test_and_clip_vertex_keys(mgl):
     v, f, names = link(mgl, vs, fs, StageKey(alpha_func=0x0201, clip_planes=0b101))
     assert "gl_ClipDistance[2]" in v.source and "gl_ClipDistance[1]" not in v.source
     assert "u_alpha_ref" in names and "a < r" in f.source
+
+
+def test_builtin_struct_types_constants_and_matrix_variants(mgl):
+    vs = """#version 120
+    uniform vec4 extra[gl_MaxLights];
+    void main() {
+        gl_LightSourceParameters light = gl_LightSource[1];
+        gl_MaterialParameters m = gl_BackMaterial;
+        vec4 eye = gl_ModelViewMatrixInverseTranspose * gl_Vertex + gl_ProjectionMatrixInverse[0]
+                 + gl_TextureMatrixTranspose[2] * gl_MultiTexCoord2 + gl_MultiTexCoord6;
+        float fog = (gl_Fog.end - abs(eye.z)) * gl_Fog.scale + gl_FogCoord;
+        gl_FrontColor = light.diffuse * m.diffuse + gl_LightModel.ambient + gl_BackLightProduct[1].ambient
+                      + gl_EyePlaneS[0] + gl_ObjectPlaneQ[1] + gl_TextureEnvColor[0] + extra[gl_MaxLights - 1]
+                      + gl_ClipPlane[0] * gl_NormalScale + vec4(gl_Point.size, gl_DepthRange.near, fog, 1.0)
+                      + gl_SecondaryColor;
+        gl_Position = ftransform();
+    }
+    """
+    v, _, names = link(mgl, vs, "void main() { gl_FragColor = gl_Color; }")
+    assert {"gl_LightSourceParameters", "gl_MaxLights", "gl_FogCoord", "gl_MultiTexCoord6"} <= v.builtins
+    assert "struct glenv_LightSourceParameters" in v.source and "const int glenv_MaxLights = 8;" in v.source
+    assert {"a_texcoord2", "a_texcoord6", "a_fog_coord", "a_secondary_color", "glenv_Fog.scale",
+            "glenv_BackLightProduct[1].ambient"} <= names
+
+
+def test_line_directives_and_extensions(mgl):
+    fs = "#version 110\n#extension GL_ARB_texture_rectangle : enable\n#line 41\nvoid main() {\n  gl_FragColor = 1;\n}\n"
+    f = translate(fs, FRAGMENT)
+    assert f.source.index("#extension GL_ARB_texture_rectangle") < f.source.index("#line 1\n")
+    with pytest.raises(moderngl.Error, match=r"0:43\(\d+\): error"):  # GLSL 1.10's #line names the next line 41 + 1
+        mgl.program(vertex_shader=translate(PASS_VS, VERTEX).source, fragment_shader=f.source)
+
+
+def test_user_names_shaped_like_glenv_interface_names_are_renamed(mgl):
+    vs = "uniform mat4 u_modelview; attribute vec4 a_position; varying vec4 v_color;\n" \
+         "void main() { v_color = a_position; gl_Position = u_modelview * a_position; }"
+    fs = "varying vec4 v_color; void main() { gl_FragColor = v_color; }"
+    v, f, names = link(mgl, vs, fs)
+    assert {"glenv_id_u_modelview", "glenv_id_a_position"} <= names and "a_position" not in names
+    assert user_name("glenv_id_u_modelview") == "u_modelview"
