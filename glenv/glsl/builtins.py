@@ -6,6 +6,7 @@ as glLight stored them, products of light and material colours, the texgen plane
 glTexGen stored them. Names are the translated ones (`glenv_LightSource[0].ambient`).
 """
 import math
+import re
 
 import numpy as np
 
@@ -30,6 +31,12 @@ def _variants(m, suffix):
         return m.T
     inverse = safe_inverse(m)
     return inverse if suffix == "Inverse" else inverse.T
+
+
+def _indices(used_elements, base):
+    if used_elements is None:
+        return range(MAX_LIGHTS)
+    return [i for i in used_elements.get(base, ()) if i < MAX_LIGHTS]
 
 
 def _material(state, front):
@@ -70,9 +77,24 @@ def _product(a, b):
     return tuple(float(x) * float(y) for x, y in zip(a, b))
 
 
-def values(state, uniforms):
+def elements(names):
+    """{struct array: the element indices the program reads} from its uniform names
+    ("glenv_LightSource[0].position" → LightSource: {0}), so values() computes only those."""
+    out = {}
+    for name in names:
+        match = _ELEMENT.match(name)
+        if match:
+            out.setdefault(match.group(1), set()).add(int(match.group(2)))
+    return {base: sorted(indices) for base, indices in out.items()}
+
+
+_ELEMENT = re.compile(r"glenv_(\w+)\[(\d+)\]\.")
+
+
+def values(state, uniforms, used_elements=None):
     """{translated uniform name: value} for the built-in uniforms `uniforms` (gl_ names).
 
+    `used_elements` (from elements()) limits arrays of structs to the elements read.
     Matrices come in math layout (the caller writes them column-major); arrays of structs
     are spelled per element and member, arrays of vectors and matrices as one stacked value,
     as moderngl lists them.
@@ -109,13 +131,14 @@ def values(state, uniforms):
             scene = np.add(material["emission"], _product(state.light_model_ambient, material["ambient"]))
             out[f"glenv_{side}LightModelProduct.sceneColor"] = (*scene[:3], material["diffuse"][3])
         if f"gl_{side}LightProduct" in need:
-            for i, light in enumerate(state.lights[:MAX_LIGHTS]):
+            for i in _indices(used_elements, f"{side}LightProduct"):
+                light = state.lights[i]
                 for member, attr in (("ambient", light.ambient), ("diffuse", light.diffuse),
                                      ("specular", light.specular)):
                     out[f"glenv_{side}LightProduct[{i}].{member}"] = _product(attr, material[member])
     if "gl_LightSource" in need:
-        for i, light in enumerate(state.lights[:MAX_LIGHTS]):
-            for member, value in _light(light).items():
+        for i in _indices(used_elements, "LightSource"):
+            for member, value in _light(state.lights[i]).items():
                 out[f"glenv_LightSource[{i}].{member}"] = value
     if "gl_LightModel" in need:
         out["glenv_LightModel.ambient"] = state.light_model_ambient

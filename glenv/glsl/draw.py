@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import enums as E
 from ..geometry import POINTS
-from .builtins import values as builtin_values
+from .builtins import elements as builtin_elements, values as builtin_values
 from .program import FRAGMENT, SAMPLER_TARGETS, VERTEX, variant_for_draw
 from .translate import MAX_TEXTURE_COORDS
 
@@ -38,9 +38,15 @@ def draw(renderer, state, batch, program):
         if variant.key.fixed_stage == "fragment":
             renderer._bind_units(state, fixed)
     present = mp.extra["uniforms"]
-    for name, value in builtin_values(state, variant.builtins).items():
+    if variant.elements is None:
+        variant.elements = builtin_elements(present)
+    written = variant.written  # a program keeps its uniforms: write only what changed
+    for name, value in builtin_values(state, variant.builtins, variant.elements).items():
         if name in present:
-            _write(mp[name], value)
+            data = _bytes(mp[name], value)
+            if written.get(name) != data:
+                mp[name].write(data)
+                written[name] = data
     if variant.key.stage_key.alpha_func and "u_alpha_ref" in present:
         mp["u_alpha_ref"].value = float(state.alpha_func[1])
     if variant.key.stage_key.point_snap:
@@ -118,9 +124,9 @@ def _current_attribute(state, program, name):
 _MATRIX_TYPES = (0x8B5A, 0x8B5B, 0x8B5C)  # GL_FLOAT_MAT2, 3, 4
 
 
-def _write(uniform, value):
+def _bytes(uniform, value):
     array = np.asarray(value, dtype=np.float64)
     if uniform.gl_type in _MATRIX_TYPES:  # math layout: GL reads columns
         array = np.swapaxes(array, -1, -2)
     data = array.astype(np.int32 if uniform.fmt[-1] == "i" else _F32).ravel()
-    uniform.write(data[:uniform.array_length * uniform.dimension].tobytes())
+    return data[:uniform.array_length * uniform.dimension].tobytes()

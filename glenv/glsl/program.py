@@ -40,6 +40,7 @@ class Shader:
         self.type = shader_type
         self.stage = STAGES[shader_type]
         self.source = ""
+        self.compiled_source = ""  # what the last glCompileShader compiled: what a link uses
         self.compiled = False
         self.log = ""
         self.delete_pending = False
@@ -111,6 +112,7 @@ class Program:
 
 def compile_shader(raw, shader):
     """glCompileShader: translate, then compile the translation with the driver for its log."""
+    shader.compiled_source = shader.source
     try:
         translation = translate(shader.source, shader.stage)
     except TranslationError as exc:
@@ -183,6 +185,8 @@ class Variant:
         self.attributes = {name: program[name] for name in names
                            if isinstance(program[name], _attribute_type())}
         self.values_version = -1
+        self.elements = None  # builtins.elements() of its uniforms, on first draw
+        self.written = {}  # built-in uniform -> the bytes last written
 
 
 def _uniform_type():
@@ -212,7 +216,7 @@ def link_program(mgl, cache, program):
         if not shaders[0].compiled:
             program.log = f"error: linking with uncompiled/unspecialized shader\n"
             return False
-    program.sources = {stage: shaders[0].source for stage, shaders in by_stage.items()}
+    program.sources = {stage: shaders[0].compiled_source for stage, shaders in by_stage.items()}
     if not program.sources:
         program.linked = True  # the compatibility profile links an empty program: fixed function
         return True
