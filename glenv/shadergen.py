@@ -242,6 +242,7 @@ class ProgramCache:
         self.mgl = mgl
         self.programs = {}
         self.feedback = {}  # (ShaderKey, varyings) -> vertex-only transform-feedback program
+        self.glsl = {}  # glenv.glsl: (user sources, StageKey, fixed ShaderKey) -> moderngl.Program
         self.compiled = 0
         self.hits = 0
         directory = shader_dir()
@@ -282,8 +283,9 @@ class ProgramCache:
         return {"programs": len(self.programs), "compiled": self.compiled, "hits": self.hits}
 
     def release(self):
-        for program in (*self.programs.values(), *self.feedback.values()):
+        for program in (*self.programs.values(), *self.feedback.values(), *self.glsl.values()):
             program.release()
         self.programs.clear()
         self.feedback.clear()
+        self.glsl.clear()
 

@@ -206,3 +206,23 @@ def test_active_uniforms_list_builtins_as_mesa_does():
     mesa, ours = comparison.oracle.records, comparison.glenv.records
     assert "gl_ModelViewProjectionMatrix 1 0x8b5c" in mesa["active"] and mesa["arr2"] == 2
     assert ours == mesa
+
+
+def test_equal_sources_share_one_compiled_program_with_their_own_values(ctx):
+    from glenv import gl
+    source = "uniform vec4 tint; void main() { gl_FragColor = tint; }"
+    first = S.compileProgram(S.compileShader(source, S.GL_FRAGMENT_SHADER))
+    compiled = dict(ctx.renderer.programs.glsl)
+    second = S.compileProgram(S.compileShader(source, S.GL_FRAGMENT_SHADER))
+    assert ctx.renderer.programs.glsl == compiled  # linking the same sources again compiles nothing
+    for program, tint in ((first, (1.0, 0.0, 0.0, 1.0)), (second, (0.0, 0.0, 1.0, 1.0))):
+        gl.glUseProgram(program)
+        gl.glUniform4fv(gl.glGetUniformLocation(program, "tint"), 1, tint)
+    for program, x in ((first, -1.0), (second, 0.0), (first, 0.5)):
+        gl.glUseProgram(program)
+        gl.glRectf(x, -1.0, x + 0.5, 1.0)
+    assert len(ctx.renderer.programs.glsl) <= len(compiled) + 1  # the draws' one variant, shared by both
+    row = ctx.read_pixels()[H // 2]
+    np.testing.assert_array_equal(row[W // 8][:3], (255, 0, 0))
+    np.testing.assert_array_equal(row[W // 2 + W // 8][:3], (0, 0, 255))
+    np.testing.assert_array_equal(row[W - W // 8][:3], (255, 0, 0))

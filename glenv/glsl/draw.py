@@ -40,7 +40,7 @@ def draw(renderer, state, batch, program):
     present = mp.extra["uniforms"]
     if variant.elements is None:
         variant.elements = builtin_elements(present)
-    written = variant.written  # a program keeps its uniforms: write only what changed
+    written = mp.extra["written"]  # a program keeps its uniforms: write only what changed
     for name, value in builtin_values(state, variant.builtins, variant.elements).items():
         if name in present:
             data = _bytes(mp[name], value)
@@ -53,14 +53,15 @@ def draw(renderer, state, batch, program):
         mp["u_viewport"].value = tuple(float(v) for v in state.viewport)
         if "u_point_size" in present:
             mp["u_point_size"].value = float(state.point_size)
-    if variant.values_version != program.values_version:
+    # equal sources share one compiled program: it holds the values of the GL program last drawn
+    if mp.extra["owner"] is not program or mp.extra["owner_version"] != program.values_version:
         for glsl, uniform in variant.user_uniforms.items():
             data = program.values.get(glsl)
             if data is not None:
                 count = uniform.array_length
                 dtype = np.int32 if uniform.fmt[-1] == "i" else _F32
                 uniform.write(np.ascontiguousarray(data[:count], dtype).tobytes())
-        variant.values_version = program.values_version
+        mp.extra["owner"], mp.extra["owner_version"] = program, program.values_version
     for glsl, uniform in variant.user_uniforms.items():
         target = SAMPLER_TARGETS.get(uniform.gl_type)
         if target is None:

@@ -105,9 +105,7 @@ class Program:
         return self.values[info.glsl][element]
 
     def release(self):
-        for variant in self.variants.values():
-            variant.program.release()
-        self.variants.clear()
+        self.variants.clear()  # their moderngl programs belong to the cache, shared by equal sources
 
 
 def compile_shader(raw, shader):
@@ -184,9 +182,7 @@ class Variant:
                               if is_user_name(name) and isinstance(program[name], _uniform_type())}
         self.attributes = {name: program[name] for name in names
                            if isinstance(program[name], _attribute_type())}
-        self.values_version = -1
         self.elements = None  # builtins.elements() of its uniforms, on first draw
-        self.written = {}  # built-in uniform -> the bytes last written
 
 
 def _uniform_type():
@@ -331,10 +327,16 @@ def build_variant(mgl, cache, program, stage_key, fixed):
     else:
         fixed = None
         vertex, fragment = translations[VERTEX].source, translations[FRAGMENT].source
-    moderngl_program = mgl.program(vertex_shader=vertex, fragment_shader=fragment)
+    shared = (tuple(sorted(program.sources.items())), stage_key, fixed)
+    moderngl_program = cache.glsl.get(shared)
+    if moderngl_program is None:
+        moderngl_program = mgl.program(vertex_shader=vertex, fragment_shader=fragment)
+        # owner: the GL program whose uniform values it holds; written: built-ins' last bytes
+        moderngl_program.extra = {"uniforms": {name for name in moderngl_program}, "key": fixed,
+                                  "owner": None, "owner_version": -1, "written": {}}
+        cache.glsl[shared] = moderngl_program
     key = VariantKey(program.name, program.link_count, stage_key, fixed, fixed_stage,
                      tuple(sorted(set().union(*(t.builtins for t in translations.values())))))
-    moderngl_program.extra = {"uniforms": {name for name in moderngl_program}, "key": fixed}
     variant = Variant(moderngl_program, key, translations)
     return variant
 
