@@ -67,7 +67,8 @@ class GpuBatch:
 
     def vao(self, program, feeds=None):
         """`feeds`: attribute name -> source name where they differ (a GLSL program's generic attributes)."""
-        vao = self.vaos.get(program.glo)
+        key = program.glo if feeds is None else (program.glo, tuple(feeds.items()))
+        vao = self.vaos.get(key)
         if vao is None:
             used = program.extra["uniforms"]
             if feeds is None:
@@ -75,7 +76,7 @@ class GpuBatch:
             content = [(*self._buffer(source), name) for name, source in feeds.items()]
             content = [(buffer, f"{size}f", name) for buffer, size, name in content]
             vao = self.mgl.vertex_array(program, content, index_buffer=self.index, index_element_size=4)
-            self.vaos[program.glo] = vao
+            self.vaos[key] = vao
         return vao
 
     def release(self):

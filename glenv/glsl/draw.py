@@ -5,13 +5,16 @@ textures its samplers read, and the vertex attributes it declares.
 Called by the renderer (which owns raster state and the batches' buffers); this module never
 imports the renderer.
 """
+from dataclasses import replace
+
 import numpy as np
 
 from .. import enums as E
 from ..geometry import POINTS
+from ..shadergen import key_of
 from .builtins import elements as builtin_elements, values as builtin_values
 from .program import FRAGMENT, SAMPLER_TARGETS, VERTEX, variant_for_draw
-from .translate import MAX_TEXTURE_COORDS
+from .translate import MAX_TEXTURE_COORDS, user_name
 
 _F32 = np.float32
 # built-in attributes with no array in a batch: their current values (GL's defaults)
@@ -24,8 +27,6 @@ def draw(renderer, state, batch, program):
     stages = program.sources
     ff_key = None
     if VERTEX not in stages or FRAGMENT not in stages:
-        from ..shadergen import key_of
-        from dataclasses import replace
         ff_key = key_of(state, ctx.textures, ctx.texgen)
         if batch.kind == POINTS and VERTEX not in stages:
             ff_key = replace(ff_key, point_snap=True)
@@ -96,7 +97,6 @@ def draw(renderer, state, batch, program):
 
 def _feeds(variant, program, gpu):
     """attribute name in the program -> the batch source that feeds it."""
-    from .translate import user_name
     feeds = {}
     for name in variant.attributes:
         if name in gpu.sources:
@@ -111,7 +111,6 @@ def _feeds(variant, program, gpu):
 
 
 def _current_attribute(state, program, name):
-    from .translate import user_name
     if name in _DEFAULTS:
         if name.startswith("a_texcoord"):
             unit = int(name[len("a_texcoord"):])
