@@ -484,3 +484,29 @@ def test_lists_with_attributes_two_side_point_size_and_alpha_test():
         glDisable(GL_ALPHA_TEST)
         glUseProgram(0)
     """, "attributes-lists-two-side")
+
+
+def test_user_clip_planes_under_programs():
+    # Mesa clips a user vertex shader's output against gl_ClipVertex, or gl_Position when the
+    # shader does not write it; a fragment-only program keeps fixed function's clipping
+    run("""
+        glMatrixMode(GL_PROJECTION); glLoadIdentity(); glOrtho(-2, 2, -2, 2, -2, 2)
+        glMatrixMode(GL_MODELVIEW); glLoadIdentity(); glTranslatef(0.5, 0, 0); glScalef(0.5, 1, 1)
+        glClipPlane(GL_CLIP_PLANE0, (1.0, 0.0, 0.0, 0.0))
+        glClipPlane(GL_CLIP_PLANE2, (0.2, 1.0, 0.0, 0.3))
+        glEnable(GL_CLIP_PLANE0)
+        glEnable(GL_CLIP_PLANE2)
+        plain = program('void main() { gl_FrontColor = vec4(1.0, 0.5, 0.0, 1.0); gl_Position = ftransform(); }')
+        clip_vertex = program('''void main() {
+            gl_FrontColor = vec4(0.0, 0.5, 1.0, 1.0);
+            gl_ClipVertex = gl_ModelViewMatrix * gl_Vertex;
+            gl_Position = ftransform();
+        }''')
+        fragment = program(None, 'void main() { gl_FragColor = vec4(0.3, 1.0, 0.3, 1.0); }')
+        for y, p in ((-1.9, plain), (-0.9, clip_vertex), (0.1, fragment), (1.1, 0)):
+            glUseProgram(p)
+            glBegin(GL_QUADS)
+            glVertex2f(-3, y); glVertex2f(3, y); glVertex2f(3, y + 0.8); glVertex2f(-3, y + 0.8)
+            glEnd()
+        glUseProgram(0)
+    """, "clip-planes")

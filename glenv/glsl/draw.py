@@ -34,6 +34,8 @@ def draw(renderer, state, batch, program):
     mp = variant.program
     renderer.apply_draw_state(state)
     fixed = variant.key.fixed
+    # user clip planes: written by the user's vertex stage (StageKey) or by ff.vert (its key)
+    renderer._apply_clip_planes(variant.key.stage_key.clip_planes if VERTEX in stages else fixed.clip_planes)
     if fixed is not None:
         renderer._set_uniforms(state, fixed, mp)
         if variant.key.fixed_stage == "fragment":

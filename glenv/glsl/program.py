@@ -285,7 +285,7 @@ def fixed_fragment_key(key, two_side):
                   for u in key.units)
     return replace(key, lights=None, local_viewer=False, two_side=two_side, color_material=0,
                    color_material_sides=0, normal_mode=0, flat_lit=False, fragment_lighting=False,
-                   units=units, point_snap=False, shininess_zero=False)
+                   units=units, point_snap=False, shininess_zero=False, clip_planes=0)
 
 
 def fixed_vertex_key(key, state, translation):

@@ -493,13 +493,16 @@ class _Rewriter:
                     head.append(f"out vec4 v_texcoord{i};")
                     epilogue.append(f"    v_texcoord{i} = glenv_TexCoord[{i}];")
                     outputs.add(f"v_texcoord{i}")
-            if "gl_ClipVertex" in used and self.key.clip_planes:
+            if self.key.clip_planes:
+                # the enabled user planes (eye space) against gl_ClipVertex, or, as Mesa does
+                # when the shader does not write it, against gl_Position
                 self.used.add("gl_ClipPlane")
                 if "uniform vec4 glenv_ClipPlane" not in "\n".join(head):
                     head.append(f"uniform vec4 glenv_ClipPlane[{MAX_CLIP_PLANES}];")
+                vertex_in = "glenv_ClipVertex" if "gl_ClipVertex" in used else "gl_Position"
                 for i in range(MAX_CLIP_PLANES):
                     if self.key.clip_planes >> i & 1:
-                        epilogue.append(f"    gl_ClipDistance[{i}] = dot(glenv_ClipVertex, glenv_ClipPlane[{i}]);")
+                        epilogue.append(f"    gl_ClipDistance[{i}] = dot({vertex_in}, glenv_ClipPlane[{i}]);")
             if self.key.point_snap:
                 # legacy points are squares centred at floor(xw) + 1/2 for odd sizes and at
                 # floor(xw + 1/2) for even ones (ff.vert's POINT_SNAP, with the shader's size)
@@ -563,7 +566,7 @@ class _Rewriter:
         return Translation(
             source="\n".join(head) + "\n" + body + "\n" + "\n".join(main),
             stage=self.stage, version=self.version,
-            uniforms=frozenset(used & set(UNIFORMS)),
+            uniforms=frozenset(self.used & set(UNIFORMS)),
             attributes=frozenset(used & set(ATTRIBUTES)) if vertex else frozenset(),
             texcoords=texcoords, outputs=frozenset(outputs),
             builtins=frozenset(n for n in used if n.startswith("gl_")),
