@@ -226,3 +226,37 @@ def test_equal_sources_share_one_compiled_program_with_their_own_values(ctx):
     np.testing.assert_array_equal(row[W // 8][:3], (255, 0, 0))
     np.testing.assert_array_equal(row[W // 2 + W // 8][:3], (0, 0, 255))
     np.testing.assert_array_equal(row[W - W // 8][:3], (255, 0, 0))
+
+
+VERTEX_ATTRIB_QUERIES = '''
+import numpy as np
+from OpenGL.GL import *
+
+def draw():
+    glVertexAttrib3f(3, 0.5, 0.25, 2.0)
+    data = np.zeros(12, np.uint8)
+    glVertexAttribPointer(3, 3, GL_UNSIGNED_BYTE, GL_TRUE, 4, data)
+    glEnableVertexAttribArray(3)
+    for index, pname in ((3, GL_CURRENT_VERTEX_ATTRIB), (3, GL_VERTEX_ATTRIB_ARRAY_ENABLED),
+                         (3, GL_VERTEX_ATTRIB_ARRAY_SIZE), (3, GL_VERTEX_ATTRIB_ARRAY_STRIDE),
+                         (3, GL_VERTEX_ATTRIB_ARRAY_TYPE), (3, GL_VERTEX_ATTRIB_ARRAY_NORMALIZED),
+                         (4, GL_VERTEX_ATTRIB_ARRAY_SIZE), (4, GL_CURRENT_VERTEX_ATTRIB),
+                         (0, GL_CURRENT_VERTEX_ATTRIB), (3, GL_TEXTURE_2D), (20, GL_VERTEX_ATTRIB_ARRAY_SIZE)):
+        out = np.zeros(4, np.float32)
+        try:
+            value = glGetVertexAttribfv(index, pname, out)
+            record(f'{index}-{pname:#x}', np.asarray(value, dtype=np.float64).ravel().tolist())
+        except GLError as exc:
+            record(f'{index}-{pname:#x}', exc.err)
+    glClearColor(0.1, 0.2, 0.3, 1.0)
+    glClear(GL_COLOR_BUFFER_BIT)
+'''
+
+
+@pytest.mark.usefixtures("needs_oracle")
+def test_vertex_attribute_queries_match_mesa():
+    comparison = O.compare_programs(VERTEX_ATTRIB_QUERIES, W, H)
+    comparison.assert_close(name="glsl-api-attrib-queries")
+    mesa, ours = comparison.oracle.records, comparison.glenv.records
+    assert mesa["0-0x8626"] == 0x0502 and mesa["3-0x8625"][0] == 0x1401
+    assert ours == mesa

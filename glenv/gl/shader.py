@@ -690,3 +690,61 @@ def glGetInfoLogARB(obj, *unused):
 @_export
 def glGetAttachedObjectsARB(containerObj, *unused):
     return glGetAttachedShaders(containerObj)
+
+
+def _attrib_queries():
+    def array_field(field, default):
+        def query(ctx, index):
+            array = ctx.client_arrays.get(("generic", index))
+            if array is None:
+                return default
+            if field == "type":
+                from .arrays import _TYPES
+                return next(t for t, d in _TYPES.items() if np.dtype(d) == np.dtype(array.dtype))
+            return getattr(array, field)
+        return query
+    return {
+        E.GL_CURRENT_VERTEX_ATTRIB: lambda ctx, index: ctx.state.vertex_attribs.get(index, (0.0, 0.0, 0.0, 1.0)),
+        E.GL_VERTEX_ATTRIB_ARRAY_ENABLED: lambda ctx, index: int(("generic", index) in ctx.client_enables),
+        E.GL_VERTEX_ATTRIB_ARRAY_SIZE: array_field("size", 4),
+        E.GL_VERTEX_ATTRIB_ARRAY_STRIDE: array_field("stride", 0),
+        E.GL_VERTEX_ATTRIB_ARRAY_TYPE: array_field("type", E.GL_FLOAT),
+        E.GL_VERTEX_ATTRIB_ARRAY_NORMALIZED: lambda ctx, index: int(getattr(ctx, "generic_normalized", {})
+                                                                    .get(index, False)),
+    }
+
+
+_ATTRIB_QUERIES = _attrib_queries()
+
+
+def _get_vertex_attrib(index, pname, params, dtype, function):
+    ctx = current()
+    index = _attrib_index(index, function)
+    query = _ATTRIB_QUERIES.get(int(pname))
+    if query is None:
+        _fail(E.GL_INVALID_ENUM, function, f"{int(pname):#x} is not a vertex attribute parameter")
+    if index == 0 and int(pname) == E.GL_CURRENT_VERTEX_ATTRIB:
+        _fail(E.GL_INVALID_OPERATION, function, "generic attribute 0 has no current value (it is the vertex)")
+    value = np.asarray(query(ctx, index), dtype=dtype)
+    if params is not None:  # PyOpenGL fills the caller's array and returns it
+        _out(value, params)
+        return params
+    return value if value.size > 1 else value.reshape(-1)[0].item()
+
+
+@_export
+@_entry
+def glGetVertexAttribfv(index, pname, params=None):
+    return _get_vertex_attrib(index, pname, params, np.float32, "glGetVertexAttribfv")
+
+
+@_export
+@_entry
+def glGetVertexAttribiv(index, pname, params=None):
+    return _get_vertex_attrib(index, pname, params, np.int32, "glGetVertexAttribiv")
+
+
+@_export
+@_entry
+def glGetVertexAttribdv(index, pname, params=None):
+    return _get_vertex_attrib(index, pname, params, np.float64, "glGetVertexAttribdv")
