@@ -14,7 +14,7 @@ import numpy as np
 
 from . import enums as E
 from .geometry import LINES, POINTS, TRIANGLES
-from .glsl.draw import draw as glsl_draw
+from .glsl.draw import draw as glsl_draw, raster_position as glsl_raster_position
 from .matrix import safe_inverse
 from .shadergen import ProgramCache, key_of
 from .state import MAX_TEXTURE_UNITS
@@ -369,6 +369,11 @@ class Renderer:
         it through the vertex program: (clip coordinates, lit front colour, per unit the texcoords
         after texgen and the texture matrix, the raster distance)."""
         self.context.check_usable()
+        program = self.context.glsl_objects.objects.get(state.program) if state.program else None
+        if program is not None and "vertex" in program.sources:
+            clip, color, texcoords = glsl_raster_position(self, state, position, program)
+            eye = np.asarray(state.modelview.top, np.float64) @ np.asarray(position, np.float64)
+            return clip, color, texcoords, float(np.linalg.norm(eye[:3]))
         key = key_of(state, self.context.textures, "vertex")
         key = replace(key, flat_lit=False, fragment_lighting=False, point_snap=False,
                       units=tuple(replace(unit, fragment=False, affine=False) for unit in key.units))

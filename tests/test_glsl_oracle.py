@@ -510,3 +510,28 @@ def test_user_clip_planes_under_programs():
             glEnd()
         glUseProgram(0)
     """, "clip-planes")
+
+
+def test_raster_position_through_the_vertex_shader():
+    run("""
+        glMatrixMode(GL_PROJECTION); glLoadIdentity(); glMatrixMode(GL_MODELVIEW); glLoadIdentity()
+        p = program('''
+            uniform vec2 shift;
+            void main() {
+                gl_FrontColor = vec4(0.2, 0.9, 0.4, 1.0) * gl_Color;
+                gl_TexCoord[0] = gl_MultiTexCoord0 * 2.0;
+                gl_Position = ftransform() + vec4(shift, 0.0, 0.0);
+            }''')
+        glUseProgram(p)
+        glUniform2f(glGetUniformLocation(p, 'shift'), 0.25, -0.125)
+        glColor3f(1.0, 0.5, 1.0)
+        glTexCoord2f(0.25, 0.5)
+        glRasterPos2f(-0.5, 0.25)
+        record('position', glGetFloatv(GL_CURRENT_RASTER_POSITION))
+        record('color', glGetFloatv(GL_CURRENT_RASTER_COLOR))
+        record('texcoords', glGetFloatv(GL_CURRENT_RASTER_TEXTURE_COORDS))
+        record('valid', glGetBooleanv(GL_CURRENT_RASTER_POSITION_VALID))
+        glUseProgram(0)
+        pattern = np.full((16, 4), 0xA5, dtype=np.uint8)
+        glBitmap(32, 16, 0, 0, 0, 0, pattern)
+    """, "raster-position")

@@ -7,6 +7,7 @@ imports the renderer.
 """
 from dataclasses import replace
 
+import moderngl
 import numpy as np
 
 from .. import enums as E
@@ -14,7 +15,8 @@ from ..geometry import POINTS
 from ..shadergen import key_of
 from .builtins import elements as builtin_elements, values as builtin_values
 from .program import FRAGMENT, SAMPLER_TARGETS, VERTEX, variant_for_draw
-from .translate import MAX_TEXTURE_COORDS, user_name
+from .translate import StageKey
+from .translate import MAX_TEXTURE_COORDS, translated, user_name
 
 _F32 = np.float32
 # built-in attributes with no array in a batch: their current values (GL's defaults)
@@ -132,3 +134,49 @@ def _bytes(uniform, value):
         array = np.swapaxes(array, -1, -2)
     data = array.astype(np.int32 if uniform.fmt[-1] == "i" else _F32).ravel()
     return data[:uniform.array_length * uniform.dimension].tobytes()
+
+
+def raster_position(renderer, state, position, program):
+    """glRasterPos through the user's vertex shader (GL 2.x: the raster position is a vertex
+    the program transforms): (clip coordinates, front colour, texcoords per unit) by transform
+    feedback of the translation, whose unwritten outputs keep GL's current values."""
+    translation = translated(program.sources[VERTEX], VERTEX, StageKey())
+    units = len(state.texcoords)
+    wanted = ["gl_Position"] + [name for name in ["v_color"] + [f"v_texcoord{i}" for i in range(units)]
+                                if name in translation.outputs]
+    cache = renderer.programs.feedback
+    key = ("glsl", translation.source, tuple(wanted))
+    mp = cache.get(key)
+    if mp is None:
+        mp = cache[key] = renderer.mgl.program(vertex_shader=translation.source, varyings=wanted)
+    names = {name for name in mp}
+    for name, value in builtin_values(state, translation.uniforms).items():
+        if name in names:
+            mp[name].write(_bytes(mp[name], value))
+    for glsl, data in program.values.items():
+        if glsl in names:
+            uniform = mp[glsl]
+            dtype = np.int32 if uniform.fmt[-1] == "i" else _F32
+            uniform.write(np.ascontiguousarray(data[:uniform.array_length], dtype).tobytes())
+    inputs = {"a_position": position, "a_normal": state.normal, "a_color": state.color,
+              **{f"a_texcoord{i}": state.texcoords[i] for i in range(units)}}
+    buffers = [(renderer.mgl.buffer(np.asarray(value, _F32).tobytes()), f"{len(value)}f", name)
+               for name, value in inputs.items() if name in names]
+    vao = renderer.mgl.vertex_array(mp, buffers)
+    for name in names:
+        member = mp[name]
+        if isinstance(member, moderngl.Attribute) and not any(name == b[2] for b in buffers):
+            renderer.raw.glVertexAttrib4f(member.location, *_current_attribute(state, program, name))
+    out = renderer.mgl.buffer(reserve=4 * 4 * len(wanted))
+    try:
+        vao.transform(out, moderngl.POINTS, vertices=1)
+        data = np.frombuffer(out.read(), _F32).astype(np.float64)
+    finally:
+        for item in (vao, out, *(buffer for buffer, _, _ in buffers)):
+            item.release()
+    values = {name: data[4 * i:4 * i + 4] for i, name in enumerate(wanted)}
+    clip = values["gl_Position"]
+    color = tuple(float(c) for c in np.clip(values.get("v_color", state.color), 0.0, 1.0))
+    texcoords = tuple(tuple(float(c) for c in values.get(f"v_texcoord{i}", state.texcoords[i]))
+                      for i in range(units))
+    return clip, color, texcoords
