@@ -535,3 +535,75 @@ def test_raster_position_through_the_vertex_shader():
         pattern = np.full((16, 4), 0xA5, dtype=np.uint8)
         glBitmap(32, 16, 0, 0, 0, 0, pattern)
     """, "raster-position")
+
+
+BUILTIN_EXPRESSIONS = [
+    "gl_ModelViewMatrix[3] * 0.5 + 0.5", "gl_ProjectionMatrix[0] * 0.4 + 0.3",
+    "gl_ModelViewProjectionMatrix[1] * 0.3 + 0.5", "gl_ModelViewMatrixInverse[3] * 0.2 + 0.5",
+    "gl_ModelViewMatrixTranspose[0] * 0.5 + 0.5", "gl_ModelViewMatrixInverseTranspose[1] * 0.5 + 0.5",
+    "vec4(gl_NormalMatrix[0] * 0.5 + 0.5, gl_NormalScale * 0.5)", "gl_TextureMatrix[1][3] * 0.5 + 0.5",
+    "gl_TextureMatrixInverse[1][0] * 0.5 + 0.5", "gl_LightSource[1].position * 0.1 + 0.5",
+    "gl_LightSource[1].halfVector * 0.5 + 0.5", "vec4(gl_LightSource[1].spotDirection * 0.5 + 0.5, 1.0)",
+    "vec4(gl_LightSource[1].spotExponent / 64.0, gl_LightSource[1].spotCutoff / 180.0,"
+    " gl_LightSource[1].spotCosCutoff, 1.0)",
+    "vec4(gl_LightSource[1].constantAttenuation, gl_LightSource[1].linearAttenuation,"
+    " gl_LightSource[1].quadraticAttenuation, 1.0) * 0.5",
+    "gl_LightSource[0].diffuse * 0.5 + gl_LightSource[1].ambient", "gl_LightModel.ambient",
+    "gl_FrontLightModelProduct.sceneColor", "gl_BackLightModelProduct.sceneColor",
+    "gl_FrontLightProduct[1].diffuse + gl_FrontLightProduct[1].specular * 0.5",
+    "gl_BackLightProduct[0].ambient * 2.0", "gl_FrontMaterial.emission + vec4(gl_FrontMaterial.shininess / 128.0)",
+    "gl_BackMaterial.diffuse", "vec4(gl_Fog.density, gl_Fog.start / 10.0, gl_Fog.end / 10.0, gl_Fog.scale)",
+    "gl_Fog.color", "gl_EyePlaneS[0] * 0.5 + 0.5", "gl_ObjectPlaneT[1] * 0.5 + 0.5", "gl_TextureEnvColor[1]",
+    "gl_ClipPlane[1] * 0.5 + 0.5", "vec4(gl_Point.size / 16.0, gl_DepthRange.near, gl_DepthRange.far, 1.0)",
+]
+
+
+def test_builtin_uniform_values_match_mesa():
+    exprs = repr(BUILTIN_EXPRESSIONS)
+    run(f"""
+        glMatrixMode(GL_TEXTURE); glActiveTexture(GL_TEXTURE1); glTranslatef(0.2, -0.3, 0.1); glRotatef(30, 0, 0, 1)
+        glActiveTexture(GL_TEXTURE0)
+        glMatrixMode(GL_PROJECTION); glLoadIdentity(); glFrustum(-0.8, 0.6, -0.5, 0.7, 1.0, 10.0)
+        glMatrixMode(GL_MODELVIEW); glLoadIdentity(); glTranslatef(0.1, -0.2, -3.0); glRotatef(20, 1, 1, 0); glScalef(1.0, 1.5, 0.8)
+        glLightfv(GL_LIGHT1, GL_POSITION, (1.0, 2.0, 3.0, 1.0))
+        glLightfv(GL_LIGHT1, GL_AMBIENT, (0.1, 0.2, 0.3, 1.0))
+        glLightfv(GL_LIGHT1, GL_DIFFUSE, (0.5, 0.6, 0.7, 1.0))
+        glLightfv(GL_LIGHT1, GL_SPECULAR, (0.3, 0.2, 0.1, 1.0))
+        glLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, (0.0, -1.0, -1.0))
+        glLightf(GL_LIGHT1, GL_SPOT_EXPONENT, 12.0)
+        glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 40.0)
+        glLightf(GL_LIGHT1, GL_LINEAR_ATTENUATION, 0.5)
+        glLightf(GL_LIGHT1, GL_QUADRATIC_ATTENUATION, 0.25)
+        glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (0.3, 0.2, 0.1, 1.0))
+        glMaterialfv(GL_FRONT, GL_EMISSION, (0.1, 0.0, 0.2, 1.0))
+        glMaterialfv(GL_BACK, GL_DIFFUSE, (0.2, 0.7, 0.3, 0.5))
+        glMaterialfv(GL_FRONT, GL_SPECULAR, (0.6, 0.5, 0.4, 1.0))
+        glMaterialf(GL_FRONT, GL_SHININESS, 42.0)
+        glFogf(GL_FOG_DENSITY, 0.7); glFogf(GL_FOG_START, 2.0); glFogf(GL_FOG_END, 7.0)
+        glFogfv(GL_FOG_COLOR, (0.4, 0.5, 0.6, 1.0))
+        glTexGenfv(GL_S, GL_EYE_PLANE, (0.5, -0.25, 0.1, 0.3))
+        glActiveTexture(GL_TEXTURE1)
+        glTexGenfv(GL_T, GL_OBJECT_PLANE, (-0.2, 0.4, 0.6, -0.1))
+        glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, (0.9, 0.1, 0.5, 0.7))
+        glActiveTexture(GL_TEXTURE0)
+        glClipPlane(GL_CLIP_PLANE1, (0.3, -0.6, 0.2, 0.4))
+        glPointSize(5.0)
+        glDepthRange(0.1, 0.8)
+        glColorMaterial(GL_BACK, GL_AMBIENT)  # before the enable: Mesa applies an enable lazily, at the next draw
+        glEnable(GL_COLOR_MATERIAL)
+        glColor4f(0.6, 0.3, 0.9, 1.0)
+        expressions = {exprs}
+        glMatrixMode(GL_MODELVIEW); glPushMatrix()
+        programs = [program(
+            'varying vec4 c; void main() {{ c = clamp(' + e + ', 0.0, 1.0); gl_Position = gl_Vertex; }}',
+            'varying vec4 c; void main() {{ gl_FragColor = vec4(c.rgb, 1.0) * 0.5 + vec4(0.0, 0.0, c.a * 0.5, 0.5); }}')
+            for e in expressions]
+        for i, p in enumerate(programs):
+            glUseProgram(p)
+            x, y = -1.0 + 2.0 * (i % 6) / 6.0, -1.0 + 2.0 * (i // 6) / 5.0
+            glBegin(GL_QUADS)
+            glVertex2f(x, y); glVertex2f(x + 0.3, y); glVertex2f(x + 0.3, y + 0.35); glVertex2f(x, y + 0.35)
+            glEnd()
+        glUseProgram(0)
+        glPopMatrix()
+    """, "builtin-values")
