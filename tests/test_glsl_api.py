@@ -260,3 +260,42 @@ def test_vertex_attribute_queries_match_mesa():
     mesa, ours = comparison.oracle.records, comparison.glenv.records
     assert mesa["0-0x8626"] == 0x0502 and mesa["3-0x8625"][0] == 0x1401
     assert ours == mesa
+
+
+MESSAGES = r'''
+from OpenGL.GL import *
+
+import re
+
+def compile_one(name, kind, source, columns=True):
+    s = glCreateShader(kind)
+    glShaderSource(s, source)
+    glCompileShader(s)
+    log = glGetShaderInfoLog(s)
+    log = log.decode() if isinstance(log, bytes) else log
+    first = log.splitlines()[0] if log else ''
+    if not columns:  # glenv's renamed built-ins move columns; lines stay the user's
+        first = re.sub(r"^0:(\d+)\(\d+\)", r"0:\1", first)
+    record(name, (int(glGetShaderiv(s, GL_COMPILE_STATUS)), first))
+
+def draw():
+    compile_one('attribute', GL_FRAGMENT_SHADER, 'attribute vec3 x;\nvoid main() { gl_FragColor = vec4(x, 1.0); }')
+    compile_one('both', GL_FRAGMENT_SHADER, 'void main() {\n gl_FragColor = vec4(1.0);\n gl_FragData[0] = vec4(0.0); }')
+    compile_one('v130', GL_VERTEX_SHADER, '#version 130\nin vec3 t;\nvoid main() { gl_Position = ftransform() + vec4(t, 0.0); }')
+    compile_one('ftransform', GL_FRAGMENT_SHADER, 'void main() { gl_FragColor = ftransform(); }')
+    compile_one('texcoord', GL_FRAGMENT_SHADER, 'void main() { gl_FragColor = gl_TexCoord[9]; }')
+    compile_one('comment', GL_VERTEX_SHADER, 'void main() { /* open')
+    compile_one('glenv_name', GL_VERTEX_SHADER, 'float glenv_x;\nvoid main() { gl_Position = ftransform(); }')
+    compile_one('undeclared', GL_VERTEX_SHADER, 'void main() {\n  gl_Position = ftransform() * scale;\n}', False)
+    glClearColor(0.3, 0.2, 0.1, 1.0)
+    glClear(GL_COLOR_BUFFER_BIT)
+'''
+
+
+@pytest.mark.usefixtures("needs_oracle")
+def test_compile_messages_match_mesa():
+    comparison = O.compare_programs(MESSAGES, W, H)
+    comparison.assert_close(name="glsl-api-messages")
+    mesa, ours = comparison.oracle.records, comparison.glenv.records
+    assert mesa["v130"][0] == 1 and mesa["comment"][0] == 0
+    assert ours == mesa

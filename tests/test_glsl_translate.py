@@ -216,18 +216,21 @@ def test_errors_name_the_users_lines(mgl):
 
 
 @pytest.mark.parametrize("source, stage, match", [
-    ("attribute vec3 x;\nvoid main() { gl_FragColor = vec4(x, 1.0); }", FRAGMENT, r"0:1\(1\): error: `attribute'"),
-    ("void main() {\n gl_FragColor = vec4(1.0);\n gl_FragData[0] = vec4(0.0); }", FRAGMENT, "both"),
-    ("#version 130\nvoid main() {}", VERTEX, "GLSL 130 is not supported"),
-    ("float glenv_x;\nvoid main() {}", VERTEX, "reserved by glenv"),
-    ("void main() { /* open", VERTEX, "unterminated comment"),
-    ("void main() { gl_FragColor = gl_TexCoord[9]; }", FRAGMENT, "out of range"),
+    ("attribute vec3 x;\nvoid main() { gl_FragColor = vec4(x, 1.0); }", FRAGMENT,
+     r"0:1\(1\): error: `attribute' variables may not be declared in the fragment shader"),
+    ("void main() {\n gl_FragColor = vec4(1.0);\n gl_FragData[0] = vec4(0.0); }", FRAGMENT,
+     r"0:0\(0\): error: fragment shader writes to both `gl_FragColor' and `gl_FragData'"),
+    ("#version 150 es\nvoid main() {}", VERTEX, "GLSL 150 es is not supported"),
+    ("void main() { /* open", VERTEX, r"0:1\(17\): preprocessor error: Unterminated comment"),
+    ("void main() { gl_FragColor = gl_TexCoord[9]; }", FRAGMENT,
+     r"`gl_TexCoord' array size cannot be larger than gl_MaxTextureCoords \(8\)"),
+    ("void main() { gl_FragColor = ftransform(); }", FRAGMENT, "no function with name 'ftransform'"),
 ])
 def test_refusals_name_the_case(source, stage, match):
     with pytest.raises(TranslationError) as info:
         translate(source, stage)
     assert re.search(match, info.value.log)
-    assert info.value.log.startswith(f"0:{info.value.line}({info.value.column}): error: ")
+    assert info.value.log.startswith(f"0:{info.value.line}({info.value.column}): ")
 
 
 def test_core_shaders_pass_through():
@@ -281,3 +284,22 @@ def test_user_names_shaped_like_glenv_interface_names_are_renamed(mgl):
     v, f, names = link(mgl, vs, fs)
     assert {"glenv_id_u_modelview", "glenv_id_a_position"} <= names and "a_position" not in names
     assert user_name("glenv_id_u_modelview") == "u_modelview"
+
+
+def test_glsl_130_and_glenv_shaped_names(mgl):
+    vs = """#version 130
+    in vec3 tangent;
+    out vec3 t;
+    float glenv_x = 1.0;
+    void main() { t = tangent * glenv_x; gl_Position = ftransform(); }
+    """
+    fs = """#version 130
+    uniform sampler2D image;
+    in vec3 t;
+    out vec4 colour;
+    void main() { colour = texture(image, t.xy) + gl_Color; }
+    """
+    v, f, names = link(mgl, vs, fs)
+    assert "glenv_id_glenv_x" in v.source and user_name("glenv_id_glenv_x") == "glenv_x"
+    assert "texture(image, t.xy)" in f.source and "glenv_FragColor" not in f.source
+    assert {"tangent", "image"} <= names

@@ -64,6 +64,13 @@ texelFetchOffset textureSize round roundEven trunc sinh cosh tanh asinh acosh at
 floatBitsToInt floatBitsToUint intBitsToFloat uintBitsToFloat determinant inverse packUnorm2x16
 """.split())
 
+# of those, the ones GLSL 1.30 did not have yet (a 1.30 shader uses the others as GLSL 1.30 does)
+_RESERVED_AFTER_130 = frozenset("""
+layout patch sample subroutine resource samplerBuffer isamplerBuffer usamplerBuffer sampler2DMS isampler2DMS
+usampler2DMS sampler2DMSArray isampler2DMSArray usampler2DMSArray isampler2DRect usampler2DRect
+determinant inverse floatBitsToInt floatBitsToUint intBitsToFloat uintBitsToFloat packUnorm2x16
+""".split())
+
 # glenv's own interface names (ff.vert / ff.frag attributes, varyings, uniforms): a user
 # identifier of that shape is renamed so the two can link in one program.
 _INTERNAL = re.compile(r"(a|v|u)_\w+|out_color\Z")
@@ -154,13 +161,13 @@ _ALPHA_TESTS = {0x0200: "false", 0x0201: "a < r", 0x0202: "a == r", 0x0203: "a <
 class TranslationError(Exception):
     """A shader this translator cannot (or GLSL does not) accept; `log` reads like Mesa's."""
 
-    def __init__(self, message, line=1, column=1):
+    def __init__(self, message, line=1, column=1, kind="error"):
         super().__init__(message)
-        self.message, self.line, self.column = message, line, column
+        self.message, self.line, self.column, self.kind = message, line, column, kind
 
     @property
     def log(self):
-        return f"0:{self.line}({self.column}): error: {self.message}\n"
+        return f"0:{self.line}({self.column}): {self.kind}: {self.message}\n"
 
 
 @dataclass(frozen=True)
@@ -192,16 +199,19 @@ class Translation:
 
 def user_name(name):
     """The user's spelling of an active uniform / attribute name of a translated program."""
-    return name.replace(RENAMED, "")
+    return re.sub(r"\b" + RENAMED, "", name)  # once per identifier: glenv_id_glenv_x is glenv_x
 
 
-def glsl_name(name):
+def glsl_name(name, version=110):
     """The translated spelling of a user's uniform / attribute name (inverse of user_name)."""
-    return re.sub(r"[A-Za-z_]\w*", lambda m: _renamed(m.group()), name)
+    return re.sub(r"[A-Za-z_]\w*", lambda m: _renamed(m.group(), version), name)
 
 
-def _renamed(word):
-    return RENAMED + word if (word in _RESERVED_330 or _INTERNAL.match(word)) else word
+def _renamed(word, version=110):
+    reserved = _RESERVED_330 if version < 130 else _RESERVED_AFTER_130
+    if word in reserved or _INTERNAL.match(word) or word.startswith("glenv_"):
+        return RENAMED + word
+    return word
 
 
 class _Token:
@@ -218,7 +228,8 @@ def tokenize(source):
         kind, text = match.lastgroup, match.group()
         column = match.start() - line_start + 1
         if kind == "unterminated":
-            raise TranslationError("unterminated comment", line, column)
+            # Mesa's glcpp reports the column after the opening "/*"
+            raise TranslationError("Unterminated comment", line, column + 2, "preprocessor error")
         tokens.append(_Token(kind, text, line, column))
         newlines = text.count("\n")
         if newlines:
@@ -292,11 +303,11 @@ def translate(source, stage, key=StageKey()):
         elif name == "extension" and first < first_code and conditional_depth == 0:
             hoisted.append("".join(tokens[k].text for k in range(first, end)))
             _blank(tokens, first, end)
-    if version >= 140 and profile != "es" and version not in (110, 120):
+    if version >= 140 and profile != "es":
         return Translation(source, stage, version)  # already a core shader: nothing to translate
-    if version not in (110, 120):
+    if version not in (110, 120, 130):
         raise TranslationError(f"GLSL {version}{' ' + profile if profile else ''} is not supported by glenv "
-                               f"(GLSL 1.10, 1.20 and core 1.40+ are)", 1, 1)
+                               f"(GLSL 1.10, 1.20, 1.30 and core 1.40+ are)", 1, 1)
     return _Rewriter(tokens, directives, in_directive, stage, key, version, hoisted).run()
 
 
@@ -354,8 +365,8 @@ class _Rewriter:
             if t.kind == "ident" and k not in self.in_directive:
                 self.rewrite_identifier(k)
         if "gl_FragColor" in self.used and "gl_FragData" in self.used:
-            t = next(t for t in tokens if t.text in ("glenv_FragColor", "glenv_FragData"))
-            self.error(t, "fragment shader writes to both `gl_FragColor' and `gl_FragData'")
+            # Mesa finds this after parsing: its message has no position
+            raise TranslationError("fragment shader writes to both `gl_FragColor' and `gl_FragData'", 0, 0)
         return self.assemble()
 
     def _drop_redeclarations(self):
@@ -386,11 +397,9 @@ class _Rewriter:
         vertex = self.stage == VERTEX
         if word.startswith("gl_"):
             self.rewrite_builtin(k)
-        elif word.startswith("glenv_"):
-            self.error(t, f"identifier `{word}': names starting with glenv_ are reserved by glenv's GLSL translator")
         elif word == "attribute":
             if not vertex:
-                self.error(t, "`attribute' qualifier may only be used in vertex shaders")
+                self.error(t, "`attribute' variables may not be declared in the fragment shader")
             t.text = "in"
         elif word == "varying":
             t.text = "out" if vertex else "in"
@@ -400,14 +409,14 @@ class _Rewriter:
             t.text = str(self.version)
         elif word == "ftransform":
             if not vertex:
-                self.error(t, "no function with name 'ftransform' in the fragment shader")
+                self.error(t, "no function with name 'ftransform'")
             self.used.update(("ftransform", "gl_Vertex", "gl_ModelViewMatrix", "gl_ProjectionMatrix"))
             t.text = "glenv_ftransform"
         elif word in _LOOKUPS:
             self.lookups.add(word)
             t.text = "glenv_" + word
         else:
-            t.text = _renamed(word)
+            t.text = _renamed(word, self.version)
 
     def rewrite_builtin(self, k):
         t = self.tokens[k]
@@ -430,8 +439,8 @@ class _Rewriter:
                     self.tokens[index].kind == "number" and self.tokens[close].text == "]"):
                 value = int(self.tokens[index].text.rstrip("uU"), 0)
                 if value >= MAX_TEXTURE_COORDS:
-                    self.error(self.tokens[index], f"array index {value} out of range for gl_TexCoord "
-                                                   f"(gl_MaxTextureCoords is {MAX_TEXTURE_COORDS})")
+                    self.error(t, f"`gl_TexCoord' array size cannot be larger than gl_MaxTextureCoords "
+                                  f"({MAX_TEXTURE_COORDS})")
                 self.texcoords.add(value)
             else:
                 self.texcoord_dynamic = True
@@ -544,13 +553,14 @@ class _Rewriter:
                     head.append(f"in vec4 v_texcoord{i};")
                     prologue.append(f"    glenv_TexCoord[{i}] = v_texcoord{i};")
                     outputs.add(f"v_texcoord{i}")
+            color = None
             if "gl_FragData" in used:
                 head.append(f"layout(location = 0) out vec4 glenv_FragData[{MAX_DRAW_BUFFERS}];")
                 color = "glenv_FragData[0]"
-            else:
+            elif "gl_FragColor" in used or self.version < 130:  # GLSL 1.30 may declare its own outputs
                 head.append("layout(location = 0) out vec4 glenv_FragColor;")
                 color = "glenv_FragColor"
-            if self.key.alpha_func:
+            if self.key.alpha_func and color:
                 # GL 2.x runs the alpha test after the fragment shader; compared in the colour
                 # buffer's 8 bits, as ff.frag does for llvmpipe
                 head.append("uniform float u_alpha_ref;")
