@@ -422,6 +422,7 @@ def test_compile_and_link_errors_as_mesa_reports_them():
         glAttachShader(lonely, nomain)
         glLinkProgram(lonely)
         record('nomain_linked', glGetProgramiv(lonely, GL_LINK_STATUS))
+        record('nomain_log', glGetProgramInfoLog(lonely))
         for call, args in ((glCompileShader, (p,)), (glAttachShader, (p, p)), (glGetShaderiv, (12345, GL_COMPILE_STATUS)),
                            (glCreateShader, (GL_TEXTURE_2D,))):
             try:
@@ -607,3 +608,23 @@ def test_builtin_uniform_values_match_mesa():
         glUseProgram(0)
         glPopMatrix()
     """, "builtin-values")
+
+
+def test_failed_relink_keeps_the_executable_in_use():
+    run("""
+        glMatrixMode(GL_PROJECTION); glLoadIdentity(); glMatrixMode(GL_MODELVIEW); glLoadIdentity()
+        vs = shader(GL_VERTEX_SHADER, 'varying float k; void main() { k = 0.8; gl_Position = ftransform(); }')
+        fs = shader(GL_FRAGMENT_SHADER, 'varying float k; void main() { gl_FragColor = vec4(k, 0.3, 1.0 - k, 1.0); }')
+        p = glCreateProgram()
+        glAttachShader(p, vs)
+        glAttachShader(p, fs)
+        glLinkProgram(p)
+        glUseProgram(p)
+        glRectf(-0.9, -0.9, 0.0, 0.9)
+        glDetachShader(p, fs)
+        glAttachShader(p, shader(GL_FRAGMENT_SHADER, 'varying vec2 k; void main() { gl_FragColor = vec4(k, 0.0, 1.0); }'))
+        glLinkProgram(p)
+        record('relinked', glGetProgramiv(p, GL_LINK_STATUS))
+        glRectf(0.1, -0.9, 0.9, 0.9)  # still the first executable
+        glUseProgram(0)
+    """, "failed-relink")

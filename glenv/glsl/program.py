@@ -11,6 +11,7 @@ import ctypes
 import re
 from dataclasses import dataclass, replace
 
+import moderngl
 import numpy as np
 
 from .. import enums as E
@@ -186,17 +187,29 @@ class Variant:
 
 
 def _uniform_type():
-    import moderngl
     return moderngl.Uniform
 
 
 def _attribute_type():
-    import moderngl
     return moderngl.Attribute
 
 
+_EXECUTABLE = ("sources", "uniforms", "locations", "values", "attributes", "builtin_uniforms", "values_version",
+               "variants")
+
+
 def link_program(mgl, cache, program):
-    """glLinkProgram: Mesa's result (status, log) and, on success, uniforms and attributes."""
+    """glLinkProgram: Mesa's result (status, log) and, on success, uniforms and attributes.
+    A failed link keeps the previous executable for drawing, as GL keeps it in use."""
+    previous = {name: getattr(program, name) for name in _EXECUTABLE} if program.linked else None
+    ok = _link(mgl, cache, program)
+    if not ok and previous is not None:
+        for name, value in previous.items():
+            setattr(program, name, value)
+    return ok
+
+
+def _link(mgl, cache, program):
     program.release()
     program._reset_link()
     program.link_count += 1
@@ -217,16 +230,12 @@ def link_program(mgl, cache, program):
         program.linked = True  # the compatibility profile links an empty program: fixed function
         return True
     for stage, source in program.sources.items():
-        translation = translate(source, stage)
-        if not re.search(r"\bglenv_main\b", translation.source.split("#line 1", 1)[-1]):
+        if not translate(source, stage).has_main:
             program.log = f"error: {stage} shader lacks `main'\n"
             return False
     try:
         variant = build_variant(mgl, cache, program, StageKey(), None)
-    except Exception as exc:  # moderngl.Error: the driver's link log
-        import moderngl
-        if not isinstance(exc, moderngl.Error):
-            raise
+    except moderngl.Error as exc:  # the driver's link log
         program.log = _link_error_log(exc)
         return False
     location = 0

@@ -195,6 +195,7 @@ class Translation:
     # the built-in uniforms Mesa counts as active (GL_ACTIVE_UNIFORMS): those named, and for
     # ftransform() the gl_ModelViewProjectionMatrix Mesa's ftransform reads
     reported_uniforms: frozenset = frozenset()
+    has_main: bool = True  # the source defines (or at least names) main
 
 
 def user_name(name):
@@ -332,6 +333,7 @@ class _Rewriter:
         self.texcoords = set()
         self.texcoord_dynamic = False
         self.named = set()  # gl_ names written in the source itself
+        self.has_main = False
 
     def error(self, token, message):
         raise TranslationError(message, token.line, token.column)
@@ -405,6 +407,7 @@ class _Rewriter:
             t.text = "out" if vertex else "in"
         elif word == "main":
             t.text = "glenv_main"
+            self.has_main = True
         elif word == "__VERSION__":
             t.text = str(self.version)
         elif word == "ftransform":
@@ -580,6 +583,7 @@ class _Rewriter:
             attributes=frozenset(used & set(ATTRIBUTES)) if vertex else frozenset(),
             texcoords=texcoords, outputs=frozenset(outputs),
             builtins=frozenset(n for n in used if n.startswith("gl_")),
+            has_main=self.has_main,
             reported_uniforms=frozenset(self.named & set(UNIFORMS)) | (
                 {"gl_ModelViewProjectionMatrix"} if "ftransform" in used else frozenset()))
 
