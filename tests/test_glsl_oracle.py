@@ -628,3 +628,30 @@ def test_failed_relink_keeps_the_executable_in_use():
         glRectf(0.1, -0.9, 0.9, 0.9)  # still the first executable
         glUseProgram(0)
     """, "failed-relink")
+
+
+def test_stipple_under_programs():
+    run("""
+        glMatrixMode(GL_PROJECTION); glLoadIdentity(); glMatrixMode(GL_MODELVIEW); glLoadIdentity()
+        pattern = np.array([(0xF0F0F0F0 if (row // 4) % 2 else 0x0FF00FF0) for row in range(32)], '>u4')
+        glPolygonStipple(pattern.tobytes())
+        glEnable(GL_POLYGON_STIPPLE)
+        fragment = program(None, 'void main() { gl_FragColor = vec4(gl_Color.rgb, 1.0) * 0.8 + 0.2; }')
+        vertex = program('void main() { gl_FrontColor = vec4(0.2, 0.4, 1.0, 1.0); gl_Position = ftransform(); }')
+        glUseProgram(fragment)
+        glColor3f(1.0, 0.3, 0.1)
+        glRectf(-0.9, -0.9, -0.05, 0.4)
+        glUseProgram(vertex)
+        glBegin(GL_QUADS)
+        glVertex2f(0.05, -0.9); glVertex2f(0.9, -0.8); glVertex2f(0.85, 0.4); glVertex2f(0.1, 0.3)
+        glEnd()
+        glDisable(GL_POLYGON_STIPPLE)
+        glLineStipple(2, 0x33FF)
+        glEnable(GL_LINE_STIPPLE)
+        glUseProgram(fragment)
+        glBegin(GL_LINES)
+        glColor3f(0.1, 1.0, 0.2); glVertex2f(-0.9, 0.6); glVertex2f(0.9, 0.8)
+        glEnd()
+        glDisable(GL_LINE_STIPPLE)
+        glUseProgram(0)
+    """, "stipple")

@@ -11,7 +11,7 @@ import moderngl
 import numpy as np
 
 from .. import enums as E
-from ..geometry import POINTS
+from ..geometry import POINTS, TRIANGLES
 from ..shadergen import key_of
 from .builtins import elements as builtin_elements, values as builtin_values
 from .program import FRAGMENT, SAMPLER_TARGETS, VERTEX, variant_for_draw
@@ -28,11 +28,17 @@ def draw(renderer, state, batch, program):
     ctx = renderer.context
     stages = program.sources
     ff_key = None
+    stipple = batch.kind == TRIANGLES and bool(state.enables.get(E.GL_POLYGON_STIPPLE))
+    if stipple:
+        batch = batch.split_for_pipeline()  # stipple is a draw-pipeline stage on Mesa
     if VERTEX not in stages or FRAGMENT not in stages:
         ff_key = key_of(state, ctx.textures, ctx.texgen)
         if batch.kind == POINTS and VERTEX not in stages:
             ff_key = replace(ff_key, point_snap=True)
-    variant = variant_for_draw(renderer.mgl, renderer.programs, program, state, ff_key, batch.kind == POINTS)
+        if stipple and FRAGMENT not in stages:
+            ff_key = replace(ff_key, polygon_stipple=True)
+    variant = variant_for_draw(renderer.mgl, renderer.programs, program, state, ff_key, batch.kind == POINTS,
+                               stipple)
     mp = variant.program
     renderer.apply_draw_state(state)
     fixed = variant.key.fixed
@@ -54,6 +60,8 @@ def draw(renderer, state, batch, program):
                 written[name] = data
     if variant.key.stage_key.alpha_func and "u_alpha_ref" in present:
         mp["u_alpha_ref"].value = float(state.alpha_func[1])
+    if variant.key.stage_key.polygon_stipple:
+        mp["u_polygon_stipple"].write(np.asarray(state.polygon_stipple, np.uint32).tobytes())
     if variant.key.stage_key.point_snap:
         mp["u_viewport"].value = tuple(float(v) for v in state.viewport)
         if "u_point_size" in present:

@@ -350,7 +350,7 @@ def build_variant(mgl, cache, program, stage_key, fixed):
     return variant
 
 
-def variant_for_draw(mgl, cache, program, state, ff_key, points=False):
+def variant_for_draw(mgl, cache, program, state, ff_key, points=False, stipple=False):
     """The variant drawing `program` under `state`; `ff_key` is key_of(state) for a missing stage."""
     flat = state.shade_model == E.GL_FLAT
     stages = program.sources
@@ -362,7 +362,7 @@ def variant_for_draw(mgl, cache, program, state, ff_key, points=False):
     clip = sum(1 << i for i in range(8) if state.enables.get(E.GL_CLIP_PLANE0 + i)) if VERTEX in stages else 0
     snap = points and VERTEX in stages
     stage_key = StageKey(two_side=two_side, flat=flat and VERTEX in stages, alpha_func=alpha, clip_planes=clip,
-                         point_snap=snap,
+                         point_snap=snap, polygon_stipple=stipple and FRAGMENT in stages,
                          program_point_size=snap and bool(state.enables.get(E.GL_VERTEX_PROGRAM_POINT_SIZE)))
     fixed = None
     if VERTEX not in stages:

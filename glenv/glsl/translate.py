@@ -180,6 +180,7 @@ class StageKey:
     clip_planes: int = 0  # enabled user clip planes (bit i): gl_ClipVertex is tested against them
     point_snap: bool = False  # drawing points: centre them as legacy (non-sprite) GL points, as ff.vert does
     program_point_size: bool = False  # GL_VERTEX_PROGRAM_POINT_SIZE: gl_PointSize sets the size
+    polygon_stipple: bool = False  # GL_POLYGON_STIPPLE applies to a fragment shader's polygons too
 
 
 @dataclass
@@ -556,6 +557,11 @@ class _Rewriter:
                     head.append(f"in vec4 v_texcoord{i};")
                     prologue.append(f"    glenv_TexCoord[{i}] = v_texcoord{i};")
                     outputs.add(f"v_texcoord{i}")
+            if self.key.polygon_stipple:
+                # window-aligned, as ff.frag's: bit 31 of row y is x = 0 (mod 32)
+                head.append("uniform uint u_polygon_stipple[32];")
+                prologue += ["    ivec2 glenv_cell = ivec2(gl_FragCoord.xy) & 31;",
+                             "    if (((u_polygon_stipple[glenv_cell.y] >> uint(31 - glenv_cell.x)) & 1u) == 0u) discard;"]
             color = None
             if "gl_FragData" in used:
                 head.append(f"layout(location = 0) out vec4 glenv_FragData[{MAX_DRAW_BUFFERS}];")
