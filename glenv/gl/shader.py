@@ -7,13 +7,15 @@ function). Errors follow Mesa's: a name of the wrong kind is GL_INVALID_OPERATIO
 unknown one GL_INVALID_VALUE; glUseProgram and glUniform* are compiled into display lists
 (Mesa's save_UseProgram, save_Uniform*), the object commands are not.
 """
+import ctypes
+
 import numpy as np
 
 from .. import enums as E
 from ..context import current
 from ..glsl.program import (GL_FRAGMENT_SHADER, GL_VERTEX_SHADER, MAX_VERTEX_ATTRIBS, SAMPLER_TARGETS, Program,
                             Shader, compile_shader, link_program)
-from ._entry import _Silenced, _entry, _entry_zero, _fail, _outside_begin, _recorded
+from ._entry import _entry, _entry_zero, _fail, _outside_begin, _recorded
 
 GL_SHADER_OBJECT_ARB, GL_PROGRAM_OBJECT_ARB = 0x8B48, 0x8B40
 GL_OBJECT_TYPE_ARB, GL_OBJECT_SUBTYPE_ARB = 0x8B4E, 0x8B4F
@@ -167,14 +169,16 @@ def glGetShaderiv(shader, pname, params=None):
 
 
 def _out(value, params):
-    """A query's value: returned, and written into `params` when the caller passes an array."""
-    if params is not None:
-        try:
-            np.asarray(params).reshape(-1)[:np.size(value)] = np.ravel(value)
-            if hasattr(params, "value"):
-                params.value = value
-        except (TypeError, ValueError, AttributeError):
-            pass  # a ctypes scalar or a read-only object: the return value carries the answer
+    """A query's value: returned, and written into `params` when the caller passes an output
+    (a numpy or ctypes array, or a ctypes scalar), as PyOpenGL fills it."""
+    values = np.ravel(value)
+    if isinstance(params, ctypes._SimpleCData):
+        params.value = type(params.value)(values[0])
+    elif isinstance(params, ctypes.Array):
+        for i, v in enumerate(values[:len(params)]):
+            params[i] = type(params[i])(v)
+    elif isinstance(params, np.ndarray):
+        params.reshape(-1)[:values.size] = values
     return value
 
 
@@ -553,14 +557,13 @@ def _make_vertex_attrib(components, kind, vector, normalize=None):
     apply.__name__ = apply.__qualname__ = name
     recorded = _recorded(apply, inside_begin=True)
 
+    inside = _entry(apply)  # inside glBegin/glEnd the batch captures it, as glColor's
+
     def entry(index, *values):
         ctx = current()
         if ctx.immediate is None:
             return recorded(index, *values)  # a list command outside glBegin/glEnd
-        try:
-            apply(ctx, index, *values)  # inside glBegin/glEnd the batch captures it, as glColor
-        except _Silenced:
-            pass
+        return inside(ctx, index, *values)
     entry.__name__ = entry.__qualname__ = name
     entry.apply = apply
     return entry

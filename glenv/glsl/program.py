@@ -4,29 +4,29 @@ A `Shader` keeps its source and compile result; glCompileShader translates it (t
 and compiles the translation with the driver, so status and log are the driver's, on the
 user's lines. A `Program` links copies of its shaders' sources: it owns the user's uniform
 values and attribute locations (GL-visible numbers glenv assigns), independent of the
-moderngl programs that draw it. Those are `variants`: one per (program, StageKey bits, the
-fixed-function ShaderKey of a missing stage), cached like ShaderKeys and built on first use.
+moderngl programs that draw it. Those are its `variants`, one per (StageKey bits, the
+fixed-function ShaderKey of a missing stage), built on first use; the compiled programs live in
+the context's ProgramCache keyed by (sources, those bits), so equal sources compile once.
 """
 import ctypes
 import re
 from dataclasses import dataclass, replace
 
-import moderngl
 import numpy as np
 
 from .. import enums as E
-from ..shadergen import _TEXGEN_CAPS, TEXGEN_CODES, preamble
+from ..shadergen import _TEXGEN_CAPS, TEXGEN_CODES, ShaderKey, UnitKey, preamble
 from ..state import MAX_TEXTURE_UNITS, State
 from .translate import FRAGMENT, VERTEX, StageKey, TranslationError, translated as translate, user_name
 
-GL_VERTEX_SHADER, GL_FRAGMENT_SHADER = 0x8B31, 0x8B30
-GL_VERTEX_PROGRAM_TWO_SIDE = 0x8643
+GL_VERTEX_SHADER, GL_FRAGMENT_SHADER = E.GL_VERTEX_SHADER, E.GL_FRAGMENT_SHADER
 STAGES = {GL_VERTEX_SHADER: VERTEX, GL_FRAGMENT_SHADER: FRAGMENT}
 MAX_VERTEX_ATTRIBS = 16
 
 # sampler uniform GL type -> texture target
-SAMPLER_TARGETS = {0x8B5D: E.GL_TEXTURE_1D, 0x8B5E: E.GL_TEXTURE_2D, 0x8B5F: E.GL_TEXTURE_3D,
-                   0x8B60: E.GL_TEXTURE_CUBE_MAP, 0x8B61: E.GL_TEXTURE_1D, 0x8B62: E.GL_TEXTURE_2D}
+SAMPLER_TARGETS = {E.GL_SAMPLER_1D: E.GL_TEXTURE_1D, E.GL_SAMPLER_2D: E.GL_TEXTURE_2D,
+                   E.GL_SAMPLER_3D: E.GL_TEXTURE_3D, E.GL_SAMPLER_CUBE: E.GL_TEXTURE_CUBE_MAP,
+                   E.GL_SAMPLER_1D_SHADOW: E.GL_TEXTURE_1D, E.GL_SAMPLER_2D_SHADOW: E.GL_TEXTURE_2D}
 _INTERNAL = re.compile(r"(a|v|u)_\w+\Z|glenv_(?!id_)")
 
 
@@ -187,10 +187,12 @@ class Variant:
 
 
 def _uniform_type():
+    import moderngl  # here, not at the top: glenv.gl imports without moderngl installed
     return moderngl.Uniform
 
 
 def _attribute_type():
+    import moderngl
     return moderngl.Attribute
 
 
@@ -233,6 +235,7 @@ def _link(mgl, cache, program):
         if not translate(source, stage).has_main:
             program.log = f"error: {stage} shader lacks `main'\n"
             return False
+    import moderngl
     try:
         variant = build_variant(mgl, cache, program, StageKey(), None)
     except moderngl.Error as exc:  # the driver's link log
@@ -300,7 +303,6 @@ def fixed_fragment_key(key, two_side):
 def fixed_vertex_key(key, state, translation):
     """ff.vert's key under a user fragment shader: lighting per vertex, and texture coordinates
     for every unit the shader reads (Mesa passes those whether or not the unit is enabled)."""
-    from ..shadergen import UnitKey
     count = max(translation.texcoords, default=-1) + 1
     count = min(count, MAX_TEXTURE_UNITS)
     units = []
@@ -321,7 +323,6 @@ def fixed_vertex_key(key, state, translation):
 def build_variant(mgl, cache, program, stage_key, fixed):
     """The moderngl program for `program` under `stage_key`, with `fixed` (a ShaderKey) for a
     missing stage (None: the default key)."""
-    from ..shadergen import ShaderKey
     translations = {stage: translate(source, stage, stage_key) for stage, source in program.sources.items()}
     head = cache.VERSION
     fixed_stage = ""
@@ -355,7 +356,7 @@ def variant_for_draw(mgl, cache, program, state, ff_key, points=False, stipple=F
     flat = state.shade_model == E.GL_FLAT
     stages = program.sources
     if VERTEX in stages:
-        two_side = bool(state.enables.get(GL_VERTEX_PROGRAM_TWO_SIDE))
+        two_side = bool(state.enables.get(E.GL_VERTEX_PROGRAM_TWO_SIDE))
     else:
         two_side = ff_key.two_side if ff_key.lights is not None else False
     alpha = state.alpha_func[0] if state.enables.get(E.GL_ALPHA_TEST) and FRAGMENT in stages else 0

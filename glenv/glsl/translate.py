@@ -249,16 +249,14 @@ def _directives(tokens):
         t = tokens[i]
         if t.kind == "newline" or (t.kind == "comment" and "\n" in t.text):
             at_line_start = True
-        elif t.kind in ("space", "comment"):
-            pass
-        elif t.text == "#" and at_line_start:
-            end = i
-            while end < len(tokens) and tokens[end].kind != "newline":
-                end += 1
-            out.append((i, end))
-            i = end
-            continue
-        else:
+        elif t.kind not in ("space", "comment"):  # whitespace keeps a line's start
+            if t.text == "#" and at_line_start:
+                end = i
+                while end < len(tokens) and tokens[end].kind != "newline":
+                    end += 1
+                out.append((i, end))
+                i = end
+                continue
             at_line_start = False
         i += 1
     return out
@@ -385,9 +383,7 @@ class _Rewriter:
                 while start >= 0 and tokens[start].text in ("varying", "in", "out", "centroid", "invariant"):
                     start = self.prev_significant(start)
                 start += 1
-            elif start >= 0 and tokens[start].text == "invariant" and t.text in _VERTEX_OUTPUTS:
-                pass
-            else:
+            elif not (start >= 0 and tokens[start].text == "invariant" and t.text in _VERTEX_OUTPUTS):
                 continue
             end = k
             while end < len(tokens) and tokens[end].text != ";":
