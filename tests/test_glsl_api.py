@@ -299,3 +299,18 @@ def test_compile_messages_match_mesa():
     mesa, ours = comparison.oracle.records, comparison.glenv.records
     assert mesa["v130"][0] == 1 and mesa["comment"][0] == 0
     assert ours == mesa
+
+
+def test_object_commands_between_begin_and_end_fail(ctx):
+    from glenv import gl
+    from glenv.errors import GLError
+    shader = gl.glCreateShader(gl.GL_VERTEX_SHADER)
+    program = gl.glCreateProgram()
+    gl.glBegin(gl.GL_TRIANGLES)
+    for call, args in ((gl.glCompileShader, (shader,)), (gl.glAttachShader, (program, shader)),
+                       (gl.glLinkProgram, (program,)), (gl.glUseProgram, (0,)), (gl.glCreateProgram, ())):
+        with pytest.raises(GLError) as info:
+            call(*args)
+        assert info.value.err == gl.GL_INVALID_OPERATION, call.__name__
+    gl.glEnd()
+    assert gl.glGetProgramiv(program, gl.GL_ATTACHED_SHADERS) == 0  # nothing happened

@@ -51,6 +51,7 @@ def objects(ctx):
 
 
 def _shader(ctx, name, function):
+    _outside_begin(ctx, function)  # Mesa's begin/end dispatch has none of the object commands
     obj = objects(ctx).objects.get(int(name))
     if isinstance(obj, Shader):
         return obj
@@ -60,6 +61,7 @@ def _shader(ctx, name, function):
 
 
 def _program(ctx, name, function):
+    _outside_begin(ctx, function)
     obj = objects(ctx).objects.get(int(name))
     if isinstance(obj, Program):
         return obj
