@@ -6,9 +6,11 @@ from .. import matrix as M
 from ..context import current
 from ..state import (PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS, CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_CLIENT_ATTRIB_DEPTH, MAX_LIGHTS,
                      MAX_LIST_NESTING, MAX_TEXTURE_UNITS, UNIT_CAPS)
-from ._entry import _entry, _entry_zero, _enum, _fail, _outside_begin
+from ._entry import _entry, _entry_zero, _enum, _fail, _output, _outside_begin
 from .arrays import _TYPES
+from .buffers import binding_query
 from .enable import _cap_key
+from .extensions import VERSION, extension_string
 from .raster import _HINT_TARGETS
 from .texture import MAX_TEXTURE_SIZE, texture_query
 
@@ -35,9 +37,8 @@ def glGetError():
     return code
 
 
-_STRINGS = {E.GL_VENDOR: b"glenv", E.GL_RENDERER: None, E.GL_VERSION: b"1.5 glenv",
-            E.GL_EXTENSIONS: b"GL_ARB_texture_cube_map GL_ARB_multitexture GL_EXT_texture_env_add "
-                             b"GL_ARB_texture_env_combine GL_ARB_texture_mirrored_repeat GL_SGIS_generate_mipmap",
+_STRINGS = {E.GL_VENDOR: b"glenv", E.GL_RENDERER: None, E.GL_VERSION: b"%d.%d glenv" % VERSION,
+            E.GL_EXTENSIONS: extension_string(),  # exactly what OpenGL.GL.ARB/EXT/SGIS emulate
             E.GL_SHADING_LANGUAGE_VERSION: b"1.10"}
 
 
@@ -55,6 +56,11 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_MODELVIEW_MATRIX: lambda ctx, state: M.to_gl(state.modelview.top),
     E.GL_PROJECTION_MATRIX: lambda ctx, state: M.to_gl(state.projection.top),
     E.GL_TEXTURE_MATRIX: lambda ctx, state: M.to_gl(state.texture_matrices[state.active_texture].top),
+    # ARB_transpose_matrix: the same matrices row-major
+    E.GL_TRANSPOSE_MODELVIEW_MATRIX: lambda ctx, state: np.ascontiguousarray(state.modelview.top),
+    E.GL_TRANSPOSE_PROJECTION_MATRIX: lambda ctx, state: np.ascontiguousarray(state.projection.top),
+    E.GL_TRANSPOSE_TEXTURE_MATRIX:
+        lambda ctx, state: np.ascontiguousarray(state.texture_matrices[state.active_texture].top),
     E.GL_MODELVIEW_STACK_DEPTH: lambda ctx, state: (state.modelview.depth,),
     E.GL_PROJECTION_STACK_DEPTH: lambda ctx, state: (state.projection.depth,),
     E.GL_TEXTURE_STACK_DEPTH: lambda ctx, state: (state.texture_matrices[state.active_texture].depth,),
@@ -127,11 +133,18 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_MAX_EVAL_ORDER: lambda ctx, state: (30,),
     E.GL_MAX_PIXEL_MAP_TABLE: lambda ctx, state: (256,),
     E.GL_LINE_STIPPLE_REPEAT: lambda ctx, state: state.line_stipple[:1],
+    E.GL_POINT_SIZE_MIN: lambda ctx, state: (state.point_size_min,),
+    E.GL_POINT_SIZE_MAX: lambda ctx, state: (state.point_size_max,),
+    E.GL_POINT_FADE_THRESHOLD_SIZE: lambda ctx, state: (state.point_fade_threshold,),
+    E.GL_POINT_DISTANCE_ATTENUATION: lambda ctx, state: state.point_attenuation,
+    E.GL_POINT_SPRITE_COORD_ORIGIN: lambda ctx, state: (state.point_sprite_origin,),
     E.GL_LINE_STIPPLE_PATTERN: lambda ctx, state: state.line_stipple[1:],
     E.GL_MAX_NAME_STACK_DEPTH: lambda ctx, state: (64,),
     E.GL_SUBPIXEL_BITS: lambda ctx, state: (8,),
     E.GL_POINT_SIZE_RANGE: lambda ctx, state: (1.0, 255.0),
     E.GL_LINE_WIDTH_RANGE: lambda ctx, state: (1.0, 255.0),
+    E.GL_LINE_WIDTH_GRANULARITY: lambda ctx, state: (0.1,),
+    E.GL_POINT_SIZE_GRANULARITY: lambda ctx, state: (0.1,),
     E.GL_ALIASED_POINT_SIZE_RANGE: lambda ctx, state: (1.0, 255.0),
     E.GL_ALIASED_LINE_WIDTH_RANGE: lambda ctx, state: (1.0, 255.0),
     E.GL_RED_BITS: lambda ctx, state: (8,), E.GL_GREEN_BITS: lambda ctx, state: (8,), E.GL_BLUE_BITS: lambda ctx, state: (8,),
@@ -156,6 +169,11 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
        for name, size in zip(PIXEL_MAPS, range(E.GL_PIXEL_MAP_I_TO_I_SIZE, E.GL_PIXEL_MAP_I_TO_I_SIZE + 10))},
     E.GL_MAX_PIXEL_MAP_TABLE: lambda ctx, state: (256,),
     E.GL_LINE_STIPPLE_REPEAT: lambda ctx, state: state.line_stipple[:1],
+    E.GL_POINT_SIZE_MIN: lambda ctx, state: (state.point_size_min,),
+    E.GL_POINT_SIZE_MAX: lambda ctx, state: (state.point_size_max,),
+    E.GL_POINT_FADE_THRESHOLD_SIZE: lambda ctx, state: (state.point_fade_threshold,),
+    E.GL_POINT_DISTANCE_ATTENUATION: lambda ctx, state: state.point_attenuation,
+    E.GL_POINT_SPRITE_COORD_ORIGIN: lambda ctx, state: (state.point_sprite_origin,),
     E.GL_LINE_STIPPLE_PATTERN: lambda ctx, state: state.line_stipple[1:],
     E.GL_RENDER_MODE: lambda ctx, state: (E.GL_RENDER,), E.GL_SAMPLE_BUFFERS: lambda ctx, state: (0,), E.GL_AUX_BUFFERS: lambda ctx, state: (0,),
 }
@@ -178,7 +196,7 @@ def _query(ctx, pname):
     hint = state.hints.get(p) if p in _HINT_TARGETS else None
     if p in _HINT_TARGETS:
         return (hint or E.GL_DONT_CARE,)
-    return texture_query(ctx, p)
+    return binding_query(ctx, p) or texture_query(ctx, p)
 
 
 _ARRAY_QUERIES = {  # client array -> its glGet pnames for (size, type, stride)
@@ -221,16 +239,19 @@ def _to_int(values):
     return np.where(rounded > 2**31 - 1, rounded - 2**32, rounded)  # masks such as 0xFFFFFFFF read back as -1
 
 
+@_output
 @_entry
 def glGetFloatv(pname):
     return _get(pname, "glGetFloatv", np.float32, lambda v: v)
 
 
+@_output
 @_entry
 def glGetDoublev(pname):
     return _get(pname, "glGetDoublev", np.float64, lambda v: v)
 
 
+@_output
 @_entry
 def glGetIntegerv(pname):
     pname_value = int(pname)
@@ -239,6 +260,7 @@ def glGetIntegerv(pname):
     return _get(pname, "glGetIntegerv", np.int32, _to_int)
 
 
+@_output
 @_entry
 def glGetBooleanv(pname):
     return _get(pname, "glGetBooleanv", np.uint8, lambda v: v != 0)

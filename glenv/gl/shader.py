@@ -753,3 +753,15 @@ def glGetVertexAttribiv(index, pname, params=None):
 @_entry
 def glGetVertexAttribdv(index, pname, params=None):
     return _get_vertex_attrib(index, pname, params, np.float64, "glGetVertexAttribdv")
+
+
+@_export
+@_entry
+def glGetVertexAttribPointerv(index, pname, *unused):
+    """The pointer a glVertexAttribPointer gave (a buffer offset while a buffer was bound), or None."""
+    ctx = current()
+    index = _attrib_index(index, "glGetVertexAttribPointerv")
+    if int(pname) != E.GL_VERTEX_ATTRIB_ARRAY_POINTER:
+        _fail(E.GL_INVALID_ENUM, "glGetVertexAttribPointerv", f"{int(pname):#x} is not GL_VERTEX_ATTRIB_ARRAY_POINTER")
+    array = ctx.client_arrays.get(("generic", index))
+    return None if array is None else array.data

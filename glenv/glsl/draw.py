@@ -34,7 +34,7 @@ def draw(renderer, state, batch, program):
     if VERTEX not in stages or FRAGMENT not in stages:
         ff_key = key_of(state, ctx.textures, ctx.texgen)
         if batch.kind == POINTS and VERTEX not in stages:
-            ff_key = replace(ff_key, point_snap=True)
+            ff_key = renderer._point_key(state, ff_key)  # snapped, smooth or sprite points as fixed function
         if stipple and FRAGMENT not in stages:
             ff_key = replace(ff_key, polygon_stipple=True)
     variant = variant_for_draw(renderer.mgl, renderer.programs, program, state, ff_key, batch.kind == POINTS,
@@ -97,13 +97,11 @@ def draw(renderer, state, batch, program):
             continue
         value = _current_attribute(state, program, name)
         renderer.raw.glVertexAttrib4f(attribute.location, *value)
-    # GL_VERTEX_PROGRAM_POINT_SIZE: the vertex shader's gl_PointSize (fixed function never writes it)
-    point_size = bool(state.enables.get(E.GL_VERTEX_PROGRAM_POINT_SIZE)) and VERTEX in stages
-    if point_size:
-        renderer.raw.glEnable(E.GL_PROGRAM_POINT_SIZE)
+    if VERTEX in stages:
+        # GL_VERTEX_PROGRAM_POINT_SIZE: the user's gl_PointSize (the renderer's own state group)
+        renderer._apply("program_point_size", bool(state.enables.get(E.GL_VERTEX_PROGRAM_POINT_SIZE)),
+                        lambda on: renderer._enable(E.GL_PROGRAM_POINT_SIZE, on))
     vao.render(renderer.mode_of(batch), vertices=gpu.count)
-    if point_size:
-        renderer.raw.glDisable(E.GL_PROGRAM_POINT_SIZE)
     renderer.draw_calls += 1
 
 
