@@ -655,3 +655,49 @@ def test_stipple_under_programs():
         glDisable(GL_LINE_STIPPLE)
         glUseProgram(0)
     """, "stipple")
+
+
+def test_generic_attributes_from_buffer_objects():
+    run("""
+        import ctypes
+        glMatrixMode(GL_PROJECTION); glLoadIdentity(); glMatrixMode(GL_MODELVIEW); glLoadIdentity()
+        p = glCreateProgram()
+        glAttachShader(p, shader(GL_VERTEX_SHADER, '''
+            attribute vec3 position;
+            attribute vec4 tint;
+            varying vec4 color;
+            void main() { color = tint; gl_Position = gl_ModelViewProjectionMatrix * vec4(position, 1.0); }'''))
+        glAttachShader(p, shader(GL_FRAGMENT_SHADER, 'varying vec4 color; void main() { gl_FragColor = color; }'))
+        glBindAttribLocation(p, 1, 'position')
+        glBindAttribLocation(p, 2, 'tint')
+        glLinkProgram(p)
+        glUseProgram(p)
+        # interleaved: x, y, z as floats, then r, g, b, a as normalized bytes (16 bytes a vertex)
+        vertices = [(-0.9, -0.9, 0.0, (255, 0, 0, 255)), (0.9, -0.8, 0.0, (0, 255, 0, 255)),
+                    (0.8, 0.9, 0.0, (0, 0, 255, 255)), (-0.8, 0.7, 0.0, (255, 255, 0, 255))]
+        data = bytearray()
+        for x, y, z, rgba in vertices:
+            data += np.array([x, y, z], np.float32).tobytes() + bytes(rgba)
+        vbo = glGenBuffers(1)
+        glBindBuffer(GL_ARRAY_BUFFER, vbo)
+        glBufferData(GL_ARRAY_BUFFER, len(data), bytes(data), GL_STATIC_DRAW)
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 16, ctypes.c_void_p(0))
+        glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 16, ctypes.c_void_p(12))
+        glBindBuffer(GL_ARRAY_BUFFER, 0)
+        glEnableVertexAttribArray(1)
+        glEnableVertexAttribArray(2)
+        glVertexPointer(3, GL_FLOAT, 16, np.frombuffer(bytes(data), np.uint8))  # GL 2.x: a vertex array must be on
+        glEnableClientState(GL_VERTEX_ARRAY)
+        indices = glGenBuffers(1)
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices)
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, 6, np.array([0, 1, 2, 0, 2, 3], np.uint8), GL_STATIC_DRAW)
+        glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_BYTE, None)
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0)
+        out = np.zeros(4, np.int32)
+        glGetVertexAttribiv(2, GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING, out)
+        record('binding', out[0] == vbo)
+        glDisableClientState(GL_VERTEX_ARRAY)
+        glDisableVertexAttribArray(1)
+        glDisableVertexAttribArray(2)
+        glUseProgram(0)
+    """, "generic-vbo")

@@ -716,6 +716,7 @@ def _attrib_queries():
         E.GL_VERTEX_ATTRIB_ARRAY_TYPE: array_field("type", E.GL_FLOAT),
         E.GL_VERTEX_ATTRIB_ARRAY_NORMALIZED: lambda ctx, index: int(getattr(ctx, "generic_normalized", {})
                                                                     .get(index, False)),
+        E.GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING: array_field("buffer_name", 0),
     }
 
 
