@@ -701,3 +701,26 @@ def test_generic_attributes_from_buffer_objects():
         glDisableVertexAttribArray(2)
         glUseProgram(0)
     """, "generic-vbo")
+
+
+def test_point_sprites_under_a_fragment_shader():
+    run("""
+        glMatrixMode(GL_PROJECTION); glLoadIdentity(); glMatrixMode(GL_MODELVIEW); glLoadIdentity()
+        p = program('''
+            void main() { gl_FrontColor = gl_Color; gl_Position = ftransform(); }''', '''#version 120
+            void main() {
+                vec2 d = gl_PointCoord - vec2(0.5);
+                if (dot(d, d) > 0.25) discard;
+                gl_FragColor = vec4(gl_Color.rgb, 1.0) * (1.0 - gl_PointCoord.y * 0.5);
+            }''')
+        glUseProgram(p)
+        glEnable(GL_POINT_SPRITE)
+        glPointSize(14.0)
+        glBegin(GL_POINTS)
+        for i in range(5):
+            glColor3f(0.2 * i, 1.0 - 0.2 * i, 0.5)
+            glVertex2f(-0.8 + 0.4 * i, 0.1 * i - 0.2)
+        glEnd()
+        glDisable(GL_POINT_SPRITE)  # (gl_PointCoord of a non-sprite point is undefined in GL)
+        glUseProgram(0)
+    """, "point-sprites")

@@ -33,7 +33,7 @@ def draw(renderer, state, batch, program):
         batch = batch.split_for_pipeline()  # stipple is a draw-pipeline stage on Mesa
     if VERTEX not in stages or FRAGMENT not in stages:
         ff_key = key_of(state, ctx.textures, ctx.texgen)
-        if batch.kind == POINTS and VERTEX not in stages:
+        if batch.kind == POINTS:
             ff_key = renderer._point_key(state, ff_key)  # snapped, smooth or sprite points as fixed function
         if stipple and FRAGMENT not in stages:
             ff_key = replace(ff_key, polygon_stipple=True)

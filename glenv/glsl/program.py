@@ -361,7 +361,10 @@ def variant_for_draw(mgl, cache, program, state, ff_key, points=False, stipple=F
         two_side = ff_key.two_side if ff_key.lights is not None else False
     alpha = state.alpha_func[0] if state.enables.get(E.GL_ALPHA_TEST) and FRAGMENT in stages else 0
     clip = sum(1 << i for i in range(8) if state.enables.get(E.GL_CLIP_PLANE0 + i)) if VERTEX in stages else 0
-    snap = points and VERTEX in stages
+    # legacy (non-sprite, aliased) points are squares on pixel centres; sprites and smooth
+    # points keep the core rasterizer's placement (fixed function's stage does the same)
+    snap = points and VERTEX in stages and not (state.enables.get(E.GL_POINT_SPRITE)
+                                                or state.enables.get(E.GL_POINT_SMOOTH))
     stage_key = StageKey(two_side=two_side, flat=flat and VERTEX in stages, alpha_func=alpha, clip_planes=clip,
                          point_snap=snap, polygon_stipple=stipple and FRAGMENT in stages,
                          program_point_size=snap and bool(state.enables.get(E.GL_VERTEX_PROGRAM_POINT_SIZE)))
