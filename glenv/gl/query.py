@@ -39,7 +39,7 @@ def glGetError():
 
 _STRINGS = {E.GL_VENDOR: b"glenv", E.GL_RENDERER: None, E.GL_VERSION: b"%d.%d glenv" % VERSION,
             E.GL_EXTENSIONS: extension_string(),  # exactly what OpenGL.GL.ARB/EXT/SGIS emulate
-            E.GL_SHADING_LANGUAGE_VERSION: b"1.10"}
+            E.GL_SHADING_LANGUAGE_VERSION: b"1.30"}  # glenv.glsl translates 1.10, 1.20 and 1.30
 
 
 @_entry
