@@ -55,13 +55,11 @@ def test_every_import_form_of_real_programs_resolves():
     assert ns["as_8_bit"]("abc") == b"abc" and ns["as_8_bit"](b"x") == b"x" and ns["as_8_bit"](3) == b"3"
     assert ns["GLfloat"] is ctypes.c_float and ns["GLError"] is glenv.GLError
     assert ns["GLfloat_3"] is gl.GLfloat_3 and ns["glBindTexture"] is gl.glBindTexture
-    assert ns["hasGLExtension"](b"GL_ARB_multitexture") and not ns["hasGLExtension"]("GL_EXT_fog_coord")
+    assert ns["hasGLExtension"](b"GL_ARB_multitexture") and not ns["hasGLExtension"]("GL_ARB_shader_objects")
     assert ns["hasGLExtension"]("GL_VERSION_1_5") and not ns["hasGLExtension"]("GL_VERSION_2_0")
     assert ns["version"].startswith("3.1")
     # what glenv does not emulate imports, tests false and says what is missing when called
-    assert ns["glInitFogCoordEXT"]() is False and not ns["glFogCoordfEXT"]
-    with pytest.raises(NullFunctionError, match="fog coordinates"):
-        ns["glFogCoordfEXT"](1.0)
+    assert ns["glInitFogCoordEXT"]() is True and ns["glFogCoordfEXT"] is gl.glFogCoordf
     # GLSL is emulated (glenv.glsl): the ARB object forms and OpenGL.GL.shaders are the real ones
     assert ns["glInitShaderObjectsARB"]() is True and ns["glCreateShaderObjectARB"] is gl.glCreateShaderObjectARB
     assert ns["glShaderSourceARB"] is gl.glShaderSource and ns["compileShader"] is gl.shaders.compileShader
