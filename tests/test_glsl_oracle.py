@@ -724,3 +724,33 @@ def test_point_sprites_under_a_fragment_shader():
         glDisable(GL_POINT_SPRITE)  # (gl_PointCoord of a non-sprite point is undefined in GL)
         glUseProgram(0)
     """, "point-sprites")
+
+
+def test_fog_coordinate_attribute_and_fixed_function_fog_under_a_vertex_shader():
+    run("""
+        glMatrixMode(GL_PROJECTION); glLoadIdentity(); glMatrixMode(GL_MODELVIEW); glLoadIdentity()
+        p = program('''
+            void main() {
+                gl_FrontColor = vec4(gl_FogCoord, 0.5, 1.0 - gl_FogCoord, 1.0);
+                gl_FogFragCoord = gl_FogCoord * 4.0;
+                gl_Position = ftransform();
+            }''')
+        glUseProgram(p)
+        glBegin(GL_QUADS)
+        glFogCoordf(0.0); glVertex2f(-0.9, -0.9)
+        glFogCoordf(1.0); glVertex2f(0.9, -0.9)
+        glFogCoordf(0.5); glVertex2f(0.9, -0.1)
+        glFogCoordf(0.25); glVertex2f(-0.9, -0.1)
+        glEnd()
+        glEnable(GL_FOG)  # fixed function's fog stage reads the shader's gl_FogFragCoord
+        glFogi(GL_FOG_MODE, GL_LINEAR); glFogf(GL_FOG_START, 0.0); glFogf(GL_FOG_END, 4.0)
+        glFogfv(GL_FOG_COLOR, (0.9, 0.9, 0.2, 1.0))
+        glBegin(GL_QUADS)
+        glFogCoordf(0.0); glVertex2f(-0.9, 0.1)
+        glFogCoordf(1.0); glVertex2f(0.9, 0.1)
+        glFogCoordf(0.7); glVertex2f(0.9, 0.9)
+        glFogCoordf(0.2); glVertex2f(-0.9, 0.9)
+        glEnd()
+        glDisable(GL_FOG)
+        glUseProgram(0)
+    """, "fog-coordinate")

@@ -13,15 +13,16 @@ import numpy as np
 from .. import enums as E
 from ..geometry import POINTS, TRIANGLES
 from ..shadergen import key_of
+from ..state import MAX_TEXTURE_UNITS, TEXCOORD_SLOTS
 from .builtins import elements as builtin_elements, values as builtin_values
 from .program import FRAGMENT, SAMPLER_TARGETS, VERTEX, variant_for_draw
 from .translate import StageKey
-from .translate import MAX_TEXTURE_COORDS, translated, user_name
+from .translate import translated, user_name
 
 _F32 = np.float32
 # built-in attributes with no array in a batch: their current values (GL's defaults)
-_DEFAULTS = {"a_secondary_color": (0.0, 0.0, 0.0, 1.0), "a_fog_coord": (0.0, 0.0, 0.0, 1.0),
-             **{f"a_texcoord{i}": (0.0, 0.0, 0.0, 1.0) for i in range(MAX_TEXTURE_COORDS)}}
+_DEFAULTS = {"a_secondary_color": (0.0, 0.0, 0.0, 1.0),
+             **{f"a_texcoord{i}": (0.0, 0.0, 0.0, 1.0) for i in range(TEXCOORD_SLOTS)}}
 
 
 def draw(renderer, state, batch, program):
@@ -147,7 +148,7 @@ def raster_position(renderer, state, position, program):
     the program transforms): (clip coordinates, front colour, texcoords per unit) by transform
     feedback of the translation, whose unwritten outputs keep GL's current values."""
     translation = translated(program.sources[VERTEX], VERTEX, StageKey())
-    units = len(state.texcoords)
+    units = MAX_TEXTURE_UNITS
     wanted = ["gl_Position"] + [name for name in ["v_color"] + [f"v_texcoord{i}" for i in range(units)]
                                 if name in translation.outputs]
     cache = renderer.programs.feedback
@@ -165,7 +166,7 @@ def raster_position(renderer, state, position, program):
             dtype = np.int32 if uniform.fmt[-1] == "i" else _F32
             uniform.write(np.ascontiguousarray(data[:uniform.array_length], dtype).tobytes())
     inputs = {"a_position": position, "a_normal": state.normal, "a_color": state.color,
-              **{f"a_texcoord{i}": state.texcoords[i] for i in range(units)}}
+              **{f"a_texcoord{i}": state.texcoords[i] for i in range(len(state.texcoords))}}
     buffers = [(renderer.mgl.buffer(np.asarray(value, _F32).tobytes()), f"{len(value)}f", name)
                for name, value in inputs.items() if name in names]
     vao = renderer.mgl.vertex_array(mp, buffers)

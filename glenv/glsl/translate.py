@@ -27,7 +27,7 @@ import functools
 import re
 from dataclasses import dataclass, field
 
-from ..state import MAX_TEXTURE_UNITS
+from ..state import FOG_COORD_SLOT, MAX_TEXTURE_UNITS
 
 MAX_LIGHTS = 8
 MAX_CLIP_PLANES = 8
@@ -124,11 +124,13 @@ CONSTANTS = {"gl_MaxLights": MAX_LIGHTS, "gl_MaxClipPlanes": MAX_CLIP_PLANES,
              "gl_MaxTextureUnits": MAX_TEXTURE_UNITS, "gl_MaxTextureCoords": MAX_TEXTURE_COORDS,
              "gl_MaxVaryingFloats": 128}
 
-# vertex attributes: built-in -> (input name the renderer's batches use, type)
+# vertex attributes: built-in -> (input name the renderer's batches use, type); the fog
+# coordinate rides in the batches' texture-coordinate slot after the units' (state.FOG_COORD_SLOT)
 ATTRIBUTES = {"gl_Vertex": ("a_position", "vec4"), "gl_Normal": ("a_normal", "vec3"),
               "gl_Color": ("a_color", "vec4"), "gl_SecondaryColor": ("a_secondary_color", "vec4"),
-              "gl_FogCoord": ("a_fog_coord", "float"),
+              "gl_FogCoord": (f"a_texcoord{FOG_COORD_SLOT}", "vec4"),
               **{f"gl_MultiTexCoord{i}": (f"a_texcoord{i}", "vec4") for i in range(MAX_TEXTURE_COORDS)}}
+_ATTRIBUTE_READS = {"gl_FogCoord": f"a_texcoord{FOG_COORD_SLOT}.x"}  # a float built-in in a vec4 slot
 
 # built-in varyings: vertex-stage name -> interface name, type (gl_TexCoord is an array)
 _VERTEX_OUTPUTS = {"gl_FrontColor": "v_color", "gl_BackColor": "v_back_color",
@@ -428,7 +430,7 @@ class _Rewriter:
             t.text = "glenv_" + word[3:]
         elif vertex and word in ATTRIBUTES:
             self.used.add(word)
-            t.text = ATTRIBUTES[word][0]
+            t.text = _ATTRIBUTE_READS.get(word, ATTRIBUTES[word][0])
         elif word == "gl_TexCoord":
             self.used.add(word)
             t.text = "glenv_TexCoord"
