@@ -35,6 +35,9 @@ CASES = {
                                  ("menu", "1"), ("mouse", "wheel up 5 5, right down 20 20, right up 20 20"),
                                  ("menu", "Blue"), ("menu", "20"), ("mouse", "move 100 90")]),
     "random_stars.py": (4, []),  # seeded generators, a 0 ms timer re-armed from itself
+    "bezier_wave.py": (2, []),
+    "nurbs_pond.py": (2, []),
+    "nurbs_curves.py": (2, [("keys", "-")]),
     "pyopengl_surface.py": (1, []),  # PyOpenGL's wider import surface, call forms and buffer objects
     "glsl_shaders.py": (3, [("keys", "t")]),
 }
