@@ -41,6 +41,7 @@ GLOBAL_CAPS = frozenset({
     E.GL_CLIP_PLANE2, E.GL_CLIP_PLANE3, E.GL_CLIP_PLANE4, E.GL_CLIP_PLANE5, E.GL_CLIP_PLANE0 + 6,
     E.GL_CLIP_PLANE0 + 7,
     E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_COVERAGE, E.GL_POINT_SPRITE,
+    E.GL_VERTEX_PROGRAM_TWO_SIDE, E.GL_VERTEX_PROGRAM_POINT_SIZE,
 }) | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)}
 # The evaluator maps (glMap1/glMap2 targets): components per point and the default point,
 # order 1 on [0, 1] (Mesa's init_1d_map/init_2d_map).
@@ -252,6 +253,9 @@ class State:
     pixel_zoom: tuple = (1.0, 1.0)
     pixel_transfer: dict = field(default_factory=lambda: dict(PIXEL_TRANSFER_DEFAULTS))
     pixel_maps: dict = field(default_factory=lambda: {name: (0.0,) for name in PIXEL_MAPS})
+    # GLSL (glenv.gl.shader): the program in use (0: fixed function), generic attributes' current values
+    program: int = 0
+    vertex_attribs: dict = field(default_factory=dict)
     # glPushAttrib's stack of (mask, saved fields)
     attrib_stack: list = field(default_factory=list)
 

@@ -39,6 +39,7 @@ CASES = {
     "nurbs_pond.py": (2, []),
     "nurbs_curves.py": (2, [("keys", "-")]),
     "pyopengl_surface.py": (1, []),  # PyOpenGL's wider import surface, call forms and buffer objects
+    "glsl_shaders.py": (3, [("keys", "t")]),
 }
 
 ORACLE_SHIM = textwrap.dedent("""
