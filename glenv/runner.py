@@ -193,21 +193,31 @@ def seed_generators(seed):
 
 class RunTimeout(BaseException):
     """Raised into the program by the watchdog (a BaseException: `except Exception` does not
-    swallow it; a bare `except:` that does gets it again every second)."""
+    swallow it)."""
+
+
+STUCK_ALARMS = 3  # swallowed alarms, a second apart, before on_stuck is called
 
 
 @contextlib.contextmanager
-def watchdog(seconds):
+def watchdog(seconds, on_stuck=None):
     """Raise RunTimeout in this thread once `seconds` have passed (None: no limit).
 
-    On the main thread a SIGALRM timer (it also interrupts time.sleep and blocking reads);
-    elsewhere an asynchronous exception, which lands at the next bytecode."""
+    On the main thread a SIGALRM timer (it also interrupts time.sleep and blocking reads),
+    raised again every second should the program catch it and go on; after STUCK_ALARMS such
+    tries, on_stuck() (the command line's: print the line, os._exit(124)). Elsewhere an
+    asynchronous exception, repeated every second, which lands at the next bytecode."""
     if not seconds:
         yield
         return
     if threading.current_thread() is threading.main_thread() and hasattr(signal, "setitimer"):
+        alarms = []
+
         def on_alarm(signum, frame):
+            alarms.append(signum)
             signal.setitimer(signal.ITIMER_REAL, 1.0)  # again, should the program swallow it
+            if len(alarms) > STUCK_ALARMS and on_stuck is not None:
+                on_stuck()
             raise RunTimeout()
 
         previous = signal.signal(signal.SIGALRM, on_alarm)
@@ -320,7 +330,7 @@ GLUT_PRELOAD = ("glenv.gl", "glenv.glu", "glenv.glut", "glenv.context", "glenv.r
                 "glenv.atomic", "numpy", "moderngl", "glcontext.egl", "PIL.Image", "PIL.PngImagePlugin")
 
 
-def execute_program(path, session, modules=None, argv=(), seed=0, preload=None):
+def execute_program(path, session, modules=None, argv=(), seed=0, preload=None, timeout=None, on_stuck=None):
     """Run the program file at `path` as __main__ with glenv.glut.session = `session`.
 
     modules: None -> glenv.compat.pyopengl_modules() (OpenGL.* are glenv's); a dict -> those
@@ -328,6 +338,8 @@ def execute_program(path, session, modules=None, argv=(), seed=0, preload=None):
     seed: seeds random and numpy.random just before the program (None: left as they are).
     preload: modules imported before the program's folder goes on sys.path (default: glenv's
     GLUT run with glenv's GL; with `modules` given, only glenv.glut's).
+    timeout: seconds the program may run (the watchdog; glenv's own imports do not count);
+    on_stuck: what the watchdog does when the program keeps swallowing its RunTimeout.
     Exceptions (SystemExit included) propagate; the session is returned otherwise.
     """
     from . import glut
@@ -348,7 +360,8 @@ def execute_program(path, session, modules=None, argv=(), seed=0, preload=None):
         with _program_environment(path, argv, preload), mapping:
             if seed is not None:
                 seed_generators(seed)
-            exec(code, namespace)
+            with watchdog(timeout, on_stuck):
+                exec(code, namespace)
     finally:
         glut.session = previous
     return session
@@ -421,13 +434,14 @@ def program_ended(exc, result, script, timeout, normal=(), bad_input=()):
 
 
 def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0, argv=(),
-        backend=None, texgen=None, inspect=None, events=(), seed=0, timeout=DEFAULT_TIMEOUT):
+        backend=None, texgen=None, inspect=None, events=(), seed=0, timeout=DEFAULT_TIMEOUT, on_stuck=None):
     """Run the GLUT program `script` headlessly; returns RunResult, raises RunError (one line,
     exit code).
 
     output: a .png path (the last frame), a pattern with %d (every frame), or None.
     events: the input script (glenv.glut's module comment), after `keys` and `special`.
-    seed: random / numpy.random seed (None: unseeded); timeout: seconds (None: no limit).
+    seed: random / numpy.random seed (None: unseeded); timeout: seconds (None: no limit);
+    on_stuck: called when the program swallows the watchdog's exception (see `watchdog`).
     inspect: called with the glenv Context once the program has run, before it is closed.
     """
     from . import glut
@@ -461,8 +475,7 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
     name = os.path.basename(script)
     failure = None
     try:
-        with watchdog(timeout):
-            execute_program(script, session, None, argv, seed=seed)
+        execute_program(script, session, None, argv, seed=seed, timeout=timeout, on_stuck=on_stuck)
     except BaseException as exc:
         failure = program_ended(exc, result, script, timeout, normal=(glut.ScriptDone,),
                                 bad_input=(glut.ScriptError,))
@@ -574,8 +587,16 @@ def main(args):
         output = Path(args.script).stem + ".png"
     if not args.fps > 0:
         raise RunError(f"--fps must be > 0, got {args.fps}", 2)
+    name = os.path.basename(args.script)
+
+    def on_stuck():  # the program catches everything: end the process, writing nothing
+        print(f"glenv run: {name} did not finish within {timeout:g} s and ignores being stopped; "
+              "a longer --timeout lets it run on", file=sys.stderr, flush=True)
+        os._exit(124)
+
     result = run(args.script, frames=args.frames, output=output, size=size, events=events,
-                 fps=args.fps, argv=args.args, texgen=args.texgen, seed=seed, timeout=timeout)
+                 fps=args.fps, argv=args.args, texgen=args.texgen, seed=seed, timeout=timeout,
+                 on_stuck=on_stuck)
     if result.message:
         print(f"glenv run: {result.message}", file=sys.stderr)
     if len(result.written) == 1:

@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 
 from glenv import cli, imagediff, runner
+from glenv.glut import GLUT_CURSOR_CROSSHAIR, GLUT_ENTERED, GLUT_MENU_IN_USE, GLUT_MENU_NOT_IN_USE
 from glenv.imagediff import load_png
 
 PROGRAMS = Path(__file__).parent / "programs"
@@ -501,3 +502,251 @@ def test_glut_queries_match_freeglut(xvfb, tmp_path, capsys):
         ours = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
         assert ours == theirs[words], words
     assert theirs[""]["GLUT_WINDOW_DEPTH_SIZE"] == 0 and theirs["depth stencil alpha"]["GLUT_WINDOW_STENCIL_SIZE"] == 8
+
+
+# -- the loop's rules, through `glenv run` ----------------------------------------------------
+
+def run_log(tmp_path, capsys, body, *args, window=True, code=0):
+    """Run a program whose last stdout line is repr(log); return the log."""
+    path = write_program(tmp_path, body, window=window, main_loop=window)
+    path.write_text(path.read_text() + "print(log)\n")
+    assert run_cli("run", path, "-o", tmp_path / "o.png", *args) == code
+    return eval(capsys.readouterr().out.strip().splitlines()[-1])
+
+
+def test_timers_never_fire_in_the_round_that_registers_them(tmp_path, capsys):
+    """A 0 ms timer re-armed from itself fires once per round; one registered from display or
+    idle waits for the next round too; due times order a round's timers."""
+    log = run_log(tmp_path, capsys, """
+        log = []
+        def again(v):
+            log.append(("again", v, glutGet(GLUT_ELAPSED_TIME)))
+            glutTimerFunc(int(1.0 / 33.0), again, v + 1)
+        def later(v):
+            log.append(("later", v))
+        def display():
+            log.append(("display", glutGet(GLUT_ELAPSED_TIME)))
+            glutTimerFunc(0, later, "from display")
+            glClear(GL_COLOR_BUFFER_BIT)
+        def idle():
+            glutTimerFunc(0, later, "from idle")
+        glutInit(sys.argv)
+        glutCreateWindow(b'x')
+        glutDisplayFunc(display)
+        glutIdleFunc(idle)
+        glutTimerFunc(0, again, 0)
+        glutTimerFunc(40, later, "40 ms")
+        glutTimerFunc(20, later, "20 ms")
+        glutMainLoop()
+    """, "--frames", 4, "--fps", 50, window=False)
+    assert log == [
+        ("again", 0, 0), ("display", 0),
+        ("again", 1, 20), ("later", "from display"), ("later", "from idle"), ("later", "20 ms"), ("display", 20),
+        ("again", 2, 40), ("later", "from display"), ("later", "from idle"), ("later", "40 ms"), ("display", 40),
+        ("again", 3, 60), ("later", "from display"), ("later", "from idle"), ("display", 60),
+    ]
+
+
+def test_input_script_order_menus_and_mouse(tmp_path, capsys):
+    """--keys, --mouse and --menu reach the callbacks in command-line order; a drag calls motion,
+    a move without a button passive motion; a button with a menu opens it; the wheel; menus
+    changed, removed and searched through sub-menus; glutGetMenu in a menu callback."""
+    log = run_log(tmp_path, capsys, """
+        log = []
+        def display():
+            glClear(GL_COLOR_BUFFER_BIT)
+        glutInit(sys.argv)
+        glutCreateWindow(b'x')
+        glutDisplayFunc(display)
+        glutKeyboardFunc(lambda k, x, y: log.append(("key", k, x, y)))
+        glutMouseFunc(lambda b, s, x, y: log.append(("mouse", b, s, x, y)))
+        glutMotionFunc(lambda x, y: log.append(("motion", x, y)))
+        glutPassiveMotionFunc(lambda x, y: log.append(("passive", x, y)))
+        glutEntryFunc(lambda s: log.append(("entry", s)))
+        glutMenuStatusFunc(lambda s, x, y: log.append(("status", s)))
+        sub = glutCreateMenu(lambda v: log.append(("sub", v, glutGetMenu())))
+        glutAddMenuEntry("Deep", 7)
+        top = glutCreateMenu(lambda v: log.append(("top", v, glutGetMenu())))
+        glutAddMenuEntry("One", 1)
+        glutAddMenuEntry("Two", 2)
+        glutAddSubMenu("More", sub)
+        glutChangeToMenuEntry(2, "Three", 3)
+        glutAttachMenu(GLUT_MIDDLE_BUTTON)
+        log.append(("menus", sub, top, glutGet(GLUT_MENU_NUM_ITEMS)))
+        glutMainLoop()
+    """, "--keys", "a", "--mouse", "move 5 6, left down 1 2, move 3 4, left up 3 4, middle click 9 9, wheel down 2 2",
+        "--menu", "7", "--keys", "b", "--menu", "Three", window=False)
+    assert log == [
+        ("menus", 1, 2, 3),
+        ("key", b"a", 0, 0),
+        ("entry", GLUT_ENTERED), ("passive", 5, 6), ("mouse", 0, 0, 1, 2), ("motion", 3, 4), ("mouse", 0, 1, 3, 4),
+        ("mouse", 4, 0, 2, 2), ("mouse", 4, 1, 2, 2),           # no wheel callback: buttons 4 down, up
+        ("status", GLUT_MENU_IN_USE), ("sub", 7, 1), ("status", GLUT_MENU_NOT_IN_USE),
+        ("key", b"b", 2, 2),
+        ("status", GLUT_MENU_IN_USE), ("top", 3, 2), ("status", GLUT_MENU_NOT_IN_USE),
+    ]
+
+
+def test_menu_entry_missing_is_one_line(tmp_path, capsys):
+    path = write_program(tmp_path, """
+        def display():
+            glClear(GL_COLOR_BUFFER_BIT)
+        glutInit(sys.argv)
+        glutCreateWindow(b'x')
+        glutDisplayFunc(display)
+        glutCreateMenu(lambda v: None)
+        glutAddMenuEntry("Only", 1)
+        glutAttachMenu(GLUT_RIGHT_BUTTON)
+        glutMainLoop()
+    """, window=False, main_loop=False)
+    code = run_cli("run", path, "-o", tmp_path / "o.png", "--menu", "5")
+    assert_one_line_error(capsys, code, 2, ("--menu 5", "1 'Only'"))
+    assert not (tmp_path / "o.png").exists()
+
+
+def test_window_functions_headless(tmp_path, capsys):
+    """glutReshapeWindow resizes at the next round with a reshape call (the saved frame takes
+    the size); sub-windows have their own context and never reach the frame; glutSetWindow;
+    glutMainLoopEvent-driven programs end after --frames rounds; glutInit's argv forms."""
+    log = run_log(tmp_path, capsys, """
+        log = []
+        def display():
+            log.append(("display", glutGetWindow(), glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT)))
+            glClearColor(0.0, 0.0, 1.0, 1.0)
+            glClear(GL_COLOR_BUFFER_BIT)
+            if [e[0] for e in log[2:]].count("display") == 1:
+                glutReshapeWindow(24, 16)
+            glutSwapBuffers()
+        def sub_display():
+            log.append(("sub", glutGetWindow(), glutGet(GLUT_WINDOW_PARENT)))
+            glClearColor(1.0, 0.0, 0.0, 1.0)
+            glClear(GL_COLOR_BUFFER_BIT)
+            glutSwapBuffers()
+        log.append(glutInit([b"prog", b"-display", b":9", b"-iconic", b"x"]))
+        glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE)
+        glutInitWindowSize(40, 30)
+        main = glutCreateWindow(b'x')
+        glutDisplayFunc(display)
+        glutReshapeFunc(lambda w, h: log.append(("reshape", glutGetWindow(), w, h)))
+        child = glutCreateSubWindow(main, 0, 0, 10, 10)
+        glutDisplayFunc(sub_display)
+        glutSetWindow(main)
+        glutSetWindowTitle("renamed"); glutSetCursor(GLUT_CURSOR_CROSSHAIR); glutWarpPointer(3, 4)
+        glutPositionWindow(5, 6); glutShowWindow(); glutInitContextVersion(2, 1)
+        log.append(("main", main, child, glutGet(GLUT_WINDOW_X), glutGet(GLUT_WINDOW_CURSOR),
+                    glutGet(GLUT_WINDOW_NUM_CHILDREN), glutGet(GLUT_INIT_MAJOR_VERSION)))
+        try:
+            while True:
+                glutMainLoopEvent()
+        finally:
+            print(log)
+    """, "--frames", 2, window=False)
+    assert log[0] == [b"prog", b"x"]
+    assert log[1] == ("main", 1, 2, 5, GLUT_CURSOR_CROSSHAIR, 1, 2)
+    assert log[2:] == [("reshape", 1, 40, 30), ("display", 1, 40, 30), ("sub", 2, 1),
+                       ("reshape", 1, 24, 16), ("display", 1, 24, 16), ("sub", 2, 1)]
+    frame = load_png(tmp_path / "o.png")
+    assert frame.shape == (16, 24, 4) and (frame[..., :3] == (0, 0, 255)).all()
+
+
+def test_seed_makes_random_programs_reproducible(tmp_path):
+    """--seed seeds random and numpy.random before the program: the same seed, the same
+    stars; another seed, other stars."""
+    frames = {}
+    for label, seed in (("a", "0"), ("b", "0"), ("c", "7")):
+        (tmp_path / label).mkdir()
+        frames[label] = run_on_glenv(tmp_path / label, "random_stars.py", 2, size=(64, 48), args=("--seed", seed))
+    assert np.array_equal(frames["a"], frames["b"])
+    assert imagediff.compare(frames["a"], frames["c"]).bad_fraction > 0.005
+
+
+def test_program_with_its_own_select_module(tmp_path):
+    """A program's select.py (and string.py) are the program's own modules, while glenv and the
+    standard library keep the real ones, during the run and after it."""
+    import select
+    import string
+
+    (tmp_path / "select.py").write_text("COLOUR = (0.0, 1.0, 0.0, 1.0)\n")
+    (tmp_path / "string.py").write_text("RED = 0.5\n")
+    write_program(tmp_path, """
+        import select, string
+        import subprocess   # the standard library's own imports still find the real modules
+        assert subprocess.run([sys.executable, "-c", "pass"]).returncode == 0
+        def display():
+            glClearColor(string.RED, *select.COLOUR[1:])
+            glClear(GL_COLOR_BUFFER_BIT)
+    """)
+    assert run_cli("run", tmp_path / "prog.py", "-o", tmp_path / "o.png") == 0
+    assert tuple(load_png(tmp_path / "o.png")[0, 0]) == (128, 255, 0, 255)
+    assert sys.modules["select"] is select and sys.modules["string"] is string
+    assert hasattr(select, "select") and hasattr(string, "ascii_letters")
+
+
+@pytest.mark.parametrize("where", ["display", "idle", "import", "sleep"])
+def test_timeout_ends_a_program_that_never_finishes(where, tmp_path, capsys):
+    bodies = {
+        "display": "def display():\n    while True:\n        pass\n",
+        "idle": "def display():\n    glClear(GL_COLOR_BUFFER_BIT)\n    glutSwapBuffers()\n"
+                "def idle():\n    while True:\n        pass\nglutIdleFunc(idle)\n",
+        "import": "while True:\n    pass\ndef display():\n    pass\n",
+        "sleep": "import time\ndef display():\n    time.sleep(3600)\n",
+    }
+    path = tmp_path / "prog.py"
+    body = bodies[where]
+    if where == "idle":  # idle is registered after the window exists
+        body, extra = body.split("glutIdleFunc")[0], "glutIdleFunc(idle)\n"
+    else:
+        extra = ""
+    path.write_text(PROGRAM_HEADER + body + WINDOW + extra + "glutMainLoop()\n")
+    out = tmp_path / "o.png"
+    code = run_cli("run", path, "-o", out, "--timeout", "1", "--frames", "3")
+    err = assert_one_line_error(capsys, code, 124, ("did not finish within 1 s", "--timeout"))
+    assert ("in display" in err) == (where in ("display", "sleep"))
+    assert not out.exists()
+
+
+def test_timeout_of_a_program_that_swallows_it(tmp_path):
+    """A loop that catches every exception: the command ends the process, with exit 124."""
+    path = tmp_path / "prog.py"
+    path.write_text(PROGRAM_HEADER + "def display():\n    while True:\n        try:\n            while True:\n"
+                    "                pass\n        except BaseException:\n            pass\n" + WINDOW + "glutMainLoop()\n")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(Path(cli.__file__).parents[1]),
+                                                       os.environ.get("PYTHONPATH", "")]))
+    done = subprocess.run([sys.executable, "-m", "glenv.cli", "run", str(path), "--timeout", "0.5", "-o", "o.png"],
+                          capture_output=True, text=True, timeout=120, cwd=tmp_path, env=env)
+    assert done.returncode == 124, done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1 and "ignores being stopped" in done.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["prog.py"]
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--timeout", "soon"], "--timeout must be a number"),
+    (["--timeout", "0"], "--timeout must be more than 0"),
+    (["--timeout", "-3"], "--timeout must be more than 0"),
+    (["--seed", "x"], "--seed must be an integer"),
+    (["--seed", "-1"], "--seed must be between"),
+    (["--mouse", "left sideways 1 2"], "--mouse 'left sideways 1 2': expected"),
+    (["--mouse", "move 1"], "--mouse 'move 1': expected"),
+    (["--mouse", "left down one 2"], "expected BUTTON down|up|click X Y"),
+    (["--mouse", " , "], "no events"),
+    (["--menu", " "], "--menu needs"),
+    (["--menu", "3"], "no menu attached"),
+    (["--menu"], "expected one argument"),
+])
+def test_bad_input_options(args, message, tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    prog = write_program(tmp_path, """
+        def display():
+            glClear(GL_COLOR_BUFFER_BIT)
+    """)
+    code = run_cli("run", prog, *args)
+    assert_one_line_error(capsys, code, 2, (message,))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["prog.py"]
+
+
+def test_run_help_documents_the_mouse_syntax(capsys):
+    with pytest.raises(SystemExit):
+        cli.main(["run", "--help"])
+    out = capsys.readouterr().out
+    assert "left down 10 20, move 30 40, left up 30 40" in out and "wheel up X Y" in out
+    assert "--timeout" in out and "--seed" in out and "--menu" in out
