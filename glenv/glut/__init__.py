@@ -578,6 +578,14 @@ def glutGetProcAddress(name):
     return globals().get(name) or getattr(session.GL(), name, None)
 
 
+def glutGetModeValues(mode):
+    """The values a display-mode criterion can take (GLUT_MULTISAMPLE: none headless)."""
+    return []
+
+
+GLUT_GUARD_CALLBACKS = False  # PyOpenGL's flag; callbacks here are plain Python calls
+
+
 def glutGameModeString(string):
     pass
 
