@@ -16,6 +16,7 @@ from . import enums as E
 from .geometry import LINES, POINTS, TRIANGLES
 from .matrix import safe_inverse
 from .shadergen import ProgramCache, key_of
+from .state import MAX_TEXTURE_UNITS
 
 _MODES = {TRIANGLES: moderngl.TRIANGLES, LINES: moderngl.LINES, POINTS: moderngl.POINTS}
 _F32 = np.float32
@@ -183,7 +184,9 @@ class Renderer:
         if batch.empty:
             return
         if batch.kind == TRIANGLES and state.polygon_mode != (E.GL_FILL, E.GL_FILL):
-            # core GL has one polygon mode for both faces and no edge flags: decompose here
+            # core GL has one polygon mode for both faces and no edge flags: decompose here,
+            # splitting quads and polygons as Mesa's draw module does in this case
+            batch = batch.split_for_unfilled()
             for part in batch.unfilled(self._polygon_modes(state, batch)):
                 self._draw(state, part)
                 part.release()
@@ -214,6 +217,7 @@ class Renderer:
             key = self._affine_key(key, batch)
         program = self.programs.get(key)
         self.apply_draw_state(state)
+        self._apply_clip_planes(key.clip_planes)
         self._set_uniforms(state, key, program)
         for index, unit in enumerate(key.units):
             if unit.target:
@@ -226,6 +230,11 @@ class Renderer:
             gpu = batch.gpu[flat] = GpuBatch(self.mgl, batch, flat)
         gpu.vao(program).render(_MODES[batch.kind], vertices=gpu.count)
         self.draw_calls += 1
+
+    def _apply_clip_planes(self, mask):
+        """GL_CLIP_DISTANCEi on for the planes the program writes (and off for the others)."""
+        self._apply("clip_planes", mask,
+                    lambda m: [self._enable(E.GL_CLIP_DISTANCE0 + i, m >> i & 1) for i in range(8)])
 
     def _affine_key(self, key, batch):
         """`key` with `affine` set on the units whose q is exactly 1 at every vertex of `batch`
@@ -245,7 +254,7 @@ class Renderer:
     def _set_uniforms(self, state, key, program):
         u = _Uniforms(program)
         # A program keeps its uniforms between draws: skip what is unchanged since this
-        # program's last draw. Matrices are never modified in place (matrix.py / gl.py replace
+        # program's last draw. Matrices are never modified in place (matrix.py / gl/matrix.py replace
         # the stack's top), so the same object means the same values; lighting is compared by value.
         last = program.extra.setdefault("last_uniforms", {})
         modelview = state.modelview.top
@@ -292,6 +301,8 @@ class Renderer:
             u.set("u_fog_params", (state.fog_density, state.fog_end, scale))
         if key.alpha_func:
             u.set("u_alpha_ref", state.alpha_func[1])
+        if key.clip_planes:
+            u.set("u_clip_planes", state.clip_planes)
         if key.point_snap:
             u.set("u_viewport", state.viewport)
             u.set("u_point_snap", 0.5 if max(1, round(state.point_size)) % 2 else 0.0)
@@ -328,6 +339,97 @@ class Renderer:
         u.set("u_material_specular", [m.specular for m in materials])
         u.set("u_material_emission", [m.emission for m in materials])
         u.set("u_material_shininess", [m.shininess for m in materials])
+
+    # -- pixel rectangles ---------------------------------------------------------------
+    def raster_position(self, state, position):
+        """glRasterPos's point through this state's own vertex stage, as Mesa's st_RasterPos runs
+        it through the vertex program: (clip coordinates, lit front colour, per unit the texcoords
+        after texgen and the texture matrix, the raster distance)."""
+        self.context.check_usable()
+        key = key_of(state, self.context.textures, "vertex")
+        key = replace(key, flat_lit=False, fragment_lighting=False, point_snap=False,
+                      units=tuple(replace(unit, fragment=False, affine=False) for unit in key.units))
+        varyings = ["gl_Position", "v_color"] + [f"v_texcoord{i}" for i in range(len(key.units))]
+        program = self.programs.vertex_feedback(key, varyings)
+        self._set_uniforms(state, key, program)
+        inputs = {"a_position": position, "a_normal": state.normal, "a_color": state.color,
+                  **{f"a_texcoord{i}": state.texcoords[i] for i in range(len(key.units))}}
+        buffers = [(self.mgl.buffer(np.asarray(value, _F32).tobytes()), f"{len(value)}f", name)
+                   for name, value in inputs.items() if name in program.extra["uniforms"]]
+        vao = self.mgl.vertex_array(program, buffers)
+        out = self.mgl.buffer(reserve=4 * (8 + 4 * len(key.units)))
+        try:
+            vao.transform(out, moderngl.POINTS, vertices=1)
+            data = np.frombuffer(out.read(), _F32).astype(np.float64)
+        finally:
+            for item in (vao, out, *(buffer for buffer, _, _ in buffers)):
+                item.release()
+        clip, color = data[0:4], data[4:8]
+        texcoords = []
+        for unit in range(MAX_TEXTURE_UNITS):
+            if unit < len(key.units) and key.units[unit].target:
+                texcoords.append(tuple(float(c) for c in data[8 + 4 * unit:12 + 4 * unit]))
+            else:  # no texture here, so no texgen code: GL still applies the texture matrix
+                matrix = np.asarray(state.texture_matrices[unit].top, np.float64)
+                texcoords.append(tuple(float(c) for c in matrix @ np.asarray(state.texcoords[unit], np.float64)))
+        # Mesa's rastpos.c: the raster distance is the eye position's length (not fog's |z|)
+        eye = np.asarray(state.modelview.top, np.float64) @ np.asarray(position, np.float64)
+        distance = float(np.linalg.norm(eye[:3]))
+        return clip, tuple(float(c) for c in color), tuple(texcoords), distance
+
+    def draw_pixel_rect(self, state, kind, image, corner, zoom=(1.0, 1.0)):
+        """The fragments of a pixel rectangle through texturing, fog and the per-fragment
+        operations: `image` (h, w, 4) float32 (the mask or depth in channel 0 for bitmaps and
+        depth images), its lower-left corner at window `corner`, each texel zoomed."""
+        self.context.check_usable()
+        textures = self.context.textures
+        key = key_of(state, textures, self.context.texgen)
+        key = replace(key, lights=None, local_viewer=False, two_side=False, color_material=0,
+                      color_material_sides=0, normal_mode=0, flat_lit=False, fragment_lighting=False,
+                      point_snap=False, shininess_zero=False, pixels=kind, clip_planes=0,
+                      units=tuple(replace(unit, texgen=(0, 0, 0, 0), fragment=False, texture_matrix=False,
+                                          affine=False) for unit in key.units))
+        program = self.programs.get(key)
+        self.apply_draw_state(state)
+        self._apply_clip_planes(0)
+        # Pixel rectangles are neither culled nor offset, and not clipped to the viewport: the
+        # quad is placed in a viewport of the whole framebuffer (as Mesa's st_DrawPixels does).
+        raw, width, height = self.raw, self.context.width, self.context.height
+        raw.glViewport(0, 0, width, height)
+        raw.glDepthRange(0.0, 1.0)
+        self._enable(E.GL_CULL_FACE, False)
+        for cap in (E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT):
+            self._enable(cap, False)
+        for group in ("viewport", "depth_range", "cull", "polygon_offset"):
+            self.applied.pop(group, None)
+        self._set_uniforms(state, key, program)
+        u = _Uniforms(program)
+        u.set("u_pixel_rect", (corner[0], corner[1], zoom[0], zoom[1]))
+        u.set("u_pixels", MAX_TEXTURE_UNITS)
+        for index, unit in enumerate(key.units):
+            if unit.target:
+                textures.resolve(unit.target, state.units[index].bindings[unit.target]).bind(index)
+        rows, columns = image.shape[:2]
+        x0, y0 = corner
+        x1, y1 = x0 + columns * zoom[0], y0 + rows * zoom[1]
+        z = 2.0 * state.raster.window[2] - 1.0
+        quad = np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y0), (x1, y1), (x0, y1)], np.float64)
+        ndc = quad / (width, height) * 2.0 - 1.0
+        inputs = {"a_position": np.column_stack([ndc, np.full(6, z), np.ones(6)]),
+                  "a_color": np.tile(state.raster.color, (6, 1)),
+                  **{f"a_texcoord{i}": np.tile(state.raster.texcoords[i], (6, 1)) for i in range(len(key.units))}}
+        buffers = [(self.mgl.buffer(np.ascontiguousarray(value, _F32).tobytes()), "4f", name)
+                   for name, value in inputs.items() if name in program.extra["uniforms"]]
+        texture = self.mgl.texture((columns, rows), 4, np.ascontiguousarray(image, _F32).tobytes(), dtype="f4")
+        texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        vao = self.mgl.vertex_array(program, buffers)
+        try:
+            texture.use(MAX_TEXTURE_UNITS)
+            vao.render(moderngl.TRIANGLES, vertices=6)
+            self.draw_calls += 1
+        finally:
+            for item in (vao, texture, *(buffer for buffer, _, _ in buffers)):
+                item.release()
 
     # -- framebuffer --------------------------------------------------------------------
     def clear(self, state, mask):
