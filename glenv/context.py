@@ -150,7 +150,8 @@ _FORMATS = {
 class Context:
     """A headless GL context with a framebuffer of width × height: RGBA8 + depth24/stencil8 by
     default; depth_bits (0, 24, 32), stencil_bits (0, 8), alpha_bits (0, 8) choose others (a
-    GLUT window's glutInitDisplayMode).
+    GLUT window's glutInitDisplayMode); double_buffer is what GL_DOUBLEBUFFER reports (False, as
+    for the oracle's pbuffer; frames are read from the one colour buffer either way).
 
     It is made current for glenv.gl on creation; `make_current()` switches back to it.
     `texgen` is the default evaluation of sphere/reflection/normal-map texgen: "vertex" (GL's
@@ -158,7 +159,7 @@ class Context:
     """
 
     def __init__(self, width, height, backend=None, texgen="vertex", depth_bits=24, stencil_bits=8,
-                 alpha_bits=8, double_buffer=True):
+                 alpha_bits=8, double_buffer=False):
         width, height = int(width), int(height)
         if width < 1 or height < 1:
             raise ValueError(f"context size must be positive, got {width}x{height}")

@@ -133,14 +133,15 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_ALIASED_POINT_SIZE_RANGE: lambda ctx, state: (1.0, 255.0),
     E.GL_ALIASED_LINE_WIDTH_RANGE: lambda ctx, state: (1.0, 255.0),
     E.GL_RED_BITS: lambda ctx, state: (8,), E.GL_GREEN_BITS: lambda ctx, state: (8,), E.GL_BLUE_BITS: lambda ctx, state: (8,),
-    E.GL_ALPHA_BITS: lambda ctx, state: (8,), E.GL_DEPTH_BITS: lambda ctx, state: (24,), E.GL_STENCIL_BITS: lambda ctx, state: (8,),
+    E.GL_ALPHA_BITS: lambda ctx, state: (ctx.alpha_bits,), E.GL_DEPTH_BITS: lambda ctx, state: (ctx.depth_bits,),
+    E.GL_STENCIL_BITS: lambda ctx, state: (ctx.stencil_bits,),  # the window's buffers (Context options)
     # found answering INVALID_ENUM where Mesa answers (tests/test_fuzz_errors.py's state read-back)
     E.GL_POLYGON_OFFSET_FACTOR: lambda ctx, state: (state.polygon_offset[0],),
     E.GL_POLYGON_OFFSET_UNITS: lambda ctx, state: (state.polygon_offset[1],),
     E.GL_MAX_TEXTURE_COORDS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
     E.GL_MAX_TEXTURE_IMAGE_UNITS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
     E.GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
-    E.GL_RGBA_MODE: lambda ctx, state: (1,), E.GL_INDEX_MODE: lambda ctx, state: (0,), E.GL_DOUBLEBUFFER: lambda ctx, state: (0,),
+    E.GL_RGBA_MODE: lambda ctx, state: (1,), E.GL_INDEX_MODE: lambda ctx, state: (0,), E.GL_DOUBLEBUFFER: lambda ctx, state: (int(ctx.double_buffer),),
     E.GL_CURRENT_RASTER_POSITION: lambda ctx, state: state.raster.window + (state.raster.clip_w,),
     E.GL_CURRENT_RASTER_POSITION_VALID: lambda ctx, state: (int(state.raster.valid),),
     E.GL_CURRENT_RASTER_COLOR: lambda ctx, state: state.raster.color,

@@ -1,4 +1,5 @@
-"""Prints (one JSON line) what glutGet, glutDeviceGet and glutLayerGet answer for a window of
+"""Prints (one JSON line) what glutGet, glutDeviceGet, glutLayerGet and glGetIntegerv's
+buffer sizes answer for a window of
 display mode `glut_queries.py [depth] [stencil] [alpha] [accum] [single]`."""
 import json
 import sys
@@ -19,6 +20,7 @@ GETS = ["GLUT_WINDOW_WIDTH", "GLUT_WINDOW_HEIGHT", "GLUT_WINDOW_DOUBLEBUFFER", "
         "GLUT_SCREEN_HEIGHT", "GLUT_SCREEN_WIDTH_MM", "GLUT_DISPLAY_MODE_POSSIBLE", "GLUT_INIT_STATE"]
 DEVICE = ["GLUT_HAS_KEYBOARD", "GLUT_HAS_MOUSE", "GLUT_HAS_SPACEBALL", "GLUT_HAS_JOYSTICK", "GLUT_HAS_TABLET",
           "GLUT_DEVICE_IGNORE_KEY_REPEAT", "GLUT_DEVICE_KEY_REPEAT"]
+GL_BITS = ["GL_RED_BITS", "GL_ALPHA_BITS", "GL_DEPTH_BITS", "GL_STENCIL_BITS", "GL_DOUBLEBUFFER"]
 LAYER = ["GLUT_OVERLAY_POSSIBLE", "GLUT_LAYER_IN_USE", "GLUT_HAS_OVERLAY", "GLUT_NORMAL_DAMAGED"]
 
 
@@ -26,6 +28,7 @@ def display():
     answers = {name: glutGet(globals()[name]) for name in GETS}
     answers.update({name: glutDeviceGet(globals()[name]) for name in DEVICE})
     answers.update({name: glutLayerGet(globals()[name]) for name in LAYER})
+    answers.update({name: int(glGetIntegerv(globals()[name])) for name in GL_BITS})
     glClear(GL_COLOR_BUFFER_BIT)
     glutSwapBuffers()
     print(json.dumps(answers, sort_keys=True))
