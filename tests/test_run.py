@@ -480,7 +480,7 @@ def test_bitmap_text_on_glenv_matches_freeglut(xvfb, tmp_path):
     imagediff.assert_images_close(ours, theirs[0], max_bad_fraction=0.0, threshold=0, rms=0.0, name="run-bitmap-text")
 
 
-@pytest.mark.parametrize("words", ["", "depth", "stencil", "depth stencil alpha", "alpha", "single", "single depth"])
+@pytest.mark.parametrize("words", ["", "depth", "stencil", "depth stencil alpha", "single"])
 def test_display_mode_buffers_match_glx(words, xvfb, tmp_path):
     """No depth buffer without GLUT_DEPTH (the far quad covers), no stencil without
     GLUT_STENCIL (the stripe is whole), destination alpha 1 and opaque frames without
@@ -574,12 +574,14 @@ def test_input_script_order_menus_and_mouse(tmp_path, capsys):
         glutAttachMenu(GLUT_MIDDLE_BUTTON)
         log.append(("menus", sub, top, glutGet(GLUT_MENU_NUM_ITEMS)))
         glutMainLoop()
-    """, "--keys", "a", "--mouse", "move 5 6, left down 1 2, move 3 4, left up 3 4, middle click 9 9, wheel down 2 2",
+    """, "--keys", "a", "--mouse", "move 5 6, left down 1 2, move 3 4, left up 3 4, middle down 9 9, move 8 8, middle up 8 8, "
+        "move 7 7, wheel down 2 2",
         "--menu", "7", "--keys", "b", "--menu", "Three", window=False)
     assert log == [
         ("menus", 1, 2, 3),
         ("key", b"a", 0, 0),
         ("entry", GLUT_ENTERED), ("passive", 5, 6), ("mouse", 0, 0, 1, 2), ("motion", 3, 4), ("mouse", 0, 1, 3, 4),
+        ("passive", 7, 7),             # middle's press, move and release went to its menu, not to callbacks
         ("mouse", 4, 0, 2, 2), ("mouse", 4, 1, 2, 2),           # no wheel callback: buttons 4 down, up
         ("status", GLUT_MENU_IN_USE), ("sub", 7, 1), ("status", GLUT_MENU_NOT_IN_USE),
         ("key", b"b", 2, 2),

@@ -14,7 +14,8 @@ mode)`, by default a glenv.Context with the buffers glutInitDisplayMode asked fo
        ("key", b"a")           keyboard (b"a", x, y), then keyboard-up
        ("special", code)       special (GLUT_KEY_UP, x, y), then special-up
        ("mouse", b, s, x, y)   mouse (button, GLUT_DOWN/GLUT_UP, x, y); a press of a button
-                               with an attached menu opens the menu instead (as freeglut)
+                               with an attached menu opens the menu instead (as freeglut):
+                               till that button's release, motion and clicks are the menu's
        ("motion", x, y)        motion while a button is held, passive motion otherwise
        ("wheel", dir, x, y)    mouse-wheel (0, +1 up / -1 down, x, y); without one, the mouse
                                callback gets button 3 (up) / 4 (down) pressed and released
@@ -187,6 +188,7 @@ class HeadlessSession:
         self.last_frame = None
         self.mouse = self.initial_mouse
         self.buttons = set()  # mouse buttons held down
+        self.menu_open = None  # the button holding a menu open
         self.entered = False
         self.start_time = _time.monotonic()
 
@@ -994,17 +996,24 @@ def deliver(event):
     if kind == "mouse":
         button, state, x, y = (int(a) for a in args)
         session.mouse = (x, y)
+        if button in window.menus or session.menu_open is not None:
+            # the press opens the attached menu: motion and buttons are the menu's till the release
+            if session.menu_open is None and state == _E.GLUT_DOWN:
+                session.menu_open = button
+            elif session.menu_open == button and state == _E.GLUT_UP:
+                session.menu_open = None
+            return
         if state == _E.GLUT_DOWN:
             session.buttons.add(button)
         else:
             session.buttons.discard(button)
-        if button in window.menus:
-            return  # the press opens the attached menu; freeglut does not call the mouse callback
         if "Mouse" in cb:
             cb["Mouse"](button, state, x, y)
     elif kind == "motion":
         x, y = (int(a) for a in args)
         session.mouse = (x, y)
+        if session.menu_open is not None:
+            return
         name = "Motion" if session.buttons else "PassiveMotion"
         if name in cb:
             cb[name](x, y)
