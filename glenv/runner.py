@@ -30,6 +30,7 @@ import argparse
 import codecs
 import contextlib
 import ctypes
+import gc
 import importlib
 import importlib.machinery
 import os
@@ -482,6 +483,8 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
     finally:
         if inspect is not None and session.context is not None:
             inspect(session.context)
+        session.release_program()
+        gc.collect()  # the program's objects go while a context is current (their __del__ may call GL)
         for context in reversed(session.contexts):
             if context is not None and hasattr(context, "close"):
                 try:

@@ -752,3 +752,25 @@ def test_run_help_documents_the_mouse_syntax(capsys):
     out = capsys.readouterr().out
     assert "left down 10 20, move 30 40, left up 30 40" in out and "wheel up X Y" in out
     assert "--timeout" in out and "--seed" in out and "--menu" in out
+
+
+def test_program_objects_are_released_while_the_context_lives(tmp_path, capsys):
+    """A texture object whose __del__ calls glDeleteTextures (as font classes do) is collected
+    after the run while the window's context is still current: no 'Exception ignored'."""
+    write_program(tmp_path, """
+        class Texture:
+            def __init__(self):
+                self.name = glGenTextures(1)
+                self.me = self   # a cycle: only the collector frees it
+            def __del__(self):
+                glDeleteTextures([self.name])
+                print("deleted", flush=True)
+        textures = []
+        def display():
+            textures.append(Texture())   # made once the window exists
+            glClear(GL_COLOR_BUFFER_BIT)
+    """)
+    assert run_cli("run", tmp_path / "prog.py", "-o", tmp_path / "o.png") == 0
+    captured = capsys.readouterr()
+    assert "deleted" in captured.out
+    assert "Exception ignored" not in captured.err and len(captured.err.strip().splitlines()) == 1

@@ -218,6 +218,17 @@ class HeadlessSession:
         current = self.windows.get(self.window)
         return current.callbacks if current is not None else {}
 
+    def release_program(self):
+        """Drop what references the program (callbacks, timers, menus), so that its objects are
+        collected now, while its GL context is still current (a texture class whose __del__
+        calls glDeleteTextures then runs as it would in a live window)."""
+        for window in self.windows.values():
+            window.callbacks.clear()
+        self.global_callbacks.clear()
+        self.timers.clear()
+        self.menus.clear()
+        self.events = []
+
     def capture(self):
         main = self.main
         if self.read_frame is not None:
