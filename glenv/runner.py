@@ -317,9 +317,12 @@ def _program_environment(path, argv, preload=()):
         os.chdir(saved_cwd)
         sys.argv = saved_argv
         sys.path[:] = saved_path
-        # the program's own helper modules go too: another program may have one of that name
+        # the program's own helper modules go too: another program may have one of that name;
+        # so do glenv's files loaded under PyOpenGL's names (OpenGL.GLUT.freeglut)
+        glenv_folder = os.path.dirname(os.path.abspath(__file__)) + os.sep
         for name in set(sys.modules) - saved_modules:
-            if (getattr(sys.modules[name], "__file__", None) or "").startswith(folder + os.sep):
+            where = getattr(sys.modules[name], "__file__", None) or ""
+            if where.startswith(folder + os.sep) or name.startswith("OpenGL.") and where.startswith(glenv_folder):
                 del sys.modules[name]
         for name in [k for k in sys.modules if k in hidden]:
             del sys.modules[name]

@@ -774,3 +774,28 @@ def test_program_objects_are_released_while_the_context_lives(tmp_path, capsys):
     captured = capsys.readouterr()
     assert "deleted" in captured.out
     assert "Exception ignored" not in captured.err and len(captured.err.strip().splitlines()) == 1
+
+
+def test_size_option_holds_against_reshape_and_freeglut_module(tmp_path, capsys):
+    """With --size the window keeps it (glutReshapeWindow / glutFullScreen are refused, no
+    reshape call); `from OpenGL.GLUT.freeglut import *` gives freeglut's extension names."""
+    log = run_log(tmp_path, capsys, """
+        from OpenGL.GLUT.freeglut import glutLeaveMainLoop as leave, GLUT_ACTION_ON_WINDOW_CLOSE
+        log = []
+        def display():
+            log.append(("display", glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT)))
+            glutReshapeWindow(50, 50)
+            glutFullScreen()
+            glClear(GL_COLOR_BUFFER_BIT)
+        glutInit(sys.argv)
+        glutInitWindowSize(40, 30)
+        glutCreateWindow(b'x')
+        glutSetOption(GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_ACTION_CONTINUE_EXECUTION)
+        glutDisplayFunc(display)
+        glutReshapeFunc(lambda w, h: log.append(("reshape", w, h)))
+        glutIdleFunc(lambda: leave() if len(log) > 3 else None)
+        glutMainLoop()
+    """, "--size", "20x10", "--frames", 5, window=False)
+    assert log == [("reshape", 20, 10), ("display", 20, 10), ("display", 20, 10), ("display", 20, 10)]
+    assert load_png(tmp_path / "o.png").shape == (10, 20, 4)
+    assert "OpenGL.GLUT.freeglut" not in sys.modules or "glenv" not in (sys.modules["OpenGL.GLUT.freeglut"].__file__ or "")
