@@ -166,8 +166,10 @@ def parse_timeout(value):
         seconds = float(value)
     except (TypeError, ValueError):
         raise RunError(f"--timeout must be a number of seconds, got {value!r}", 2) from None
-    if not 0 < seconds < 1e7:
+    if not seconds > 0:
         raise RunError(f"--timeout must be more than 0 seconds, got {value}", 2)
+    if not seconds < 1e7:
+        raise RunError(f"--timeout {value}: at most 10000000 seconds (setitimer's range)", 2)
     return seconds
 
 
@@ -197,7 +199,8 @@ class RunTimeout(BaseException):
     swallow it)."""
 
 
-STUCK_ALARMS = 3  # swallowed alarms, a second apart, before on_stuck is called
+STUCK_ALARMS = 3  # swallowed alarms, REALARM_S apart, before on_stuck is called
+REALARM_S = 0.5
 
 
 @contextlib.contextmanager
@@ -205,7 +208,7 @@ def watchdog(seconds, on_stuck=None):
     """Raise RunTimeout in this thread once `seconds` have passed (None: no limit).
 
     On the main thread a SIGALRM timer (it also interrupts time.sleep and blocking reads),
-    raised again every second should the program catch it and go on; after STUCK_ALARMS such
+    raised again every REALARM_S should the program catch it and go on; after STUCK_ALARMS such
     tries, on_stuck() (the command line's: print the line, os._exit(124)). Elsewhere an
     asynchronous exception, repeated every second, which lands at the next bytecode."""
     if not seconds:
@@ -216,7 +219,7 @@ def watchdog(seconds, on_stuck=None):
 
         def on_alarm(signum, frame):
             alarms.append(signum)
-            signal.setitimer(signal.ITIMER_REAL, 1.0)  # again, should the program swallow it
+            signal.setitimer(signal.ITIMER_REAL, REALARM_S)  # again, should the program swallow it
             if len(alarms) > STUCK_ALARMS and on_stuck is not None:
                 on_stuck()
             raise RunTimeout()

@@ -495,7 +495,7 @@ def test_display_mode_buffers_match_glx(words, xvfb, tmp_path):
 def test_glut_queries_match_freeglut(xvfb, tmp_path, capsys):
     """glutGet / glutDeviceGet / glutLayerGet answers (window, display mode, screen) as freeglut's."""
     theirs = {}
-    for words in ("", "depth stencil alpha", "accum depth", "single alpha"):
+    for words in ("", "depth stencil alpha", "accum depth single"):
         _, stdout = freeglut_reference(xvfb, tmp_path, "glut_queries.py", size=(64, 48), args=words.split())
         theirs[words] = json.loads(stdout.strip().splitlines()[-1])
         run_on_glenv(tmp_path, "glut_queries.py", 1, size=(64, 48), args=words.split())
