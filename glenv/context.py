@@ -193,6 +193,7 @@ class Context:
         self.list_base = 0
         self.client_arrays = {}
         self.client_enables = set()
+        self.buffers = None  # buffer objects (glenv.gl.buffers), made on first use
         self._make_framebuffer()
         from .renderer import Renderer  # the renderer needs a live context to exist
         from .texture import TextureRegistry
@@ -298,3 +299,8 @@ class Context:
     def __repr__(self):
         status = "closed" if self.closed else self.backend
         return f"<glenv.Context {self.width}x{self.height} {status}>"
+
+
+def release_current():
+    """No glenv context is current on this thread any more (GLFW's make_context_current(None))."""
+    _local.context = None

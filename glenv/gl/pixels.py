@@ -7,7 +7,7 @@ import numpy as np
 from .. import enums as E
 from ..context import current
 from ..state import PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS
-from ._entry import _entry, _enum, _fail, _outside_begin, _recorded
+from ._entry import _entry, _enum, _fail, _into, _output, _outside_begin, _recorded
 
 
 # pixel formats: components and how they become RGBA (index into the group, or a constant)
@@ -182,7 +182,8 @@ _READ_FORMATS = (E.GL_RGBA, E.GL_RGB, E.GL_RED, E.GL_GREEN, E.GL_BLUE, E.GL_ALPH
 
 @_entry
 def glReadPixels(x, y, width, height, format, type, array=None):
-    """As PyOpenGL: bytes for GL_UNSIGNED_BYTE, else an ndarray shaped (width, height[, channels])."""
+    """As PyOpenGL: bytes for GL_UNSIGNED_BYTE, else an ndarray shaped (width, height[, channels]);
+    with `array`, the pixels are written into it and it is returned."""
     ctx = current()
     _outside_begin(ctx, "glReadPixels")
     fmt = _enum(format, _READ_FORMATS, "glReadPixels", "format")
@@ -191,6 +192,8 @@ def glReadPixels(x, y, width, height, format, type, array=None):
         _fail(E.GL_INVALID_VALUE, "glReadPixels", "negative width or height")
     dtype = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_FLOAT: np.float32, E.GL_UNSIGNED_INT: np.uint32}[gl_type]
     pixels = ctx.renderer.read_pixels(int(x), int(y), int(width), int(height), fmt, dtype)
+    if array is not None:  # PyOpenGL's output array, filled row by row from the bottom
+        return _into(array, pixels)
     if gl_type == E.GL_UNSIGNED_BYTE:
         return pixels.tobytes()
     channels = pixels.shape[2]
@@ -276,6 +279,7 @@ def glPixelMapusv(map, mapsize, values=None):
     _pixel_map(map, _map_values("glPixelMapusv", mapsize, values, scale))
 
 
+@_output
 @_entry
 def glGetPixelMapfv(map):
     ctx = current()
@@ -286,6 +290,7 @@ def glGetPixelMapfv(map):
     return np.asarray(values, np.float32)
 
 
+@_output
 @_entry
 def glGetPixelMapuiv(map):
     values = glGetPixelMapfv(map)
