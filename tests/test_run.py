@@ -800,3 +800,28 @@ def test_size_option_holds_against_reshape_and_freeglut_module(tmp_path, capsys)
     assert log == [("reshape", 20, 10), ("display", 20, 10), ("display", 20, 10), ("display", 20, 10)]
     assert load_png(tmp_path / "o.png").shape == (10, 20, 4)
     assert "OpenGL.GLUT.freeglut" not in sys.modules or "glenv" not in (sys.modules["OpenGL.GLUT.freeglut"].__file__ or "")
+
+
+def test_double_buffered_frames_are_the_swapped_ones(tmp_path, capsys):
+    """GLUT_DOUBLE: the frame is the back buffer at glutSwapBuffers (what follows is not shown);
+    never swapping shows nothing, which is one clear line."""
+    path = write_program(tmp_path, """
+        def display():
+            glClearColor(1.0, 0.0, 0.0, 1.0)
+            glClear(GL_COLOR_BUFFER_BIT)
+            glutSwapBuffers()
+            glClearColor(0.0, 0.0, 1.0, 1.0)   # drawn after the swap: in the next frame's buffer
+            glClear(GL_COLOR_BUFFER_BIT)
+        glutInit(sys.argv)
+        glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE)
+        glutCreateWindow(b'x')
+        glutDisplayFunc(display)
+        glutMainLoop()
+    """, window=False, main_loop=False)
+    assert run_cli("run", path, "-o", tmp_path / "o.png", "--size", "8x8") == 0
+    assert (load_png(tmp_path / "o.png")[..., :3] == (255, 0, 0)).all()
+    capsys.readouterr()
+    path.write_text(path.read_text().replace("    glutSwapBuffers()\n", ""))
+    code = run_cli("run", path, "-o", tmp_path / "p.png")
+    assert_one_line_error(capsys, code, 1, ("double-buffered", "glutSwapBuffers"))
+    assert not (tmp_path / "p.png").exists()
