@@ -5,8 +5,8 @@ headless window loop.
 The headless window loop
 ------------------------
 There is no window system: glutCreateWindow makes a context (`session.create_context(w, h,
-mode)`, by default a glenv.Context with the buffers glutInitDisplayMode asked for: see
-`context_options`), and glutMainLoop runs a fixed script instead of waiting for events:
+context_options(mode))`, by default a glenv.Context with the buffers glutInitDisplayMode
+asked for), and glutMainLoop runs a fixed script instead of waiting for events:
 
   1. every window's reshape callback with its size (or glViewport(0, 0, w, h) without one),
      in creation order, then visibility (GLUT_VISIBLE) / window status (GLUT_FULLY_RETAINED);
@@ -26,8 +26,8 @@ mode)`, by default a glenv.Context with the buffers glutInitDisplayMode asked fo
      the first mouse event;
   3. `session.frames` rounds of: clock = i * 1000 / fps ms; sizes asked for by
      glutReshapeWindow / glutFullScreen are applied (reshape callback); due timers fire (the
-     rule below); every window's display (hidden ones too) (top-level windows and their sub-windows, in creation
-     order); the first top-level window's frame is captured at its glutSwapBuffers (a
+     rule below); every window's display, hidden ones too, in creation order; the first
+     top-level window's frame is captured at its glutSwapBuffers (a
      double-buffered window shows nothing else), and after its display if it is
      single-buffered (GLUT_SINGLE) and did not swap; the idle callback.
 
