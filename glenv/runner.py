@@ -511,9 +511,6 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
             raise RunError(f"{name} drew no frame: {toolkit.no_frame()}", 1)
         if not session.contexts:
             raise RunError(f"{name} drew no frame: it never called glutCreateWindow", 1)
-        if session.round and session.main is not None and session.main.mode & glut.GLUT_DOUBLE:
-            raise RunError(f"{name} drew no frame: its window is double-buffered (GLUT_DOUBLE) and it never "
-                           "called glutSwapBuffers, so the window would show nothing", 1)
         raise RunError(f"{name} drew no frame: it never entered glutMainLoop "
                        "(or left it before the first display)", 1)
     if output is not None:

@@ -802,9 +802,9 @@ def test_size_option_holds_against_reshape_and_freeglut_module(tmp_path, capsys)
     assert "OpenGL.GLUT.freeglut" not in sys.modules or "glenv" not in (sys.modules["OpenGL.GLUT.freeglut"].__file__ or "")
 
 
-def test_double_buffered_frames_are_the_swapped_ones(tmp_path, capsys):
-    """GLUT_DOUBLE: the frame is the back buffer at glutSwapBuffers (what follows is not shown);
-    never swapping shows nothing, which is one clear line."""
+def test_frames_are_read_at_the_swap_or_after_display(tmp_path):
+    """The frame is the buffer at glutSwapBuffers (what is drawn after the swap is not shown);
+    a display that does not swap gives what it drew (the reference reads the same)."""
     path = write_program(tmp_path, """
         def display():
             glClearColor(1.0, 0.0, 0.0, 1.0)
@@ -820,8 +820,6 @@ def test_double_buffered_frames_are_the_swapped_ones(tmp_path, capsys):
     """, window=False, main_loop=False)
     assert run_cli("run", path, "-o", tmp_path / "o.png", "--size", "8x8") == 0
     assert (load_png(tmp_path / "o.png")[..., :3] == (255, 0, 0)).all()
-    capsys.readouterr()
     path.write_text(path.read_text().replace("    glutSwapBuffers()\n", ""))
-    code = run_cli("run", path, "-o", tmp_path / "p.png")
-    assert_one_line_error(capsys, code, 1, ("double-buffered", "glutSwapBuffers"))
-    assert not (tmp_path / "p.png").exists()
+    assert run_cli("run", path, "-o", tmp_path / "p.png", "--size", "8x8") == 0
+    assert (load_png(tmp_path / "p.png")[..., :3] == (0, 0, 255)).all()

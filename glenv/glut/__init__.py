@@ -27,9 +27,9 @@ asked for), and glutMainLoop runs a fixed script instead of waiting for events:
   3. `session.frames` rounds of: clock = i * 1000 / fps ms; sizes asked for by
      glutReshapeWindow / glutFullScreen are applied (reshape callback); due timers fire (the
      rule below); every window's display, hidden ones too, in creation order; the first
-     top-level window's frame is captured at its glutSwapBuffers (a
-     double-buffered window shows nothing else), and after its display if it is
-     single-buffered (GLUT_SINGLE) and did not swap; the idle callback.
+     top-level window's frame is captured at each of its glutSwapBuffers, or after its
+     display when that did not swap (a single-buffered program: what it drew; tools/corpus.py
+     reads Mesa's frame at the same points); the idle callback.
 
 Timers: a round fires, in order of due time then registration, exactly the timers that were
 registered before the round began and are due by its clock. A timer registered during a round
@@ -1089,9 +1089,8 @@ def _round(index):
             session.redisplay = False
             session.swapped = False
         display()
-        if (window is main and not session.swapped and window.number in session.windows
-                and not window.mode & _E.GLUT_DOUBLE):
-            session.capture()  # a single-buffered window shows what display drew
+        if window is main and not session.swapped and window.number in session.windows:
+            session.capture()  # what display drew (tools/corpus.py reads GL_BACK / GL_FRONT then)
     if main is not None and main.number in session.windows:
         _make_current(main)
 
