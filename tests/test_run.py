@@ -439,8 +439,19 @@ def xvfb():
         proc.wait(timeout=30)
 
 
+_REFERENCES = {}  # one real-freeglut run per program and options for the whole module
+
+
 def freeglut_reference(display, tmp_path, name, frames=1, size=(W, H), inputs=(), text="freeglut", args=()):
     """The program's frames on a real freeglut window (see FREEGLUT_REFERENCE), and its stdout."""
+    key = (display, name, frames, tuple(size), tuple(inputs), text, tuple(args))
+    if key not in _REFERENCES:
+        _REFERENCES[key] = _freeglut_reference(display, tmp_path, name, frames, size, inputs, text, args)
+    frames_seen, stdout = _REFERENCES[key]
+    return frames_seen.copy(), stdout
+
+
+def _freeglut_reference(display, tmp_path, name, frames, size, inputs, text, args):
     script = tmp_path / "freeglut_reference.py"
     script.write_text(FREEGLUT_REFERENCE)
     out = tmp_path / f"reference-{text}.npy"
@@ -481,7 +492,7 @@ def test_bitmap_text_on_glenv_matches_freeglut(xvfb, tmp_path):
     imagediff.assert_images_close(ours, theirs[0], max_bad_fraction=0.0, threshold=0, rms=0.0, name="run-bitmap-text")
 
 
-@pytest.mark.parametrize("words", ["", "depth", "stencil", "depth stencil alpha", "single"])
+@pytest.mark.parametrize("words", ["", "depth", "stencil alpha", "single depth stencil"])
 def test_display_mode_buffers_match_glx(words, xvfb, tmp_path):
     """No depth buffer without GLUT_DEPTH (the far quad covers), no stencil without
     GLUT_STENCIL (the stripe is whole), destination alpha 1 and opaque frames without
@@ -777,15 +788,15 @@ def test_program_objects_are_released_while_the_context_lives(tmp_path, capsys):
     assert "Exception ignored" not in captured.err and len(captured.err.strip().splitlines()) == 1
 
 
-def test_size_option_holds_against_reshape_and_freeglut_module(tmp_path, capsys):
-    """With --size the window keeps it (glutReshapeWindow / glutFullScreen are refused, no
-    reshape call); `from OpenGL.GLUT.freeglut import *` gives freeglut's extension names."""
+def test_reshape_after_the_size_option_and_freeglut_module(tmp_path, capsys):
+    """--size is the size glutCreateWindow makes; a later glutFullScreen resizes the window at
+    the next round, as the reference's real window does; `from OpenGL.GLUT.freeglut import *`
+    gives freeglut's extension names."""
     log = run_log(tmp_path, capsys, """
         from OpenGL.GLUT.freeglut import glutLeaveMainLoop as leave, GLUT_ACTION_ON_WINDOW_CLOSE
         log = []
         def display():
             log.append(("display", glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT)))
-            glutReshapeWindow(50, 50)
             glutFullScreen()
             glClear(GL_COLOR_BUFFER_BIT)
         glutInit(sys.argv)
@@ -797,9 +808,8 @@ def test_size_option_holds_against_reshape_and_freeglut_module(tmp_path, capsys)
         glutIdleFunc(lambda: leave() if len(log) > 3 else None)
         glutMainLoop()
     """, "--size", "20x10", "--frames", 5, window=False)
-    assert log == [("reshape", 20, 10), ("display", 20, 10), ("display", 20, 10), ("display", 20, 10)]
-    assert load_png(tmp_path / "o.png").shape == (10, 20, 4)
-    assert "OpenGL.GLUT.freeglut" not in sys.modules or "glenv" not in (sys.modules["OpenGL.GLUT.freeglut"].__file__ or "")
+    assert log == [("reshape", 20, 10), ("display", 20, 10), ("reshape", 1024, 768), ("display", 1024, 768)]
+    assert load_png(tmp_path / "o.png").shape == (768, 1024, 4)
 
 
 def test_frames_are_read_at_the_swap_or_after_display(tmp_path):

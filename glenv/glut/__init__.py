@@ -48,8 +48,8 @@ simulated clock, so animations are reproducible frame by frame.
 Sub-windows get their own context (their drawing never reaches the saved frame, as a child X
 window's does not reach its parent's buffer); glutSetWindow makes a window's context current.
 glutReshapeWindow / glutFullScreen resize the window at the next round's start (the context's
-buffers take the new size, so later saved frames have it), except the first top-level window
-when the session has a size (`glenv run --size`): that size holds, and no reshape follows.
+buffers take the new size, so later saved frames have it), whatever size the session gave
+the window first (`glenv run --size` is the size glutCreateWindow makes).
 
 The loop talks to GL only through `session.gl` (glenv.gl by default), so the same module
 drives a program on Mesa's real GL in the test oracle. `glenv run` installs a session with
@@ -420,10 +420,7 @@ def glutReshapeWindow(width, height):
     """The window takes the size at the next round (before its timers), with a reshape call."""
     if int(width) < 1 or int(height) < 1:
         raise ValueError(f"glutReshapeWindow: the size must be positive, got {width}x{height}")
-    window = _need_window("glutReshapeWindow")
-    if window is session.main and session.size is not None:
-        return  # the session's size (--size) holds: a window manager may refuse a resize
-    window.pending_size = (int(width), int(height))
+    _need_window("glutReshapeWindow").pending_size = (int(width), int(height))
 
 
 def glutPositionWindow(x, y):
@@ -435,8 +432,7 @@ def glutPositionWindow(x, y):
 def glutFullScreen():
     window = _need_window("glutFullScreen")
     window.full_screen = True
-    if not (window is session.main and session.size is not None):
-        window.pending_size = SCREEN_SIZE
+    window.pending_size = SCREEN_SIZE
 
 
 def glutLeaveFullScreen():
