@@ -836,3 +836,21 @@ def test_frames_are_read_at_the_swap_or_after_display(tmp_path):
     path.write_text(path.read_text().replace("    glutSwapBuffers()\n", ""))
     assert run_cli("run", path, "-o", tmp_path / "p.png", "--size", "8x8") == 0
     assert (load_png(tmp_path / "p.png")[..., :3] == (0, 0, 255)).all()
+
+
+def test_font_metrics_and_bad_fonts():
+    """freeglut's metrics without drawing: newline rules of the lengths, NULL strings, and a
+    font of the wrong kind named in one clear error."""
+    from glenv import glut
+
+    assert glut.glutBitmapHeight(glut.GLUT_BITMAP_8_BY_13) == 14  # fgFontFixed8x13's Height
+    assert glut.glutBitmapWidth(glut.GLUT_BITMAP_9_BY_15, ord("W")) == 9
+    assert glut.glutBitmapLength(glut.GLUT_BITMAP_8_BY_13, b"abc\nlonger") == 8 * 6
+    assert glut.glutBitmapLength(glut.GLUT_BITMAP_8_BY_13, None) == 0
+    assert glut.glutStrokeWidth(glut.GLUT_STROKE_MONO_ROMAN, ord("A")) == 105  # 104.762 rounded
+    assert glut.glutStrokeLength(glut.GLUT_STROKE_MONO_ROMAN, "ab\nc") == round(2 * 104.762)
+    assert abs(glut.glutStrokeHeight(glut.GLUT_STROKE_ROMAN) - 152.381) < 1e-3
+    with pytest.raises(ValueError, match="not a bitmap font.*GLUT_BITMAP_8_BY_13"):
+        glut.glutBitmapWidth(glut.GLUT_STROKE_ROMAN, 65)
+    with pytest.raises(ValueError, match="not a stroke font"):
+        glut.glutStrokeWidth(12345, 65)

@@ -73,7 +73,10 @@ def _font(font, kind, caller):
 
 
 def _codes(string):
-    """The bytes of a str (latin-1, as a C string would hold them) or bytes, up to a NUL."""
+    """The bytes of a str (latin-1, as a C string would hold them) or bytes, up to a NUL;
+    None (a NULL pointer) is the empty string, as freeglut treats it."""
+    if string is None:
+        return b""
     if isinstance(string, str):
         string = string.encode("latin-1", "replace")
     data = bytes(string)
