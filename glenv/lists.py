@@ -60,7 +60,7 @@ class DrawOp:
             current = np.asarray(state.texcoords, dtype=np.float32)[:b.texcoords.shape[0], None, :]
             texcoords = np.where(np.isnan(b.texcoords), current, b.texcoords)
             batch = Batch(b.kind, b.positions, normals, colors, texcoords, b.indices, b.provoking, b.edges,
-                          b.pipeline_split)
+                          b.pipeline_split, attribs=b.attribs)
             self.filled[key] = batch
         return batch
 

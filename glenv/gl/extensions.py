@@ -210,13 +210,10 @@ EMULATED = frozenset({
     "GL_EXT_texture_object", "GL_EXT_rescale_normal", "GL_SGIS_texture_lod", "GL_EXT_texture_lod_bias",
     "GL_SGIS_texture_edge_clamp", "GL_ARB_texture_border_clamp", "GL_EXT_draw_range_elements",
     "GL_ARB_transpose_matrix", "GL_EXT_fog_coord", "GL_ARB_point_parameters", "GL_EXT_point_parameters",
-    "GL_ARB_point_sprite",
+    "GL_ARB_point_sprite", "GL_ARB_shader_objects", "GL_ARB_vertex_shader", "GL_ARB_fragment_shader",
 })
 # the others, by the feature a program using them misses
 MISSING = {
-    "GL_ARB_vertex_shader": "GLSL shaders (ARB_vertex_shader)",
-    "GL_ARB_fragment_shader": "GLSL shaders (ARB_fragment_shader)",
-    "GL_ARB_shader_objects": "GLSL shaders (ARB_shader_objects)",
 }
 # suffixed names whose core spelling differs by more than the suffix
 RENAMED = {"GL_TEXTURE_1D_BINDING_EXT": "GL_TEXTURE_BINDING_1D", "GL_TEXTURE_2D_BINDING_EXT": "GL_TEXTURE_BINDING_2D",

@@ -39,7 +39,7 @@ def glGetError():
 
 _STRINGS = {E.GL_VENDOR: b"glenv", E.GL_RENDERER: None, E.GL_VERSION: b"%d.%d glenv" % VERSION,
             E.GL_EXTENSIONS: extension_string(),  # exactly what OpenGL.GL.ARB/EXT/SGIS emulate
-            E.GL_SHADING_LANGUAGE_VERSION: b"1.10"}
+            E.GL_SHADING_LANGUAGE_VERSION: b"1.30"}  # glenv.glsl translates 1.10, 1.20 and 1.30
 
 
 @_entry
@@ -160,6 +160,8 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_POLYGON_OFFSET_FACTOR: lambda ctx, state: (state.polygon_offset[0],),
     E.GL_POLYGON_OFFSET_UNITS: lambda ctx, state: (state.polygon_offset[1],),
     E.GL_MAX_TEXTURE_COORDS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
+    E.GL_CURRENT_PROGRAM: lambda ctx, state: (state.program,),
+    E.GL_MAX_VERTEX_ATTRIBS: lambda ctx, state: (16,),
     E.GL_MAX_TEXTURE_IMAGE_UNITS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
     E.GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
     E.GL_RGBA_MODE: lambda ctx, state: (1,), E.GL_INDEX_MODE: lambda ctx, state: (0,), E.GL_DOUBLEBUFFER: lambda ctx, state: (int(ctx.double_buffer),),

@@ -1,49 +1,88 @@
-"""OpenGL.GL.shaders: PyOpenGL's GLSL helpers (compileShader, compileProgram, ShaderProgram…).
-
-glenv does not run GLSL programs yet: the module imports, its names exist, and each call
-raises NullFunctionError naming GLSL as the missing feature (the GL 2.0 entry points are
-null functions, as PyOpenGL's are on a driver without them).
-"""
+"""OpenGL.GL.shaders: PyOpenGL's GLSL conveniences (compileShader, compileProgram,
+ShaderProgram and its errors) over glenv.gl's GL 2.0 entry points, as PyOpenGL 3.1 / 4.0
+define them: the same messages, the same checks in the same order."""
 from .. import enums as E
-from ..errors import NullFunctionError
-from ._entry import NullFunction
-from .extensions import EXTENSIONS, VERSIONS
-
-FEATURE = "GLSL shaders, OpenGL.GL.shaders"
+from . import shader as _shader
+from .shader import *  # noqa: F401,F403  (PyOpenGL's module re-exports the GL 2.0 entry points)
+from .shader import (glAttachShader, glCompileShader, glCreateProgram, glCreateShader, glDeleteShader,
+                     glGetProgramInfoLog, glGetProgramiv, glGetShaderInfoLog, glGetShaderiv, glLinkProgram,
+                     glShaderSource, glUseProgram, glValidateProgram)
 
 
 class ShaderCompilationError(RuntimeError):
-    """Raised by PyOpenGL's compileShader when a shader does not compile."""
+    """Raised when a shader compilation fails"""
 
 
 class ShaderValidationError(RuntimeError):
-    """Raised by PyOpenGL's compileProgram when a program does not validate."""
+    """Raised when a program fails to validate"""
 
 
 class ShaderLinkError(RuntimeError):
-    """Raised by PyOpenGL's compileProgram when a program does not link."""
+    """Raised when a shader link fails"""
 
 
 class ShaderProgram(int):
-    """PyOpenGL's linked program object (an int with use() and check_validate())."""
+    """Integer sub-class with context-manager operation"""
 
-    def __new__(cls, *args, **named):
-        raise NullFunctionError(f"ShaderProgram: not emulated by glenv ({FEATURE})")
+    validated = False
+
+    def __enter__(self):
+        glUseProgram(self)
+        return self
+
+    def __exit__(self, typ, val, tb):
+        glUseProgram(0)
+
+    def check_validate(self):
+        glValidateProgram(self)
+        validation = glGetProgramiv(self, E.GL_VALIDATE_STATUS)
+        if validation == E.GL_FALSE:
+            raise ShaderValidationError("""Validation failure (%r): %s""" % (validation, glGetProgramInfoLog(self)))
+        self.validated = True
+        return self
+
+    def check_linked(self):
+        link_status = glGetProgramiv(self, E.GL_LINK_STATUS)
+        if link_status == E.GL_FALSE:
+            raise ShaderLinkError("""Link failure (%s): %s""" % (link_status, glGetProgramInfoLog(self)))
+        return self
 
 
-compileShader = NullFunction("compileShader", FEATURE)
-compileProgram = NullFunction("compileProgram", FEATURE)
+def compileShader(source, shaderType):
+    """Compile shader source of given type; returns the shader name, raises ShaderCompilationError."""
+    if isinstance(source, (bytes, str)):
+        source = [source]
+    source = [s.encode() if isinstance(s, str) else bytes(s) for s in source]
+    shader = glCreateShader(shaderType)
+    glShaderSource(shader, source)
+    glCompileShader(shader)
+    result = glGetShaderiv(shader, E.GL_COMPILE_STATUS)
+    if not result:
+        raise ShaderCompilationError("""Shader compile failure (%s): %s""" % (result, glGetShaderInfoLog(shader)),
+                                     source, shaderType)
+    return shader
 
-# GL 2.0's entry points and the ARB shader extensions' core names, as PyOpenGL's module has them
-_NAMES = set(VERSIONS["GL_2_0"].split())
-for _extension in ("GL_ARB_shader_objects", "GL_ARB_vertex_shader", "GL_ARB_fragment_shader"):
-    _NAMES.update(name[:-3] if name.endswith("ARB") else name[:-4] if name.endswith("_ARB") else name
-                  for name in EXTENSIONS[_extension].split())
-for _name in sorted(_NAMES):
-    if _name.startswith("gl"):
-        globals()[_name] = NullFunction(_name, FEATURE)
-globals().update((name, value) for name, value in vars(E).items() if name.startswith("GL_"))
 
-__all__ = sorted(name for name in globals() if name.startswith(("gl", "GL_")) or name in (
-    "compileShader", "compileProgram", "ShaderProgram", "ShaderCompilationError", "ShaderValidationError",
-    "ShaderLinkError"))
+def compileProgram(*shaders, **named):
+    """Create a program, attach `shaders`, link, validate (unless validate=False), delete the shaders."""
+    program = ShaderProgram(glCreateProgram())
+    for shader in shaders:
+        glAttachShader(program, shader)
+    glLinkProgram(program)
+    program.check_linked()
+    # PyOpenGL 4 defers validation when samplers of two targets still share unit 0 (unset
+    # uniforms): Mesa's validation would fail only for that reason
+    if named.get("validate", True) and _sampler_targets(program) <= 1:
+        program.check_validate()
+    for shader in shaders:
+        glDeleteShader(shader)
+    return program
+
+
+def _sampler_targets(program):
+    p = _shader.objects(_shader.current()).objects[int(program)]
+    return len({_shader.SAMPLER_TARGETS[i.gl_type] for i in p.uniforms.values() if i.gl_type in _shader.SAMPLER_TARGETS})
+
+
+__all__ = _shader.__all__ + ["compileShader", "compileProgram", "ShaderProgram", "ShaderCompilationError",
+                             "ShaderValidationError", "ShaderLinkError"]
