@@ -3,7 +3,7 @@
 While `pyopengl_modules()` is active, every `OpenGL…` import a program makes resolves to
 the glenv module standing in for it: `OpenGL` → glenv.pyopengl (flags, error, constants,
 _bytes, arrays, arrays.vbo), `OpenGL.GL` → glenv.gl (with its ARB/EXT/SGIS/VERSION
-extension modules and shaders), `OpenGL.GLU` → glenv.glu, `OpenGL.GLUT` → glenv.glut. One
+extension modules and shaders), `OpenGL.GLU` → glenv.glu, `OpenGL.GLE` → glenv.gle, `OpenGL.GLUT` → glenv.glut. One
 finder on sys.meta_path does the mapping, so any depth of submodule resolves to the one glenv
 module (never a second copy under the OpenGL name).
 """
@@ -18,6 +18,7 @@ _ALIASES = {
     "OpenGL": "glenv.pyopengl",
     "OpenGL.GL": "glenv.gl",
     "OpenGL.GLU": "glenv.glu",
+    "OpenGL.GLE": "glenv.gle",
     "OpenGL.GLUT": "glenv.glut",
     "OpenGL.GLUT.freeglut": "glenv.glut",  # freeglut's additions live in glenv.glut itself
     "OpenGL.raw.GL": "glenv.gl",
