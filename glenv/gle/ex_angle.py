@@ -3,11 +3,13 @@
 Ported from GLE 3.1, Copyright (C) 1991-2003 Linas Vepstas <linas@linas.org>, under the IBM
 example source code licence (free use, distribution and modification; no warranty).
 """
+import sys
+
 import numpy as np
 
 from . import tube_gc
 from .intersect import (bisecting_plane, find_non_degenerate_point, intersect, mat_dot_vec_2x3,
-                        norm_xform_2x2, vec_normalize, vec_perp, vec_reflect)
+                        mat_dot_vec_3x3, norm_xform_2x2, vec_normalize, vec_perp, vec_reflect)
 from .port import C3F, MULTMATRIX, N3F, POPMATRIX, PUSHMATRIX, tess_polygon
 from .segment import draw_segment
 from .view import uviewpoint
@@ -34,6 +36,7 @@ def up_sanity_check(up, npoints, point_array):
     diff = point_array[1] - point_array[0]
     length = float(np.linalg.norm(diff))
     if length == 0.0:
+        sys.stderr.write("Extrusion: Warning: initial segment zero length \n")
         for i in range(1, npoints - 2):
             diff = point_array[i + 1] - point_array[i]
             length = float(np.linalg.norm(diff))
@@ -42,6 +45,7 @@ def up_sanity_check(up, npoints, point_array):
     diff = diff * (1.0 / length) if length != 0.0 else diff * np.inf
     up[:] = vec_perp(up, diff)
     if float(np.linalg.norm(up)) == 0.0:
+        sys.stderr.write("Extrusion: Warning: contour up vector parallel to tubing direction \n")
         up[:] = diff
 
 
@@ -80,8 +84,8 @@ def extrusion_angle_join(ncp, contour, cont_normal, up, npoints, point_array, co
         m = uviewpoint(point_array[i], point_array[inext], yup)
         PUSHMATRIX()
         MULTMATRIX(m)
-        bisector_0 = m[:3, :3] @ bi_0
-        bisector_1 = m[:3, :3] @ bi_1
+        bisector_0 = mat_dot_vec_3x3(m, bi_0)
+        bisector_1 = mat_dot_vec_3x3(m, bi_1)
         neg_z[2] = -len_seg
 
         for j in range(ncp):

@@ -42,6 +42,11 @@ def mat_dot_vec_2x3(m, v):
                      m[1][0] * v[0] + m[1][1] * v[1] + m[1][2], 0.0])
 
 
+def mat_dot_vec_3x3(m, v):
+    """MAT_DOT_VEC_3X3: m's upper 3x3 times v (a world vector into a segment's local frame)."""
+    return np.array([m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2] for i in range(3)])
+
+
 def norm_xform_2x2(m, v):
     """NORM_XFORM_2X2: a 2D normal through the inverse transpose of m's 2x2 part, renormalized."""
     if m[0][1] != 0.0 or m[1][0] != 0.0 or m[0][0] != m[1][1]:
