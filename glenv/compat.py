@@ -27,7 +27,8 @@ _ALIASES = {
     "OpenGL.raw.GLUT": "glenv.glut",
 }
 # imported when the mapping starts, as before (a program's first import costs nothing more)
-_EAGER = ("OpenGL", "OpenGL.GL", "OpenGL.GLU", "OpenGL.GLUT")
+# (and `from OpenGL import GLE` needs GLE imported: the from-list looks below glenv.pyopengl)
+_EAGER = ("OpenGL", "OpenGL.GL", "OpenGL.GLU", "OpenGL.GLE", "OpenGL.GLUT")
 
 
 def glenv_name(name):

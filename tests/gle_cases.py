@@ -10,6 +10,11 @@ PATH = [(-9.0, -4.0, 0.0), (-6.0, -3.0, 0.0), (-2.0, 3.0, 1.0), (2.0, 3.0, 1.0),
         (5.0, -2.0, -2.0), (8.0, -1.0, 0.0), (10.0, 0.0, 1.0)]
 COLORS = [(1.0, 0.2, 0.2), (0.9, 0.6, 0.1), (0.2, 0.9, 0.3), (0.1, 0.5, 0.9), (0.7, 0.2, 0.9),
           (0.9, 0.9, 0.2), (0.3, 0.9, 0.9), (1.0, 1.0, 1.0)]
+# gentler corners for cut joins: at PATH's sharpest corner a cut join's cap loop is not planar,
+# and GLU's tessellator and ours then fill it with different triangles (a visible sliver)
+PATH_CUT = [(-9.0, -4.0, 0.0), (-6.0, -3.0, 0.0), (-2.0, 1.0, 1.0), (2.0, 2.0, 1.0), (2.0, 2.0, 1.0),
+            (6.0, 0.0, -1.0), (8.0, -1.0, 0.0), (10.0, 0.0, 1.0)]
+COLORS_CUT = COLORS
 RADII = [1.0, 1.5, 2.0, 1.0, 1.2, 2.5, 1.5, 1.0]
 CONE_PATH = [(-6.0, 6.0, 0.0), (6.0, 6.0, 0.0), (6.0, -6.0, 0.0), (-6.0, -6.0, 0.0), (-6.0, 6.0, 0.0),
              (6.0, 6.0, 0.0)]
@@ -46,7 +51,8 @@ def _cases():
         for nname, norm in (("facet", FACET), ("edge", EDGE)):
             for cap in (0, CAP):
                 tag = f"{jname}-{nname}" + ("-cap" if cap else "")
-                cases.append(_case(f"polycylinder-{tag}", join | norm | cap, "glePolyCylinder", PATH, COLORS, 1.2))
+                path, colors = (PATH_CUT, COLORS_CUT) if join == CUT else (PATH, COLORS)
+                cases.append(_case(f"polycylinder-{tag}", join | norm | cap, "glePolyCylinder", path, colors, 1.2))
                 cases.append(_case(f"extrusion-{tag}", join | norm | cap | CLOSED, "gleExtrusion", L_SHAPE,
                                    L_NORMALS, None, EXTRUDE_PATH, None))
         cases.append(_case(f"polycone-{jname}-edge-cap", join | EDGE | CAP, "glePolyCone", PATH, None, RADII))

@@ -85,6 +85,20 @@ def feedback(draw, normals):
     return _feedback_buf[:n].copy()
 
 
+def vertex_set(buf):
+    """The distinct vertices (x, y, z, w, rgba, strq) of GL_POLYGON_TOKEN records in `buf`."""
+    vertices, k = set(), 0
+    while k < len(buf):
+        if int(buf[k]) != GL.GL_POLYGON_TOKEN:
+            raise RuntimeError(f"unexpected feedback token {buf[k]}")
+        count = int(buf[k + 1])
+        for v in range(count):
+            start = k + 2 + 12 * v
+            vertices.add(tuple(buf[start:start + 12].tolist()))
+        k += 2 + 12 * count
+    return vertices
+
+
 def render_frame(draw, lit, textured):
     GL.glViewport(0, 0, W, H)
     GL.glMatrixMode(GL.GL_PROJECTION)
@@ -136,12 +150,15 @@ def compare(case):
 
     ref, port = draw_with(GLE), draw_with(PORT)
     result = {"name": name}
-    if not style & GLE.TUBE_JN_CAP:
-        a_ref = np.concatenate([feedback(ref, True), feedback(ref, False)])
-        a_port = np.concatenate([feedback(port, True), feedback(port, False)])
-        result["fb_len_ref"], result["fb_len_port"] = int(a_ref.size), int(a_port.size)
-        same = a_ref.shape == a_port.shape
-        result["fb_max_diff"] = float(np.max(np.abs(a_ref - a_port))) if same and a_ref.size else None
+    a_ref = [feedback(ref, True), feedback(ref, False)]
+    a_port = [feedback(port, True), feedback(port, False)]
+    flat_ref, flat_port = np.concatenate(a_ref), np.concatenate(a_port)
+    result["fb_len_ref"], result["fb_len_port"] = int(flat_ref.size), int(flat_port.size)
+    same = flat_ref.shape == flat_port.shape
+    result["fb_max_diff"] = float(np.max(np.abs(flat_ref - flat_port))) if same and flat_ref.size else None
+    # tessellated polygons (end caps, cut-join caps) differ in their triangles, not their vertices
+    result["vertex_sets_equal"] = all(vertex_set(r) == vertex_set(p) for r, p in zip(a_ref, a_port))
+    result["vertices_ref"] = sum(len(vertex_set(r)) for r in a_ref)
     f_ref, f_port = render_frame(ref, lit, textured), render_frame(port, lit, textured)
     diff = np.abs(f_ref.astype(int) - f_port.astype(int)).max(axis=-1)
     background = np.all(f_ref == f_ref[0, 0], axis=-1)
