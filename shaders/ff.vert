@@ -20,12 +20,28 @@ in vec4 a_texcoord2;
 #if NUM_UNITS > 3
 in vec4 a_texcoord3;
 #endif
+#if NUM_UNITS > 4
+in vec4 a_texcoord4;
+#endif
+#if NUM_UNITS > 5
+in vec4 a_texcoord5;
+#endif
+#if NUM_UNITS > 6
+in vec4 a_texcoord6;
+#endif
+#if NUM_UNITS > 7
+in vec4 a_texcoord7;
+#endif
 
 uniform mat4 u_modelview;
 uniform mat4 u_projection;
 #if NEEDS_NORMAL
 uniform mat3 u_normal_matrix;  // upper 3x3 of the inverse-transpose modelview
 uniform float u_normal_rescale;
+#endif
+
+#if FOG_COORD
+in vec4 a_texcoord8;  // the fog-coordinate slot (state.FOG_COORD_SLOT): glFogCoord in .x
 #endif
 
 #if CLIP_PLANES
@@ -71,6 +87,18 @@ out vec4 v_texcoord2;
 #if NUM_UNITS > 3
 out vec4 v_texcoord3;
 #endif
+#if NUM_UNITS > 4
+out vec4 v_texcoord4;
+#endif
+#if NUM_UNITS > 5
+out vec4 v_texcoord5;
+#endif
+#if NUM_UNITS > 6
+out vec4 v_texcoord6;
+#endif
+#if NUM_UNITS > 7
+out vec4 v_texcoord7;
+#endif
 
 #if NEEDS_NORMAL
 vec3 eye_normal(vec3 n_obj) {
@@ -111,6 +139,18 @@ void main() {
 #endif
 #if NUM_UNITS > 3
     v_texcoord3 = a_texcoord3;
+#endif
+#if NUM_UNITS > 4
+    v_texcoord4 = a_texcoord4;
+#endif
+#if NUM_UNITS > 5
+    v_texcoord5 = a_texcoord5;
+#endif
+#if NUM_UNITS > 6
+    v_texcoord6 = a_texcoord6;
+#endif
+#if NUM_UNITS > 7
+    v_texcoord7 = a_texcoord7;
 #endif
 #else
     vec4 eye = u_modelview * a_position;
@@ -176,7 +216,9 @@ void main() {
     v_object = a_position;
     v_vertex_color = vertex_color;
 #endif
-#if FOG
+#if FOG && FOG_COORD
+    v_fog_coord = a_texcoord8.x;  // GL_FOG_COORD: the vertex's own coordinate, as is
+#elif FOG
     v_fog_coord = abs(eye.z);  // Mesa's default: eye-plane distance
 #endif
 #if NUM_UNITS > 0
@@ -190,6 +232,18 @@ void main() {
 #endif
 #if NUM_UNITS > 3
     v_texcoord3 = UNIT_TEXCOORD(3, a_texcoord3, UNIT3_VERTEX_TEXGEN, !UNIT3_FRAGMENT);
+#endif
+#if NUM_UNITS > 4
+    v_texcoord4 = UNIT_TEXCOORD(4, a_texcoord4, UNIT4_VERTEX_TEXGEN, !UNIT4_FRAGMENT);
+#endif
+#if NUM_UNITS > 5
+    v_texcoord5 = UNIT_TEXCOORD(5, a_texcoord5, UNIT5_VERTEX_TEXGEN, !UNIT5_FRAGMENT);
+#endif
+#if NUM_UNITS > 6
+    v_texcoord6 = UNIT_TEXCOORD(6, a_texcoord6, UNIT6_VERTEX_TEXGEN, !UNIT6_FRAGMENT);
+#endif
+#if NUM_UNITS > 7
+    v_texcoord7 = UNIT_TEXCOORD(7, a_texcoord7, UNIT7_VERTEX_TEXGEN, !UNIT7_FRAGMENT);
 #endif
 #endif  // PIXELS
 }
