@@ -20,7 +20,7 @@ def draw_angle_style_front_cap(ncp, bi, point_array):
     if bi[2] < 0.0:
         bi *= -1.0
     N3F(bi)
-    tess_polygon(point_array[:ncp])
+    tess_polygon(point_array[:ncp], delicate=True)
 
 
 def draw_angle_style_back_cap(ncp, bi, point_array):
@@ -28,7 +28,7 @@ def draw_angle_style_back_cap(ncp, bi, point_array):
     if bi[2] > 0.0:
         bi *= -1.0
     N3F(bi)
-    tess_polygon(point_array[:ncp][::-1])
+    tess_polygon(point_array[:ncp][::-1], delicate=True)
 
 
 def up_sanity_check(up, npoints, point_array):

@@ -27,13 +27,13 @@ def draw_cut_style_cap_callback(iloop, cap, face_color, cut_vector, bisect_vecto
             if cut_vector[2] < 0.0:
                 cut_vector *= -1.0
             N3F(cut_vector)
-        tess_polygon(cap[:iloop])
+        tess_polygon(cap[:iloop], delicate=True)
     else:
         if cut_vector is not None:
             if cut_vector[2] > 0.0:
                 cut_vector *= -1.0
             N3F(cut_vector)
-        tess_polygon(cap[:iloop][::-1])
+        tess_polygon(cap[:iloop][::-1], delicate=True)
 
 
 def null_cap_callback(iloop, cap, face_color, cut_vector, bisect_vector, norms, frontwards):

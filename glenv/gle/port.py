@@ -154,9 +154,35 @@ def _ear_clip(xy):
     return tris
 
 
-def tess_polygon(points):
+def delicate_loop(pts):
+    """The DELICATE_TESSELATOR walk: drop each point collinear with the last kept one and the next.
+
+    (Mesa's tessellator once choked on degenerate points; the angle and cut caps filter so.)
+    """
+    from .intersect import colinear
+
+    n = len(pts)
+    kept = []
+    previous = pts[n - 1]
+    first = None
+    for j in range(n - 1):
+        if not colinear(previous, pts[j], pts[j + 1]):
+            kept.append(j)
+            previous = pts[j]
+            if first is None:
+                first = previous
+    if first is None:
+        first = pts[0]
+    if not colinear(previous, pts[n - 1], first):
+        kept.append(n - 1)
+    return pts[kept]
+
+
+def tess_polygon(points, delicate=False):
     """Fill the planar loop `points` (n x 3) with GL_TRIANGLES of its own winding."""
     pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    if delicate and len(pts):
+        pts = delicate_loop(pts)
     keep = _drop_duplicates(pts)
     if len(keep) < 3:
         return
