@@ -35,6 +35,8 @@ def _facet_normals(contour):
 
 
 L_NORMALS = _facet_normals(L_SHAPE)
+SQUARE_MID = [(-2.0, -2.0), (0.0, -2.0), (2.0, -2.0), (2.0, 2.0), (-2.0, 2.0)]
+SQUARE_MID_NORMALS = _facet_normals(SQUARE_MID)
 EXTRUDE_PATH = [(0.0, -9.0, 0.0), (0.0, -6.0, 0.0), (3.0, 0.0, 2.0), (0.0, 6.0, 0.0), (-2.0, 9.0, -1.0),
                 (-3.0, 11.0, -2.0)]
 XFORMS = [[[1.0 + 0.1 * i, 0.2 * i, 0.3], [-0.1 * i, 1.0, 0.0]] for i in range(len(EXTRUDE_PATH))]
@@ -78,6 +80,9 @@ def _cases():
               -4.0, 3.0, [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], [[0.2, 0.1, 0.5], [0.0, -0.2, 0.0]], 0.0, 400.0),
         _case("lathe", EDGE | ANGLE | CLOSED, "gleLathe", L_SHAPE, L_NORMALS, (0.0, 0.0, 1.0), 6.0, 1.0, -4.0, 3.0,
               None, None, 0.0, 360.0),
+        # a contour with a point in the middle of an edge: GLE's caps skip collinear points
+        _case("extrusion-collinear-cap", ANGLE | FACET | CAP | CLOSED, "gleExtrusion", SQUARE_MID, SQUARE_MID_NORMALS,
+              None, EXTRUDE_PATH, None),
         _case("screw", FACET | ANGLE | CLOSED | CAP, "gleScrew", L_SHAPE, L_NORMALS, (0.0, 1.0, 0.0), -8.0, 8.0,
               200.0),
         _case("screw-open", FACET | ANGLE | CLOSED, "gleScrew", L_SHAPE, L_NORMALS, (0.0, 1.0, 0.0), -8.0, 8.0,

@@ -7,8 +7,7 @@ Run as a script, in its own process (two GL libraries must not mix in one proces
 Each case draws once with libgle and once with the port (glenv.gle.port._gl set to
 PyOpenGL's OpenGL.GL), both on one Mesa EGL context, and the script prints one JSON object:
 per case the GL feedback of both (window x/y/z, normals through GL_NORMAL_MAP texgen,
-colours, texture coordinates) when the case has no end caps (caps are triangulated
-differently: GLU's tessellator there, ear clipping here), and the lit frames of both.
+lit colours, texture coordinates) and the lit frames of both.
 """
 import ctypes
 import json

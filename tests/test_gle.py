@@ -2,10 +2,9 @@
 
 - tests/gle_oracle.py draws every scene of tests/gle_cases.py with libgle (PyOpenGL's
   OpenGL.GLE) and with the port (drawing through PyOpenGL's GL) on one Mesa context, and
-  reports both GL feedback buffers: every join style and entry point must emit the same
-  triangles, normals, colours and texture coordinates (exactly, bit for bit) unless a
-  tessellated polygon (end caps, cut-join caps) is involved, where the vertices must still be
-  the same set, and the frames must agree.
+  reports both GL feedback buffers: every join style and entry point, end caps and cut-join
+  caps included (glenv.glu.tess is libGLU's tessellator), must emit the same triangles,
+  normals, colours and texture coordinates, bit for bit, and the frames must agree.
 - Scenes in the corpus programs' style run on glenv (the port drawing through glenv.gl)
   and on Mesa with libgle, frames compared at the project tolerance.
 - tests/programs/gle_tubes.py runs through `glenv run` and on Mesa with libgle.
@@ -34,7 +33,6 @@ from gle_cases import CASES  # noqa: E402
 
 ORACLE_SCRIPT = os.path.join(HERE, "gle_oracle.py")
 NO_ORACLE = 77
-CUT_JOIN = 0x3  # the join whose joins (not only its end caps) go through the tessellator
 
 
 def needs_libgle():
@@ -124,16 +122,16 @@ def test_no_normals_without_lighting(monkeypatch, recorded):
     assert "glVertex3d" in names and "glNormal3d" not in names
 
 
-def test_concave_cap_is_filled_by_its_own_triangles(recorded):
-    """The ear clipper covers an L-shaped loop exactly: the triangles' area is the polygon's."""
-    loop = np.array([(0, 0, 0), (2, 0, 0), (2, 1, 0), (1, 1, 0), (1, 2, 0), (0, 2, 0)], dtype=float)
-    port.tess_polygon(loop)
-    tri = np.array([args for name, args in recorded.calls if name == "glVertex3d"]).reshape(-1, 3, 3)
-    assert len(tri) == 4
-    ab, ac = tri[:, 1, :2] - tri[:, 0, :2], tri[:, 2, :2] - tri[:, 0, :2]
-    areas = 0.5 * (ab[:, 0] * ac[:, 1] - ab[:, 1] * ac[:, 0])
-    assert np.all(areas > 0)  # the input's (counter-clockwise) winding kept
-    assert areas.sum() == pytest.approx(3.0)
+def test_caps_skip_collinear_points_and_tessellate(recorded):
+    """Caps take GLE's DELICATE_TESSELATOR walk (collinear points dropped), then GLU's tessellator."""
+    loop = np.array([(0, 0, 0), (1, 0, 0), (2, 0, 0), (2, 1, 0), (1, 1, 0), (1, 2, 0), (0, 2, 0)], dtype=float)
+    kept = port.delicate_loop(loop)
+    assert [tuple(p) for p in kept] == [tuple(p) for p in np.delete(loop, 1, axis=0)]
+    port.tess_polygon(loop, delicate=True)
+    begins = [args[0] for name, args in recorded.calls if name == "glBegin"]
+    vertices = {args for name, args in recorded.calls if name == "glVertex3d"}
+    assert begins and recorded.calls[-1][0] == "glEnd"
+    assert vertices == {tuple(map(float, p)) for p in kept}
 
 
 # -- the port against libgle, both on Mesa ---------------------------------------------------
@@ -151,30 +149,18 @@ def gle_oracle(needs_oracle):
     return {case["name"]: case for case in json.loads(proc.stdout)["cases"]}
 
 
-def _cut_join(case):
-    return case["style"] & 0xf == CUT_JOIN
-
-
-def _tessellates(case):
-    return bool(case["style"] & gle.TUBE_JN_CAP) or _cut_join(case)
-
-
 @pytest.mark.parametrize("case", CASES, ids=[c["name"] for c in CASES])
 def test_port_matches_libgle(case, gle_oracle):
     result = gle_oracle[case["name"]]
     assert result["gl_error"] == 0
     assert result["drawn"] > 300, "the scene must cover pixels to prove anything"
     assert result["vertices_ref"] > 50
-    if not _tessellates(case):
-        # the same GL calls: the same feedback, bit for bit
-        assert result["fb_len_port"] == result["fb_len_ref"]
-        assert result["fb_max_diff"] == 0.0
-        assert result["vertex_sets_equal"]
-    elif not _cut_join(case):
-        # only end caps differ (other triangles over the same loop): the same vertices
-        assert result["vertex_sets_equal"]
-    assert result["rms"] <= 2.0
-    assert result["frame_off8"] <= 0.005 * result["frame_pixels"]
+    # the same GL calls: the same feedback (window coordinates, lit colours, normals as texgen'd
+    # texture coordinates, GLE's texture coordinates), bit for bit
+    assert result["fb_len_port"] == result["fb_len_ref"]
+    assert result["fb_max_diff"] == 0.0
+    assert result["vertex_sets_equal"]
+    assert result["rms"] == 0.0 and result["frame_off8"] == 0
 
 
 # -- GLE on glenv against libgle on Mesa ------------------------------------------------------

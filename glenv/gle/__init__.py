@@ -12,9 +12,9 @@ ex_raw.c, ex_angle.c, ex_cut_round.c, round_cap.c, segment.c, intersect.c, view.
 texgen.c, port.h, tube_gc.h), Copyright (C) 1991-2003 Linas Vepstas <linas@linas.org>,
 used under the IBM example source code licence GLE's sources are offered under (free use,
 free distribution, free modification; disclaimer of warranty). It emits the same
-triangle strips, normals, colours and texture coordinates through GL as libgle; end caps
-are triangulated here (glenv has no GLU tessellator), so their triangles differ from
-GLU's while covering the same polygon.
+triangle strips, normals, colours and texture coordinates through GL as libgle, end caps
+included (they go through glenv.glu.tess, the port of libGLU's tessellator, as libgle's go
+through libGLU).
 """
 import numpy as _np
 

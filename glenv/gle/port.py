@@ -8,8 +8,7 @@ warranty of any kind ("disclaimer of warranty").
 BGNTMESH is glBegin(GL_TRIANGLE_STRIP), V3F glVertex3dv, N3F glNormal3dv, C3F glColor3fv,
 each preceded by the texture-generation hook of the GC when gleTextureMode enabled one
 (the AUTO_TEXTURE build, as Debian's libgle3 is). Caps go through GLU's tessellator in C
-(gluBeginPolygon); glenv has no tessellator, so `tess_polygon` triangulates the (possibly
-concave, planar) cap loop by ear clipping instead: the same surface, other triangles.
+(gluBeginPolygon), here glenv.glu.tess, the port of libGLU's tessellator.
 """
 import numpy as np
 
@@ -91,67 +90,9 @@ def IS_LIGHTING_ON():
     return bool(GL().glIsEnabled(GL_LIGHTING))
 
 
-# -- the cap tessellator (gluBeginPolygon / gluTessVertex / gluEndPolygon in C) -----------------
+# -- the cap tessellator (gluBeginPolygon / gluTessVertex / gluEndPolygon, as in C) --------
 
-def _newell_normal(pts):
-    nxt = np.roll(pts, -1, axis=0)
-    return np.array([np.sum((pts[:, 1] - nxt[:, 1]) * (pts[:, 2] + nxt[:, 2])),
-                     np.sum((pts[:, 2] - nxt[:, 2]) * (pts[:, 0] + nxt[:, 0])),
-                     np.sum((pts[:, 0] - nxt[:, 0]) * (pts[:, 1] + nxt[:, 1]))])
-
-
-def _drop_duplicates(pts):
-    keep = []
-    for i in range(len(pts)):
-        if not keep or not np.array_equal(pts[i], pts[keep[-1]]):
-            keep.append(i)
-    while len(keep) > 1 and np.array_equal(pts[keep[0]], pts[keep[-1]]):
-        keep.pop()
-    return keep
-
-
-def _ear_clip(xy):
-    """Triangles (index triples, input winding) of a simple 2D polygon wound counter-clockwise."""
-    idx = list(range(len(xy)))
-    tris = []
-
-    def cross(o, a, b):
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-    guard = 0
-    while len(idx) > 3 and guard < 4 * len(xy) * len(xy):
-        guard += 1
-        n = len(idx)
-        for k in range(n):
-            ia, ib, ic = idx[k - 1], idx[k], idx[(k + 1) % n]
-            a, b, c = xy[ia], xy[ib], xy[ic]
-            turn = cross(a, b, c)
-            if turn <= 0.0:
-                if turn == 0.0 and n > 3 and not np.array_equal(a, c):
-                    # a collinear vertex adds nothing: drop it
-                    idx.pop(k)
-                    break
-                continue
-            inside = False
-            for im in idx:
-                if im in (ia, ib, ic):
-                    continue
-                p = xy[im]
-                if cross(a, b, p) >= 0 and cross(b, c, p) >= 0 and cross(c, a, p) >= 0:
-                    inside = True
-                    break
-            if inside:
-                continue
-            tris.append((ia, ib, ic))
-            idx.pop(k)
-            break
-        else:
-            break  # no ear: self-intersecting input; what is left is dropped, as GLU would err
-    if len(idx) == 3:
-        a, b, c = (xy[i] for i in idx)
-        if cross(a, b, c) > 0.0:
-            tris.append(tuple(idx))
-    return tris
+GLU_BEGIN, GLU_VERTEX, GLU_END = 0x18704, 0x18705, 0x18706
 
 
 def delicate_loop(pts):
@@ -179,28 +120,23 @@ def delicate_loop(pts):
 
 
 def tess_polygon(points, delicate=False):
-    """Fill the planar loop `points` (n x 3) with GL_TRIANGLES of its own winding."""
+    """Tessellate the loop `points` (n x 3) with GLU's tessellator, emitting through the port's GL.
+
+    glBegin / glVertex3dv / glEnd are the callbacks, as GLE registers them: glenv.glu.tess is
+    libGLU's sweep, so the triangles, fans and strips are libGLU's.
+    """
+    from ..glu import tess as _tess
+
     pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     if delicate and len(pts):
         pts = delicate_loop(pts)
-    keep = _drop_duplicates(pts)
-    if len(keep) < 3:
-        return
-    pts = pts[keep]
-    normal = _newell_normal(pts)
-    length = np.linalg.norm(normal)
-    if length == 0.0:
-        return  # degenerate (zero area) loop: GLU emits nothing either
-    normal /= length
-    # an orthonormal frame of the loop's plane, oriented so the loop runs counter-clockwise
-    axis = int(np.argmin(np.abs(normal)))
-    u = np.cross(normal, np.eye(3)[axis])
-    u /= np.linalg.norm(u)
-    v = np.cross(normal, u)
-    xy = np.stack([pts @ u, pts @ v], axis=1)
     gl = GL()
-    gl.glBegin(GL_TRIANGLES)
-    for tri in _ear_clip(xy):
-        for i in tri:
-            gl.glVertex3d(float(pts[i, 0]), float(pts[i, 1]), float(pts[i, 2]))
-    gl.glEnd()
+    tobj = _tess.gluNewTess()
+    _tess.gluTessCallback(tobj, GLU_BEGIN, gl.glBegin)
+    _tess.gluTessCallback(tobj, GLU_VERTEX, lambda v: gl.glVertex3d(float(v[0]), float(v[1]), float(v[2])))
+    _tess.gluTessCallback(tobj, GLU_END, gl.glEnd)
+    _tess.gluBeginPolygon(tobj)
+    for p in pts:
+        _tess.gluTessVertex(tobj, p, p)
+    _tess.gluEndPolygon(tobj)
+    _tess.gluDeleteTess(tobj)
