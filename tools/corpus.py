@@ -439,34 +439,24 @@ def discover(root, only=None):
 
 # -- Xvfb ------------------------------------------------------------------------------------
 
-def _display_taken(n):
-    return os.path.exists(f"/tmp/.X{n}-lock") or os.path.exists(f"/tmp/.X11-unix/X{n}")
-
-
 @contextlib.contextmanager
 def private_xvfb():
-    """A private `Xvfb :N -screen 0 1024x768x24` on a free N; yields ':N'. Stopped by its own pid.
-
-    N is drawn from 100-899: low numbers are what other tools (and people) pick by hand."""
+    """A private `Xvfb -screen 0 1024x768x24` on a display it picks itself (-displayfd, so two
+    runs at once can never share one); yields ':N'. Stopped by its own pid."""
     if shutil.which("Xvfb") is None:
         raise SystemExit("corpus: Xvfb is not installed (Debian: apt-get install xvfb)")
-    draw = random.Random(os.getpid())
-    for _ in range(20):
-        n = draw.randrange(100, 900)
-        if _display_taken(n):
-            continue
-        proc = subprocess.Popen(["Xvfb", f":{n}", "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
-                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                                stdin=subprocess.DEVNULL, start_new_session=True)
-        deadline = time.monotonic() + 15
-        while proc.poll() is None and not os.path.exists(f"/tmp/.X11-unix/X{n}") and time.monotonic() < deadline:
-            time.sleep(0.05)
-        if proc.poll() is None and os.path.exists(f"/tmp/.X11-unix/X{n}"):
-            break
+    read, write = os.pipe()
+    proc = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, stdin=subprocess.DEVNULL,
+                            start_new_session=True, pass_fds=(write,))
+    os.close(write)
+    with os.fdopen(read) as pipe:
+        number = pipe.readline().strip()  # written once the server accepts connections
+    if not number.isdigit():
         proc.kill()
         proc.wait()
-    else:
-        raise SystemExit("corpus: could not start Xvfb on a free display")
+        raise SystemExit("corpus: could not start Xvfb")
+    n = int(number)
     try:
         yield f":{n}"
     finally:
