@@ -245,7 +245,7 @@ def _needs_draw_pipeline(state):
                 or (enabled(E.GL_LIGHTING) and state.light_model_two_side))
 
 
-def _clips(state, batch):
+def _clips(state, batch):  # Renderer._clips caches it per batch and transform
     """Whether a vertex of `batch` lies outside the view volume or an enabled user clip plane:
     Mesa's draw module then runs the whole primitive through its clipping pipeline, which
     splits quads and polygons as the pipeline stages do (seen on llvmpipe: one vertex past
@@ -281,9 +281,10 @@ class Renderer:
         self.programs = ProgramCache(self.mgl)
         self.applied = {}
         self.draw_calls = 0
-        self._point_keys = {}  # ShaderKey -> the same key with point_snap
+        self._point_keys = {}  # (ShaderKey, sprite, smooth, attenuated, sprite units) -> the point key
         self._affine_keys = {}  # (ShaderKey, the batch's q-is-1 per unit) -> the key with `affine` set
         self._q_ones = weakref.WeakKeyDictionary()  # Batch -> per unit: is q 1 at every vertex
+        self._clip_tests = weakref.WeakKeyDictionary()  # Batch -> (modelview, projection, planes, clips)
         # moderngl turns these on at start; GL starts with them off
         self.raw.glDisable(E.GL_PROGRAM_POINT_SIZE)
         self.raw.glDisable(E.GL_TEXTURE_CUBE_MAP_SEAMLESS)
@@ -340,7 +341,7 @@ class Renderer:
     def draw(self, state, batch):
         if batch.empty:
             return
-        if batch.pipeline_split is not None and (_needs_draw_pipeline(state) or _clips(state, batch)):
+        if batch.pipeline_split is not None and (_needs_draw_pipeline(state) or self._clips(state, batch)):
             batch = batch.split_for_pipeline()
         if batch.kind == TRIANGLES and state.polygon_mode != (E.GL_FILL, E.GL_FILL):
             # core GL has one polygon mode for both faces and no edge flags: decompose here
@@ -418,6 +419,17 @@ class Renderer:
         if gpu is None:
             gpu = batch.gpu[flat] = GpuBatch(self.mgl, batch, flat)
         return gpu
+
+    def _clips(self, state, batch):
+        """_clips, remembered per batch for the matrices (replaced, never changed in place) and
+        clip planes it was computed under: a display list replayed unchanged pays once."""
+        planes = tuple(plane for i, plane in enumerate(state.clip_planes) if state.enables.get(E.GL_CLIP_PLANE0 + i))
+        seen = self._clip_tests.get(batch)
+        if seen is not None and seen[0] is state.modelview.top and seen[1] is state.projection.top and seen[2] == planes:
+            return seen[3]
+        result = _clips(state, batch)
+        self._clip_tests[batch] = (state.modelview.top, state.projection.top, planes, result)
+        return result
 
     def _point_key(self, state, key):
         """`key` for a point draw: legacy snapped squares, Mesa's smooth discs or sprites, and
