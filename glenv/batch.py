@@ -366,6 +366,7 @@ class Worker:
         self.loaded = {}    # (path, layout, mtime) -> EnvMap
         self.renderers = collections.OrderedDict()  # scene key -> SceneRenderer
         self.jobs = 0
+        self.own_process = False  # a Pool's worker: a program that cannot be stopped ends it
 
     def context(self, size=None):
         """A context of `size` (None: any; glsl scenes render to their own framebuffer)."""
@@ -524,8 +525,14 @@ class Worker:
         options = dict(job.options)
         if job.pattern is not None and "%" not in job.pattern:  # runner makes a frame pattern's folder itself
             os.makedirs(os.path.dirname(os.path.abspath(job.pattern)), exist_ok=True)
+        on_stuck = None
+        if self.own_process:  # the pool reports the job failed and starts a new worker
+            def on_stuck():
+                print(f"glenv run: {job.name} did not finish within {options.get('timeout')} s and ignores "
+                      "being stopped: its worker ends", file=sys.stderr, flush=True)
+                os._exit(124)
         run_result = run(job.program, output=job.pattern, create_context=self._glut_context(options.get("texgen")),
-                         **options)
+                         on_stuck=on_stuck, **options)
         result.frames = [index for index, _ in run_result.frames]
         if job.pattern is None:
             result.images = [rgba for _, rgba in run_result.frames]
@@ -549,6 +556,7 @@ def _worker_main(conn, environments, backend):
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     worker = Worker(environments, backend)
+    worker.own_process = True
     while True:
         try:
             job = conn.recv()

@@ -55,16 +55,15 @@ def test_every_import_form_of_real_programs_resolves():
     assert ns["as_8_bit"]("abc") == b"abc" and ns["as_8_bit"](b"x") == b"x" and ns["as_8_bit"](3) == b"3"
     assert ns["GLfloat"] is ctypes.c_float and ns["GLError"] is glenv.GLError
     assert ns["GLfloat_3"] is gl.GLfloat_3 and ns["glBindTexture"] is gl.glBindTexture
-    assert ns["hasGLExtension"](b"GL_ARB_multitexture") and not ns["hasGLExtension"]("GL_EXT_fog_coord")
+    assert ns["hasGLExtension"](b"GL_ARB_multitexture") and ns["hasGLExtension"]("GL_ARB_shader_objects")
+    assert not ns["hasGLExtension"]("GL_ARB_geometry_shader4")
     assert ns["hasGLExtension"]("GL_VERSION_1_5") and not ns["hasGLExtension"]("GL_VERSION_2_0")
     assert ns["version"].startswith("3.1")
     # what glenv does not emulate imports, tests false and says what is missing when called
-    assert ns["glInitShaderObjectsARB"]() is False and ns["glInitFogCoordEXT"]() is False
-    assert not ns["glFogCoordfEXT"] and not ns["glCreateShaderObjectARB"]
-    with pytest.raises(NullFunctionError, match="fog coordinates"):
-        ns["glFogCoordfEXT"](1.0)
-    with pytest.raises(NotImplementedError, match="GLSL"):
-        ns["compileShader"]("void main() {}", ns["GL_VERTEX_SHADER"])
+    assert ns["glInitFogCoordEXT"]() is True and ns["glFogCoordfEXT"] is gl.glFogCoordf
+    # GLSL is emulated (glenv.glsl): the ARB object forms and OpenGL.GL.shaders are the real ones
+    assert ns["glInitShaderObjectsARB"]() is True and ns["glCreateShaderObjectARB"] is gl.glCreateShaderObjectARB
+    assert ns["glShaderSourceARB"] is gl.glShaderSource and ns["compileShader"] is gl.shaders.compileShader
 
 
 def test_one_module_under_both_names_and_everything_restored():
@@ -99,10 +98,10 @@ def test_extension_table_is_honest():
 def test_functions_no_chapter_has_are_null_functions():
     import glenv.gl as gl
 
-    assert not gl.glIndexf and not gl.glCreateShader  # colour-index mode and GLSL: not emulated
-    with pytest.raises(NullFunctionError, match="glCreateShader"):
-        gl.glCreateShader(gl.GL_VERTEX_SHADER)
-    assert gl.glBegin and callable(gl.glBegin)
+    assert not gl.glIndexf and not gl.glDrawBuffers  # colour-index mode, GL 2.0's draw buffers: not emulated
+    with pytest.raises(NullFunctionError, match="glDrawBuffers"):
+        gl.glDrawBuffers(1, [gl.GL_BACK])
+    assert gl.glBegin and callable(gl.glBegin) and gl.glCreateShader  # GLSL is a chapter (gl/shader.py)
 
 
 def test_array_handlers():
@@ -214,7 +213,7 @@ def test_new_entry_points_agree_with_mesa(oracle):
     assert mesa.records["modelview"][12:15] == [5.0, 6.0, 7.0] and mesa.records["anisotropy-below-one"] == 0x501
 
 
-def test_glenv_run_names_glsl_as_what_a_shader_program_misses(tmp_path, capsys):
+def test_glenv_run_runs_a_shader_program(tmp_path, capsys):
     from glenv import cli
 
     program = tmp_path / "shader_program.py"
@@ -225,7 +224,9 @@ def test_glenv_run_names_glsl_as_what_a_shader_program_misses(tmp_path, capsys):
         from OpenGL.GL import shaders
 
         def display():
-            shaders.compileShader("void main() { gl_FragColor = vec4(1.0); }", GL_FRAGMENT_SHADER)
+            glUseProgram(shaders.compileProgram(
+                shaders.compileShader("void main() { gl_FragColor = vec4(1.0, 0.5, 0.0, 1.0); }", GL_FRAGMENT_SHADER)))
+            glRectf(-1, -1, 1, 1)
             glutSwapBuffers()
 
         glutInit(sys.argv)
@@ -234,7 +235,6 @@ def test_glenv_run_names_glsl_as_what_a_shader_program_misses(tmp_path, capsys):
         glutMainLoop()
     """))
     out = tmp_path / "frame.png"
-    assert cli.main(["run", str(program), "--size", "32x24", "-o", str(out)]) != 0
-    message = capsys.readouterr().err.strip().splitlines()[-1]
-    assert "NullFunctionError" in message and "GLSL" in message and "shader_program.py" in message
-    assert not out.exists()  # no half-written output
+    assert cli.main(["run", str(program), "--size", "32x24", "-o", str(out)]) == 0
+    from glenv.imagediff import load_png
+    assert tuple(load_png(out)[12, 16][:3]) == (255, 128, 0)

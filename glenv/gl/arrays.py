@@ -7,9 +7,10 @@ import numpy as np
 from .. import enums as E
 from ..context import current
 from ..geometry import Batch
-from ..state import MAX_TEXTURE_UNITS
+from ..state import TEXCOORD_SLOTS
 from ._entry import _compile_fail, _entry, _fail, _outside_begin, _typed, _unit_of
 from .buffers import BufferOffset, bound_pointer
+from .enable import array_key
 from .immediate import _PRIMITIVES, _submit, _texcoord, glColor4f, glNormal3f, glVertex4f
 
 
@@ -63,7 +64,7 @@ def _pointer(kind, size, type_, stride, data, function, sizes, types):
         _fail(E.GL_INVALID_ENUM, function, f"{int(type_):#x} is not a valid type")
     if int(size) not in sizes:
         _fail(E.GL_INVALID_VALUE, function, f"size {size} is not one of {sizes}")
-    key = kind if kind != "texcoord" else ("texcoord", ctx.state.client_active_texture)
+    key = array_key(ctx, kind)
     data = bound_pointer(ctx, E.GL_ARRAY_BUFFER, data)  # an offset while a buffer is bound
     name = data.buffer.name if isinstance(data, BufferOffset) else 0
     ctx.client_arrays[key] = ClientArray(int(size), dtype, int(stride), data, name)
@@ -85,6 +86,11 @@ def glNormalPointer(type, stride, pointer):
 @_entry
 def glColorPointer(size, type, stride, pointer):
     _pointer("color", size, type, stride, pointer, "glColorPointer", (3, 4), tuple(_TYPES))
+
+
+@_entry
+def glFogCoordPointer(type, stride, pointer):
+    _pointer("fogcoord", 1, type, stride, pointer, "glFogCoordPointer", (1,), (E.GL_FLOAT, E.GL_DOUBLE))
 
 
 @_entry
@@ -143,7 +149,7 @@ def _gather(ctx, order):
     n = len(order)
     positions = np.zeros((n, 4))
     positions[:, 3] = 1.0
-    rows = arrays["vertex"].rows()[order]
+    rows = arrays[_position_array(ctx)].rows()[order]
     positions[:, :rows.shape[1]] = rows
 
     def attribute(kind, current_value, width, normalized):
@@ -160,8 +166,35 @@ def _gather(ctx, order):
 
     normals = attribute("normal", state.normal, 3, True)
     colors = attribute("color", state.color, 4, True)
-    texcoords = np.stack([attribute(("texcoord", u), state.texcoords[u], 4, False) for u in range(MAX_TEXTURE_UNITS)])
+    # the last slot is the current fog coordinate (state.FOG_COORD_SLOT; no fog-coordinate array)
+    texcoords = np.stack([attribute(("texcoord", u), state.texcoords[u], 4, False) for u in range(TEXCOORD_SLOTS)])
     return positions, normals, colors, texcoords
+
+
+def _position_array(ctx):
+    """GL 2.x: an enabled generic array 0 is the vertex position (it aliases glVertexPointer)."""
+    generic = ("generic", 0)
+    return generic if generic in ctx.client_enables and generic in ctx.client_arrays else "vertex"
+
+
+def _has_positions(ctx):
+    return "vertex" in ctx.client_enables or ("generic", 0) in ctx.client_enables
+
+
+def _with_generic(ctx, batch, order):
+    """The batch with the enabled generic attribute arrays (glVertexAttribPointer, index >= 1)."""
+    normalized = getattr(ctx, "generic_normalized", {})
+    attribs = {}
+    for key in ctx.client_enables:
+        if isinstance(key, tuple) and key[0] == "generic" and key[1] > 0 and key in ctx.client_arrays:
+            values = ctx.client_arrays[key].rows(normalized.get(key[1], False))[order]
+            out = np.zeros((len(order), 4), dtype=np.float32)
+            out[:, 3] = 1.0
+            out[:, :values.shape[1]] = values
+            attribs[key[1]] = out
+    if attribs:
+        batch.attribs = attribs
+    return batch
 
 
 def _check_draw(ctx, mode, count, function):
@@ -183,10 +216,10 @@ def glDrawArrays(mode, first, count):
     mode = _check_draw(ctx, mode, count, "glDrawArrays")
     # A negative first is no error in Mesa's compatibility profile (it reads before the array:
     # undefined); glenv accepts it too and draws nothing, having nothing there to read.
-    if "vertex" not in ctx.client_enables or int(count) == 0 or int(first) < 0:
+    if not _has_positions(ctx) or int(count) == 0 or int(first) < 0:
         return
     order = np.arange(int(first), int(first) + int(count))
-    _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order)), mode)
+    _submit(ctx, _with_generic(ctx, Batch.from_primitive(mode, *_gather(ctx, order)), order), mode)
 
 
 @_entry
@@ -196,11 +229,11 @@ def glDrawElements(mode, count, type, indices):
     dtype = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_UNSIGNED_SHORT: np.uint16, E.GL_UNSIGNED_INT: np.uint32}.get(int(type))
     if dtype is None:
         _fail(E.GL_INVALID_ENUM, "glDrawElements", f"{int(type):#x} is not an index type")
-    if "vertex" not in ctx.client_enables or int(count) == 0:
+    if not _has_positions(ctx) or int(count) == 0:
         return
     indices = bound_pointer(ctx, E.GL_ELEMENT_ARRAY_BUFFER, indices)  # an offset while a buffer is bound
     order = np.frombuffer(_as_bytes(indices, dtype), dtype=dtype)[:int(count)].astype(np.int64)
-    _submit(ctx, Batch.from_primitive(mode, *_gather(ctx, order), indexed=True))
+    _submit(ctx, _with_generic(ctx, Batch.from_primitive(mode, *_gather(ctx, order), indexed=True), order))
 
 
 @_entry
@@ -237,7 +270,7 @@ def glArrayElement(i):
         glNormal3f(*normals[0])
     if "color" in enabled:
         glColor4f(*colors[0])
-    for unit in range(MAX_TEXTURE_UNITS):
+    for unit in range(TEXCOORD_SLOTS):  # the fog coordinate's slot too
         if ("texcoord", unit) in enabled:
             _texcoord(unit, *texcoords[unit][0])
     if ctx.immediate is not None and "vertex" in enabled:
