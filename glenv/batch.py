@@ -596,6 +596,8 @@ def _exit_text(process):
             return f"the worker was killed by {signal.Signals(-code).name}"
         except ValueError:
             return f"the worker was killed by signal {-code}"
+    if code == 124:  # Worker._run's on_stuck
+        return "the program ran past its --timeout and ignored being stopped, so its worker ended"
     return f"the worker exited with status {code}"
 
 
