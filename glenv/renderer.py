@@ -125,11 +125,12 @@ def _lighting_fingerprint(state):
 def _stippled_lines(state, batch):
     """The "on" runs of a stippled LINES batch as lines of their own, split as Mesa's stipple
     stage (draw_pipe_stipple.c) splits them: the counter steps once per pixel along the major
-    axis (ceil(length) per segment), continues along a strip or loop (a segment that starts
+    axis, or along the line itself for GL_LINE_SMOOTH (ceil(length) per segment), continues along a strip or loop (a segment that starts
     where the previous one ended) and restarts at every other segment; pixel k is on when bit
     (counter / factor) mod 16 of the pattern is set. Runs are cut in window space; attributes
     are interpolated at the matching point of the object-space segment."""
     factor, pattern = state.line_stipple
+    smooth = bool(state.enables.get(E.GL_LINE_SMOOTH))
     segments = batch.indices
     # Window coordinates in float32 the way Mesa gets them (float32 matrices multiplied in
     # float32, the vertex transform as a chain of multiply-adds, then the viewport): a length
@@ -148,7 +149,12 @@ def _stippled_lines(state, batch):
     for k, (a, b) in enumerate(segments):
         if k == 0 or a != segments[k - 1, 1]:
             counter = 0
-        length = float(np.abs(window[b] - window[a]).max()) if w[a] > 0.0 and w[b] > 0.0 else 0.0
+        if not (w[a] > 0.0 and w[b] > 0.0):
+            length = 0.0
+        elif smooth:  # the stage measures smooth lines' length as Euclidean, others' by the major axis
+            length = float(np.hypot(*(window[b] - window[a])))
+        else:
+            length = float(np.abs(window[b] - window[a]).max())
         steps = int(math.ceil(length)) if math.isfinite(length) else 0
         on = (pattern >> (((counter + np.arange(steps)) // factor) & 15)) & 1
         counter += steps

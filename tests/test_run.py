@@ -41,6 +41,9 @@ CASES = {
     "nurbs_curves.py": (2, [("keys", "-")]),
     "pyopengl_surface.py": (1, []),  # PyOpenGL's wider import surface, call forms and buffer objects
     "glsl_shaders.py": (3, [("keys", "t")]),
+    # bitmaps and a list font, glDrawPixels, a clip plane, stipples, smooth points and lines,
+    # fog coordinates, a two-sided grid in GL_LINE mode; 'c' and 's' switch clip and stipple off
+    "redbook_chapters.py": (2, [("keys", "cs")]),
 }
 
 ORACLE_SHIM = textwrap.dedent("""
