@@ -125,8 +125,9 @@ def _lighting_fingerprint(state):
 def _stippled_lines(state, batch):
     """The "on" runs of a stippled LINES batch as lines of their own, split as Mesa's stipple
     stage (draw_pipe_stipple.c) splits them: the counter steps once per pixel along the major
-    axis, or along the line itself for GL_LINE_SMOOTH (ceil(length) per segment), continues along a strip or loop (a segment that starts
-    where the previous one ended) and restarts at every other segment; pixel k is on when bit
+    axis, or along the line itself for GL_LINE_SMOOTH (ceil(length) per segment), continues
+    along a strip or loop (a segment that starts where the previous one ended) and restarts at
+    every other segment; pixel k is on when bit
     (counter / factor) mod 16 of the pattern is set. Runs are cut in window space; attributes
     are interpolated at the matching point of the object-space segment."""
     factor, pattern = state.line_stipple
