@@ -192,6 +192,10 @@ class Context:
         self.list_base = 0
         self.client_arrays = {}
         self.client_enables = set()
+        # glRenderMode (glenv/gl/feedback.py): the selection and feedback state, made on first use,
+        # and while GL_SELECT or GL_FEEDBACK the one of them that the renderer hands draws to
+        self.render_modes = None
+        self.render_sink = None
         self._make_framebuffer()
         from .renderer import Renderer  # the renderer needs a live context to exist
         from .texture import TextureRegistry

@@ -244,6 +244,10 @@ class Renderer:
     def draw(self, state, batch):
         if batch.empty:
             return
+        sink = self.context.render_sink
+        if sink is not None:  # GL_SELECT / GL_FEEDBACK (glRenderMode): primitives become hits or tokens
+            sink.draw(state, batch)
+            return
         if batch.kind == TRIANGLES and state.polygon_mode != (E.GL_FILL, E.GL_FILL):
             # core GL has one polygon mode for both faces and no edge flags: decompose here,
             # splitting quads and polygons as Mesa's draw pipeline does in this case
@@ -411,41 +415,60 @@ class Renderer:
         u.set("u_material_shininess", [m.shininess for m in materials])
 
     # -- pixel rectangles ---------------------------------------------------------------
-    def raster_position(self, state, position):
-        """glRasterPos's point through this state's own vertex stage, as Mesa's st_RasterPos runs
-        it through the vertex program: (clip coordinates, lit front colour, per unit the texcoords
-        after texgen and the texture matrix, the raster distance)."""
+    def vertex_outputs(self, state, positions, normals, colors, texcoords):
+        """Vertices through this state's own vertex stage by transform feedback of ff.vert, as
+        Mesa's st_RasterPos and its select/feedback draw module run the vertex program: per vertex
+        (n rows) the clip coordinates, the lit front colour, the back colour (two-sided lighting,
+        else None) and per unit the texcoords after texgen and the texture matrix."""
         self.context.check_usable()
         key = key_of(state, self.context.textures, "vertex")
         key = replace(key, flat_lit=False, fragment_lighting=False, point_snap=False,
                       units=tuple(replace(unit, fragment=False, affine=False) for unit in key.units))
-        varyings = ["gl_Position", "v_color"] + [f"v_texcoord{i}" for i in range(len(key.units))]
+        varyings = ["gl_Position", "v_color"] + (["v_back_color"] if key.two_side else []) + \
+            [f"v_texcoord{i}" for i in range(len(key.units))]
         program = self.programs.vertex_feedback(key, varyings)
         self._set_uniforms(state, key, program)
-        inputs = {"a_position": position, "a_normal": state.normal, "a_color": state.color,
-                  **{f"a_texcoord{i}": state.texcoords[i] for i in range(len(key.units))}}
-        buffers = [(self.mgl.buffer(np.asarray(value, _F32).tobytes()), f"{len(value)}f", name)
-                   for name, value in inputs.items() if name in program.extra["uniforms"]]
+        n = len(positions)
+        inputs = {"a_position": positions, "a_normal": normals, "a_color": colors,
+                  **{f"a_texcoord{i}": texcoords[i] for i in range(len(key.units))}}
+        buffers = []
+        for name, value in inputs.items():
+            if name in program.extra["uniforms"]:
+                value = np.ascontiguousarray(np.broadcast_to(np.asarray(value, _F32), (n, np.shape(value)[-1])))
+                buffers.append((self.mgl.buffer(value.tobytes()), f"{value.shape[1]}f", name))
         vao = self.mgl.vertex_array(program, buffers)
-        out = self.mgl.buffer(reserve=4 * (8 + 4 * len(key.units)))
+        width = 4 * (len(varyings))
+        out = self.mgl.buffer(reserve=4 * width * n)
         try:
-            vao.transform(out, moderngl.POINTS, vertices=1)
-            data = np.frombuffer(out.read(), _F32).astype(np.float64)
+            vao.transform(out, moderngl.POINTS, vertices=n)
+            data = np.frombuffer(out.read(), _F32).astype(np.float64).reshape(n, width)
         finally:
             for item in (vao, out, *(buffer for buffer, _, _ in buffers)):
                 item.release()
-        clip, color = data[0:4], data[4:8]
-        texcoords = []
+        clip, color = data[:, 0:4], data[:, 4:8]
+        back = data[:, 8:12] if key.two_side else None
+        first = 12 if key.two_side else 8
+        units = []
         for unit in range(MAX_TEXTURE_UNITS):
             if unit < len(key.units) and key.units[unit].target:
-                texcoords.append(tuple(float(c) for c in data[8 + 4 * unit:12 + 4 * unit]))
+                units.append(data[:, first + 4 * unit:first + 4 * unit + 4])
             else:  # no texture here, so no texgen code: GL still applies the texture matrix
                 matrix = np.asarray(state.texture_matrices[unit].top, np.float64)
-                texcoords.append(tuple(float(c) for c in matrix @ np.asarray(state.texcoords[unit], np.float64)))
+                given = texcoords[unit] if unit < len(texcoords) else (0.0, 0.0, 0.0, 1.0)
+                units.append(np.broadcast_to(np.asarray(given, np.float64), (n, 4)) @ matrix.T)
+        return clip, color, back, units
+
+    def raster_position(self, state, position):
+        """glRasterPos's point through the vertex stage (vertex_outputs): (clip coordinates, lit
+        front colour, per unit the texcoords after texgen and the texture matrix, the raster
+        distance)."""
+        clip, color, _, units = self.vertex_outputs(state, [position], [state.normal], [state.color],
+                                                    [[t] for t in state.texcoords])
+        texcoords = tuple(tuple(float(c) for c in unit[0]) for unit in units)
         # Mesa's rastpos.c: the raster distance is the eye position's length (not fog's |z|)
         eye = np.asarray(state.modelview.top, np.float64) @ np.asarray(position, np.float64)
         distance = float(np.linalg.norm(eye[:3]))
-        return clip, tuple(float(c) for c in color), tuple(texcoords), distance
+        return clip[0], tuple(float(c) for c in color[0]), texcoords, distance
 
     def draw_pixel_rect(self, state, kind, image, corner, zoom=(1.0, 1.0)):
         """The fragments of a pixel rectangle through texturing, fog and the per-fragment

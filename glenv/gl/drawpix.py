@@ -48,7 +48,9 @@ def _bitmap(ctx, width, height, xorig, yorig, xmove, ymove, mask):
     state = ctx.state
     if not state.raster.valid:
         return  # an invalid raster position: no fragments and no move
-    if mask.any():
+    if ctx.render_sink is not None:  # GL_FEEDBACK: the token; GL_SELECT: nothing (then the move)
+        ctx.render_sink.pixels(state, E.GL_BITMAP_TOKEN)
+    elif mask.any():
         # Mesa's _mesa_Bitmap: the corner is floor(raster - origin + 1e-4)
         corner = (math.floor(state.raster.window[0] - xorig + 1e-4), math.floor(state.raster.window[1] - yorig + 1e-4))
         image = np.zeros(mask.shape + (4,), np.float32)
@@ -69,9 +71,12 @@ def _corner(raster):
     return tuple(float(math.floor(c + 0.5)) if c >= 0 else float(math.ceil(c - 0.5)) for c in raster.window[:2])
 
 
-def _draw_image(ctx, kind, image):
+def _draw_image(ctx, kind, image, token=E.GL_DRAW_PIXEL_TOKEN):
     state = ctx.state
-    if state.raster.valid and image.size:
+    if ctx.render_sink is not None:
+        if state.raster.valid:
+            ctx.render_sink.pixels(state, token)
+    elif state.raster.valid and image.size:
         ctx.renderer.draw_pixel_rect(state, kind, image, _corner(state.raster), state.pixel_zoom)
 
 
@@ -144,6 +149,9 @@ def glCopyPixels(ctx, x, y, width, height, type):
     if type == E.GL_DEPTH and not ctx.depth_bits:
         _fail(E.GL_INVALID_OPERATION, "glCopyPixels", "GL_DEPTH without a depth buffer")
     state = ctx.state
+    if ctx.render_sink is not None:
+        _draw_image(ctx, PIXELS_IMAGE, None, E.GL_COPY_PIXEL_TOKEN)
+        return
     if not state.raster.valid or width == 0 or height == 0:
         return
     renderer = ctx.renderer

@@ -9,7 +9,9 @@ from ..state import (PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS, CLIENT_CAPS as _CLIENT
 from ._entry import _entry, _entry_zero, _enum, _fail, _outside_begin
 from .arrays import _TYPES
 from .enable import _cap_key
+from .feedback import QUERIES as _FEEDBACK_QUERIES
 from .raster import _HINT_TARGETS
+from .select import QUERIES as _SELECT_QUERIES
 from .texture import MAX_TEXTURE_SIZE, texture_query
 
 
@@ -128,7 +130,6 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_MAX_PIXEL_MAP_TABLE: lambda ctx, state: (256,),
     E.GL_LINE_STIPPLE_REPEAT: lambda ctx, state: state.line_stipple[:1],
     E.GL_LINE_STIPPLE_PATTERN: lambda ctx, state: state.line_stipple[1:],
-    E.GL_MAX_NAME_STACK_DEPTH: lambda ctx, state: (64,),
     E.GL_SUBPIXEL_BITS: lambda ctx, state: (8,),
     E.GL_POINT_SIZE_RANGE: lambda ctx, state: (1.0, 255.0),
     E.GL_LINE_WIDTH_RANGE: lambda ctx, state: (1.0, 255.0),
@@ -155,7 +156,8 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_MAX_PIXEL_MAP_TABLE: lambda ctx, state: (256,),
     E.GL_LINE_STIPPLE_REPEAT: lambda ctx, state: state.line_stipple[:1],
     E.GL_LINE_STIPPLE_PATTERN: lambda ctx, state: state.line_stipple[1:],
-    E.GL_RENDER_MODE: lambda ctx, state: (E.GL_RENDER,), E.GL_SAMPLE_BUFFERS: lambda ctx, state: (0,), E.GL_AUX_BUFFERS: lambda ctx, state: (0,),
+    **_FEEDBACK_QUERIES, **_SELECT_QUERIES,
+    E.GL_SAMPLE_BUFFERS: lambda ctx, state: (0,), E.GL_AUX_BUFFERS: lambda ctx, state: (0,),
 }
 
 

@@ -31,6 +31,8 @@ def _raster_pos(ctx, x, y, z, w):
     window = (vx + (ndc[0] + 1.0) * 0.5 * vw, vy + (ndc[1] + 1.0) * 0.5 * vh,
               near + (far - near) * (ndc[2] + 1.0) * 0.5)
     state.raster = RasterPos(tuple(float(c) for c in window), float(cw), True, color, texcoords, distance)
+    if ctx.render_sink is not None:
+        ctx.render_sink.raster_position(state)  # GL_SELECT: a hit at the raster position's depth
 
 
 @_recorded
@@ -40,6 +42,8 @@ def _window_pos(ctx, x, y, z):
     depth = near + (far - near) * min(max(z, 0.0), 1.0)
     state.raster = RasterPos((x, y, depth), 1.0, True, tuple(min(max(c, 0.0), 1.0) for c in state.color),
                              tuple(tuple(t) for t in state.texcoords), 0.0)
+    if ctx.render_sink is not None:
+        ctx.render_sink.raster_position(state)
 
 
 def glRasterPos4f(x, y, z, w):
