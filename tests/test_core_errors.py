@@ -122,6 +122,19 @@ CASES = [
     ("clipplane-name", "glClipPlane(GL_CLIP_PLANE0, (1, 0, 0, 0))", "glClipPlane(GL_CLIP_PLANE0 + 8, (1, 0, 0, 0))",
      INVALID_ENUM),
     ("getclipplane-name", "", "glGetClipPlane(GL_LIGHT0)", INVALID_ENUM),
+    ("rendermode-enum", "", "glRenderMode(GL_LINE)", INVALID_ENUM),
+    ("rendermode-no-select-buffer", "", "glRenderMode(GL_SELECT)", INVALID_OPERATION),
+    ("rendermode-no-feedback-buffer", "", "glRenderMode(GL_FEEDBACK)", INVALID_OPERATION),
+    ("selectbuffer-size", "", "glSelectBuffer(-1, np.zeros(4, np.uint32))", INVALID_VALUE),
+    ("selectbuffer-in-select", "glSelectBuffer(8)\nglRenderMode(GL_SELECT)", "glSelectBuffer(8)", INVALID_OPERATION),
+    ("feedbackbuffer-type", "", "glFeedbackBuffer(8, GL_LINE)", INVALID_ENUM),
+    ("feedbackbuffer-size", "", "glFeedbackBuffer(-1, GL_2D, np.zeros(4, np.float32))", INVALID_VALUE),
+    ("feedbackbuffer-in-feedback", "glFeedbackBuffer(8, GL_2D)\nglRenderMode(GL_FEEDBACK)", "glFeedbackBuffer(8, GL_3D)",
+     INVALID_OPERATION),
+    ("pushname-overflow", "glSelectBuffer(8)\nglRenderMode(GL_SELECT)\nfor i in range(64): glPushName(i)",
+     "glPushName(64)", STACK_OVERFLOW),
+    ("popname-underflow", "glSelectBuffer(8)\nglRenderMode(GL_SELECT)", "glPopName()", STACK_UNDERFLOW),
+    ("loadname-empty", "glSelectBuffer(8)\nglRenderMode(GL_SELECT)", "glLoadName(3)", INVALID_OPERATION),
 ]
 
 # Calls GL forbids between glBegin and glEnd: INVALID_OPERATION, and no effect.
@@ -132,7 +145,8 @@ INSIDE_BEGIN = ["glBegin(GL_LINES)", "glEnable(GL_DEPTH_TEST)", "glMatrixMode(GL
                 "glFogi(GL_FOG_MODE, GL_LINEAR)", "glFrustum(-1, 1, -1, 1, 1, 10)", "glEnableClientState(GL_VERTEX_ARRAY)",
                 "glRasterPos2f(0.5, 0.5)", "glWindowPos2f(3, 4)", "glPixelZoom(2, 2)",
                 "glBitmap(8, 1, 0, 0, 1, 1, bytes(1))", "glClipPlane(GL_CLIP_PLANE1, (0, 1, 0, 0))",
-                "glLineStipple(2, 0x0F0F)", "glPolygonStipple(bytes(128))"]
+                "glLineStipple(2, 0x0F0F)", "glPolygonStipple(bytes(128))", "glRenderMode(GL_SELECT)",
+                "glSelectBuffer(4)", "glFeedbackBuffer(4, GL_2D)", "glPushName(1)", "glInitNames()", "glPassThrough(1.0)"]
 CASES += [(f"inside-begin-{call.split('(')[0]}", "glBegin(GL_TRIANGLES)", call, INVALID_OPERATION)
           for call in INSIDE_BEGIN]
 
