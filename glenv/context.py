@@ -150,7 +150,7 @@ _FORMATS = {
 class Context:
     """A headless GL context with a framebuffer of width × height: RGBA8 + depth24/stencil8 by
     default; depth_bits (0, 24, 32), stencil_bits (0, 8), alpha_bits (0, 8) choose others (a
-    GLUT window's glutInitDisplayMode).
+    GLUT window's glutInitDisplayMode); accum_bits=16 adds an accumulation buffer (none by default).
 
     It is made current for glenv.gl on creation; `make_current()` switches back to it.
     `texgen` is the default evaluation of sphere/reflection/normal-map texgen: "vertex" (GL's
@@ -158,7 +158,7 @@ class Context:
     """
 
     def __init__(self, width, height, backend=None, texgen="vertex", depth_bits=24, stencil_bits=8,
-                 alpha_bits=8, double_buffer=True):
+                 alpha_bits=8, double_buffer=True, accum_bits=0):
         width, height = int(width), int(height)
         if width < 1 or height < 1:
             raise ValueError(f"context size must be positive, got {width}x{height}")
@@ -173,6 +173,11 @@ class Context:
         # those tests pass everything; without alpha, destination alpha reads 1
         self.depth_bits, self.stencil_bits, self.alpha_bits = depth_bits, stencil_bits, alpha_bits
         self.double_buffer = bool(double_buffer)
+        if accum_bits not in (0, 16):
+            raise ValueError(f"unsupported accum_bits={accum_bits}: 0 or 16 (Mesa's 16-bit accumulation buffer)")
+        # an accumulation buffer only when asked for, as Mesa's GLX visual (GLUT_ACCUM) gives one
+        # and its EGL pbuffer configs (the test oracle's) never do; made on first use (gl/accum.py)
+        self.accum_bits, self.accum_buffer = accum_bits, None
         self.backend, (self.mgl, load, self._osmesa) = _create_backend(backend)
         self.raw = RawGL(load)
         self.owner_thread = threading.get_ident()
@@ -283,6 +288,8 @@ class Context:
                 display_list.release()
         self.renderer.release()
         self.textures.release()
+        if self.accum_buffer is not None:
+            self.accum_buffer.release()
         self.mgl.release()
         if self._osmesa is not None:
             self._osmesa.release()

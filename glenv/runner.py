@@ -450,7 +450,7 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
     def create_context(width, height, options):
         from .context import Context
 
-        kwargs = {key: options[key] for key in ("depth_bits", "stencil_bits", "alpha_bits", "double_buffer")}
+        kwargs = {key: options[key] for key in ("depth_bits", "stencil_bits", "alpha_bits", "double_buffer", "accum_bits")}
         if backend:
             kwargs["backend"] = backend
         if texgen:

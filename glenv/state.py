@@ -163,6 +163,7 @@ class State:
     clear_color: tuple = (0.0, 0.0, 0.0, 0.0)
     clear_depth: float = 1.0
     clear_stencil: int = 0
+    accum_clear: tuple = (0.0, 0.0, 0.0, 0.0)  # glClearAccum, clamped to [-1, 1]
     depth_func: int = E.GL_LESS
     depth_mask: bool = True
     blend_func: tuple = (E.GL_ONE, E.GL_ZERO)
@@ -230,6 +231,7 @@ ATTRIB_GROUPS = {
     E.GL_POINT_BIT: (("point_size",), (E.GL_POINT_SMOOTH,), False),
     E.GL_HINT_BIT: (("hints",), (), False),
     E.GL_PIXEL_MODE_BIT: (("pixel_zoom", "pixel_transfer"), (), False),
+    E.GL_ACCUM_BUFFER_BIT: (("accum_clear",), (), False),
 }
 
 

@@ -135,6 +135,8 @@ CASES = [
      "glPushName(64)", STACK_OVERFLOW),
     ("popname-underflow", "glSelectBuffer(8)\nglRenderMode(GL_SELECT)", "glPopName()", STACK_UNDERFLOW),
     ("loadname-empty", "glSelectBuffer(8)\nglRenderMode(GL_SELECT)", "glLoadName(3)", INVALID_OPERATION),
+    ("accum-op", "", "glAccum(GL_ACCUM_BUFFER_BIT, 1.0)", INVALID_ENUM),
+    ("accum-no-buffer", "glClearAccum(0.5, 0.5, 0.5, 0.5)", "glAccum(GL_LOAD, 1.0)", INVALID_OPERATION),
 ]
 
 # Calls GL forbids between glBegin and glEnd: INVALID_OPERATION, and no effect.
@@ -146,7 +148,8 @@ INSIDE_BEGIN = ["glBegin(GL_LINES)", "glEnable(GL_DEPTH_TEST)", "glMatrixMode(GL
                 "glRasterPos2f(0.5, 0.5)", "glWindowPos2f(3, 4)", "glPixelZoom(2, 2)",
                 "glBitmap(8, 1, 0, 0, 1, 1, bytes(1))", "glClipPlane(GL_CLIP_PLANE1, (0, 1, 0, 0))",
                 "glLineStipple(2, 0x0F0F)", "glPolygonStipple(bytes(128))", "glRenderMode(GL_SELECT)",
-                "glSelectBuffer(4)", "glFeedbackBuffer(4, GL_2D)", "glPushName(1)", "glInitNames()", "glPassThrough(1.0)"]
+                "glSelectBuffer(4)", "glFeedbackBuffer(4, GL_2D)", "glPushName(1)", "glInitNames()", "glPassThrough(1.0)",
+                "glAccum(GL_ACCUM, 1.0)", "glClearAccum(0, 0, 0, 0)"]
 CASES += [(f"inside-begin-{call.split('(')[0]}", "glBegin(GL_TRIANGLES)", call, INVALID_OPERATION)
           for call in INSIDE_BEGIN]
 

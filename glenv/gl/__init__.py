@@ -33,6 +33,7 @@ from .clip import *  # noqa: F401,F403
 from .stipple import *  # noqa: F401,F403
 from .feedback import *  # noqa: F401,F403
 from .select import *  # noqa: F401,F403
+from .accum import *  # noqa: F401,F403
 from .texture import *  # noqa: F401,F403
 from .texenv import *  # noqa: F401,F403
 from .texgen import *  # noqa: F401,F403

@@ -8,6 +8,7 @@ from ..state import (PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS, CLIENT_CAPS as _CLIENT
                      MAX_LIST_NESTING, MAX_TEXTURE_UNITS, UNIT_CAPS)
 from ._entry import _entry, _entry_zero, _enum, _fail, _outside_begin
 from .arrays import _TYPES
+from .accum import QUERIES as _ACCUM_QUERIES
 from .enable import _cap_key
 from .feedback import QUERIES as _FEEDBACK_QUERIES
 from .raster import _HINT_TARGETS
@@ -156,7 +157,7 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_MAX_PIXEL_MAP_TABLE: lambda ctx, state: (256,),
     E.GL_LINE_STIPPLE_REPEAT: lambda ctx, state: state.line_stipple[:1],
     E.GL_LINE_STIPPLE_PATTERN: lambda ctx, state: state.line_stipple[1:],
-    **_FEEDBACK_QUERIES, **_SELECT_QUERIES,
+    **_FEEDBACK_QUERIES, **_SELECT_QUERIES, **_ACCUM_QUERIES,
     E.GL_SAMPLE_BUFFERS: lambda ctx, state: (0,), E.GL_AUX_BUFFERS: lambda ctx, state: (0,),
 }
 

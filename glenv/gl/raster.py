@@ -3,6 +3,7 @@ line width, point size, fog, hints, glPush/PopAttrib, glFinish/glFlush."""
 from .. import enums as E
 from ..context import current
 from ..state import GLENV_TEXGEN_HINT, MAX_ATTRIB_DEPTH, pop_attrib, push_attrib
+from .accum import clear_accum
 from ._entry import _FACES, _entry, _enum, _fail, _int_to_float, _outside_begin, _recorded, _scalar_or_vector
 
 
@@ -39,6 +40,8 @@ def glClear(ctx, mask):
     if int(mask) & ~allowed:
         _fail(E.GL_INVALID_VALUE, "glClear", f"unknown bits in mask {int(mask):#x}")
     ctx.renderer.clear(ctx.state, int(mask))
+    if int(mask) & E.GL_ACCUM_BUFFER_BIT:
+        clear_accum(ctx)
 
 
 @_recorded

@@ -330,9 +330,7 @@ def _make_context(width, height, mode):
             return session.create_context(width, height)
     from ..context import Context
 
-    options = context_options(mode)
-    options.pop("accum_bits")
-    return Context(width, height, **options)
+    return Context(width, height, **context_options(mode))
 
 
 def _new_window(title, size, position, parent):
