@@ -35,6 +35,10 @@ CASES = {
                                  ("menu", "1"), ("mouse", "wheel up 5 5, right down 20 20, right up 20 20"),
                                  ("menu", "Blue"), ("menu", "20"), ("mouse", "move 100 90")]),
     "random_stars.py": (4, []),  # seeded generators, a 0 ms timer re-armed from itself
+    # picking under the mouse: nothing, the quad half outside, then overlapping cubes (the nearest
+    # is drawn yellow, one square per hit): the last frame shows what Mesa's selection chose
+    "pick_mouse.py": (4, [("mouse", "left down 5 68, left up 5 68"), ("mouse", "left down 80 14, left up 80 14"),
+                          ("mouse", "left down 40 36, left up 40 36")]),
 }
 
 ORACLE_SHIM = textwrap.dedent("""
