@@ -201,6 +201,7 @@ class Context:
         # and while GL_SELECT or GL_FEEDBACK the one of them that the renderer hands draws to
         self.render_modes = None
         self.render_sink = None
+        self.buffers = None  # buffer objects (glenv.gl.buffers), made on first use
         self._make_framebuffer()
         from .renderer import Renderer  # the renderer needs a live context to exist
         from .texture import TextureRegistry

@@ -29,7 +29,7 @@ PNAMES = [GL_MATRIX_MODE, GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_MODELVIE
           GL_VIEWPORT, GL_SCISSOR_BOX, GL_LINE_WIDTH, GL_POINT_SIZE, GL_ALPHA_TEST_FUNC, GL_ALPHA_TEST_REF,
           GL_COLOR_MATERIAL_PARAMETER, GL_LIST_BASE, GL_FOG_HINT, GL_CURRENT_COLOR, GL_DEPTH_TEST, GL_LIGHTING,
           GL_LIGHT_MODEL_AMBIENT, GL_CURRENT_RASTER_POSITION, GL_CURRENT_RASTER_COLOR, GL_ZOOM_X, GL_RED_SCALE,
-          GL_MAP_COLOR, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT]
+          GL_MAP_COLOR, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT, GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX]
 
 def snap(tag):
     state = [np.asarray(glGetFloatv(p), dtype=np.float64).ravel() for p in PNAMES]
@@ -137,6 +137,9 @@ CASES = [
     ("loadname-empty", "glSelectBuffer(8)\nglRenderMode(GL_SELECT)", "glLoadName(3)", INVALID_OPERATION),
     ("accum-op", "", "glAccum(GL_ACCUM_BUFFER_BIT, 1.0)", INVALID_ENUM),
     ("accum-no-buffer", "glClearAccum(0.5, 0.5, 0.5, 0.5)", "glAccum(GL_LOAD, 1.0)", INVALID_OPERATION),
+    ("pointparameter-pname", "", "glPointParameterf(GL_LIGHTING, 1.0)", INVALID_ENUM),
+    ("pointparameter-negative", "glPointParameterf(GL_POINT_SIZE_MIN, 2.0)", "glPointParameterf(GL_POINT_SIZE_MIN, -1.0)",
+     INVALID_VALUE),
 ]
 
 # Calls GL forbids between glBegin and glEnd: INVALID_OPERATION, and no effect.
@@ -150,6 +153,7 @@ INSIDE_BEGIN = ["glBegin(GL_LINES)", "glEnable(GL_DEPTH_TEST)", "glMatrixMode(GL
                 "glLineStipple(2, 0x0F0F)", "glPolygonStipple(bytes(128))", "glRenderMode(GL_SELECT)",
                 "glSelectBuffer(4)", "glFeedbackBuffer(4, GL_2D)", "glPushName(1)", "glInitNames()", "glPassThrough(1.0)",
                 "glAccum(GL_ACCUM, 1.0)", "glClearAccum(0, 0, 0, 0)"]
+                "glLineStipple(2, 0x0F0F)", "glPolygonStipple(bytes(128))", "glPointParameterf(GL_POINT_SIZE_MAX, 9.0)"]
 CASES += [(f"inside-begin-{call.split('(')[0]}", "glBegin(GL_TRIANGLES)", call, INVALID_OPERATION)
           for call in INSIDE_BEGIN]
 

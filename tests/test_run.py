@@ -39,6 +39,7 @@ CASES = {
     # is drawn yellow, one square per hit): the last frame shows what Mesa's selection chose
     "pick_mouse.py": (4, [("mouse", "left down 5 68, left up 5 68"), ("mouse", "left down 80 14, left up 80 14"),
                           ("mouse", "left down 40 36, left up 40 36")]),
+    "pyopengl_surface.py": (1, []),  # PyOpenGL's wider import surface, call forms and buffer objects
 }
 
 ORACLE_SHIM = textwrap.dedent("""
@@ -476,7 +477,7 @@ def test_stroke_text_on_glenv_matches_freeglut(xvfb, tmp_path):
 def test_bitmap_text_on_glenv_matches_freeglut(xvfb, tmp_path):
     from glenv import gl
 
-    if not hasattr(gl, "glBitmap") or not hasattr(gl, "glRasterPos2f"):
+    if not getattr(gl, "glBitmap", None) or not getattr(gl, "glRasterPos2f", None):  # null functions are false
         pytest.skip("glenv.gl has no glBitmap / glRasterPos yet: bitmap text is checked on Mesa's GL above")
     theirs, _ = freeglut_reference(xvfb, tmp_path, "bitmap_text.py", size=(200, 150))
     ours = run_on_glenv(tmp_path, "bitmap_text.py", 1, size=(200, 150))
