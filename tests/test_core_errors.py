@@ -152,8 +152,7 @@ INSIDE_BEGIN = ["glBegin(GL_LINES)", "glEnable(GL_DEPTH_TEST)", "glMatrixMode(GL
                 "glBitmap(8, 1, 0, 0, 1, 1, bytes(1))", "glClipPlane(GL_CLIP_PLANE1, (0, 1, 0, 0))",
                 "glLineStipple(2, 0x0F0F)", "glPolygonStipple(bytes(128))", "glRenderMode(GL_SELECT)",
                 "glSelectBuffer(4)", "glFeedbackBuffer(4, GL_2D)", "glPushName(1)", "glInitNames()", "glPassThrough(1.0)",
-                "glAccum(GL_ACCUM, 1.0)", "glClearAccum(0, 0, 0, 0)"]
-                "glLineStipple(2, 0x0F0F)", "glPolygonStipple(bytes(128))", "glPointParameterf(GL_POINT_SIZE_MAX, 9.0)"]
+                "glAccum(GL_ACCUM, 1.0)", "glClearAccum(0, 0, 0, 0)", "glPointParameterf(GL_POINT_SIZE_MAX, 9.0)"]
 CASES += [(f"inside-begin-{call.split('(')[0]}", "glBegin(GL_TRIANGLES)", call, INVALID_OPERATION)
           for call in INSIDE_BEGIN]
 
