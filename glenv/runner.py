@@ -450,7 +450,8 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
     def create_context(width, height, options):
         from .context import Context
 
-        kwargs = {key: options[key] for key in ("depth_bits", "stencil_bits", "alpha_bits", "double_buffer", "accum_bits")}
+        kwargs = {key: options[key] for key in ("depth_bits", "stencil_bits", "alpha_bits", "double_buffer",
+                                                "accum_bits") if key in options}  # GLUT asks for accum_bits
         if backend:
             kwargs["backend"] = backend
         if texgen:

@@ -6,7 +6,6 @@ it glAccum is GL_INVALID_OPERATION and clearing it does nothing. The buffer itse
 (glenv/accumbuffer.py) is made on first use and does each operation as one full-screen pass.
 """
 from .. import enums as E
-from ..accumbuffer import AccumBuffer
 from ._entry import _enum, _fail, _recorded
 
 _OPS = (E.GL_ACCUM, E.GL_LOAD, E.GL_RETURN, E.GL_MULT, E.GL_ADD)
@@ -14,6 +13,8 @@ _OPS = (E.GL_ACCUM, E.GL_LOAD, E.GL_RETURN, E.GL_MULT, E.GL_ADD)
 
 def _buffer(ctx):
     if ctx.accum_buffer is None:
+        from ..accumbuffer import AccumBuffer  # it imports moderngl: glenv.gl imports without it
+
         ctx.accum_buffer = AccumBuffer(ctx)
     return ctx.accum_buffer
 
