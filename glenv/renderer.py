@@ -449,11 +449,13 @@ class Renderer:
         u.set("u_material_shininess", [m.shininess for m in materials])
 
     # -- pixel rectangles ---------------------------------------------------------------
-    def vertex_outputs(self, state, positions, normals, colors, texcoords):
+    def vertex_outputs(self, state, positions, normals, colors, texcoords, untextured_matrix=True):
         """Vertices through this state's own vertex stage by transform feedback of ff.vert, as
         Mesa's st_RasterPos and its select/feedback draw module run the vertex program: per vertex
         (n rows) the clip coordinates, the lit front colour, the back colour (two-sided lighting,
-        else None) and per unit the texcoords after texgen and the texture matrix."""
+        else None) and per unit the texcoords after texgen and the texture matrix. A unit without
+        a texture has no texgen; `untextured_matrix` says whether its texture matrix still applies
+        (glRasterPos: yes, rastpos.c; the vertex program of select/feedback: no, texcoords as given)."""
         self.context.check_usable()
         key = key_of(state, self.context.textures, "vertex")
         key = replace(key, flat_lit=False, fragment_lighting=False, point_snap=False,
@@ -486,8 +488,8 @@ class Renderer:
         for unit in range(MAX_TEXTURE_UNITS):
             if unit < len(key.units) and key.units[unit].target:
                 units.append(data[:, first + 4 * unit:first + 4 * unit + 4])
-            else:  # no texture here, so no texgen code: GL still applies the texture matrix
-                matrix = np.asarray(state.texture_matrices[unit].top, np.float64)
+            else:  # no texture here, so no texgen code
+                matrix = np.asarray(state.texture_matrices[unit].top, np.float64) if untextured_matrix else np.eye(4)
                 given = texcoords[unit] if unit < len(texcoords) else (0.0, 0.0, 0.0, 1.0)
                 units.append(np.broadcast_to(np.asarray(given, np.float64), (n, 4)) @ matrix.T)
         return clip, color, back, units

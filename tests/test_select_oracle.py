@@ -199,6 +199,17 @@ FEEDBACK = {
             glPolygonMode(GL_FRONT_AND_BACK, GL_FILL)
         feedback('lit', body, GL_3D_COLOR_TEXTURE, size=4000)
     """,
+    "untextured-texcoords": """
+        perspective()
+        glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR); glEnable(GL_TEXTURE_GEN_S)
+        glMatrixMode(GL_TEXTURE); glScalef(2, 3, 1); glMatrixMode(GL_MODELVIEW)
+        def body():   # no texture enabled: Mesa's vertex program passes the texcoords as given
+            glBegin(GL_TRIANGLES)
+            glTexCoord4f(0.1, 0.2, 0.3, 0.9); glVertex3f(0.1, 0.2, 0.3)
+            glTexCoord2f(0.7, 0.4); glVertex3f(0.5, 0.2, 0.3); glVertex3f(0.1, 0.6, 0.3)
+            glEnd()
+        feedback('nt', body, GL_3D_COLOR_TEXTURE)
+    """,
     "pixels-overflow": """
         perspective()
         glColor3f(0.3, 0.6, 0.9)

@@ -215,7 +215,7 @@ def primitives(ctx, state, batch):
         batch = batch.split_for_pipeline()
     n = len(batch.positions)
     _, color, back, units = ctx.renderer.vertex_outputs(state, batch.positions, batch.normals, batch.colors,
-                                                        batch.texcoords)
+                                                        batch.texcoords, untextured_matrix=False)
     clip = _mvp_clip(state, batch.positions)
     back = color if back is None else back
     eye = batch.positions.astype(np.float64) @ np.asarray(state.modelview.top, np.float64).T
