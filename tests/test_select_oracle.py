@@ -109,6 +109,11 @@ SELECT = {
             glLoadName(3)
             glBegin(GL_TRIANGLES); glVertex3f(0, 0, 0); glVertex3f(0, 1, 0); glVertex3f(1, 0, 0); glEnd()
         select('c', body)
+        glCullFace(GL_BACK)
+        glPolygonMode(GL_FRONT, GL_LINE); glPolygonMode(GL_BACK, GL_POINT)
+        glLoadIdentity(); glTranslatef(0.5, 0.0, -3.0)
+        select('unfilled', body)
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL)
     """,
     "clip-planes-lists-raster": """
         perspective()

@@ -14,7 +14,7 @@ import numpy as np
 from .. import enums as E
 from ..context import current
 from ..errors import GLError
-from ..geometry import LINES, POINTS
+from ..geometry import LINES, POINTS, TRIANGLES
 from ..state import MAX_CLIP_PLANES
 from . import _entry as _machinery
 from ._entry import _Silenced, _entry, _fail, _outside_begin, _recorded
@@ -207,36 +207,65 @@ def _window(state, rows):
     return np.concatenate([xyz, _F32(1.0) / oow], axis=1)
 
 
-def primitives(ctx, state, batch):
+def primitives(ctx, state, batch, depths_only=False):
     """The batch's primitives after clipping, culling and polygon mode, in Mesa's order:
     yields (kind, vertices, reset) with vertices as rows (window x, y, z, w, colour, texcoord 0);
-    kind is POINTS, LINES or "polygon"; reset marks a polygon edge that restarts the stipple."""
+    kind is POINTS, LINES or "polygon"; reset marks a polygon edge that restarts the stipple.
+
+    depths_only (GL_SELECT): just the window depths of the surviving primitives' vertices, as one
+    array; no vertex stage beyond the position, the unclipped primitives culled all at once."""
     if batch.kind not in (POINTS, LINES):
         batch = batch.split_for_pipeline()
     n = len(batch.positions)
-    _, color, back, units = ctx.renderer.vertex_outputs(state, batch.positions, batch.normals, batch.colors,
-                                                        batch.texcoords, untextured_matrix=False)
+    if depths_only:
+        color = back = texcoord = np.zeros((n, 4))
+    else:
+        _, color, back, units = ctx.renderer.vertex_outputs(state, batch.positions, batch.normals, batch.colors,
+                                                            batch.texcoords, untextured_matrix=False)
+        back = color if back is None else back
+        texcoord = units[0]
     clip = _mvp_clip(state, batch.positions)
-    back = color if back is None else back
     eye = batch.positions.astype(np.float64) @ np.asarray(state.modelview.top, np.float64).T
     planes = [i for i in range(MAX_CLIP_PLANES) if state.enables.get(E.GL_CLIP_PLANE0 + i)]
     distances = np.zeros((n, MAX_CLIP_PLANES))
     for i in planes:
         distances[:, i] = eye @ np.asarray(state.clip_planes[i], np.float64)
-    verts = _Vertices(clip, color, back, units[0], distances)
+    verts = _Vertices(clip, color, back, texcoord, distances)
     rows, dists = verts.table()
     inside = np.concatenate([(rows[:, :4] @ _VIEW_PLANES.T) < 0.0, dists < 0.0], axis=1)
     masks = (inside * (1 << np.arange(6 + MAX_CLIP_PLANES))).sum(axis=1)
-    enabled = 0x3F | sum(1 << (6 + i) for i in planes)
-    masks &= enabled
-    flat = state.shade_model == E.GL_FLAT
+    masks &= 0x3F | sum(1 << (6 + i) for i in planes)
+    indices, edges = batch.indices, batch.edge_mask() if batch.kind not in (POINTS, LINES) else None
+    if depths_only and (batch.kind != TRIANGLES or state.polygon_mode == (E.GL_FILL, E.GL_FILL)):
+        m = masks[indices]
+        simple = np.bitwise_or.reduce(m, axis=1) == 0
+        window = _window(state, rows)
+        kept = indices[simple]
+        if batch.kind not in (POINTS, LINES) and state.enables.get(E.GL_CULL_FACE):
+            kept = kept[~_culled(state, window, kept)]
+        rest = ~simple & (np.bitwise_and.reduce(m, axis=1) == 0)
+        out = _clip_all(batch.kind, indices[rest], None if edges is None else edges[rest], verts, masks,
+                        state.shade_model == E.GL_FLAT)
+        rows, _ = verts.table()
+        clipped = [row[2] for _, vertices, _ in _faces(state, out, rows, _window(state, rows), verts.edgeflag)
+                   for row in vertices]
+        return np.concatenate([window[kept.ravel(), 2], np.asarray(clipped, _F32)])
+    out = _clip_all(batch.kind, indices, edges, verts, masks, state.shade_model == E.GL_FLAT)
+    rows, _ = verts.table()
+    prims = _faces(state, out, rows, _window(state, rows), verts.edgeflag)
+    return np.array([row[2] for _, vertices, _ in prims for row in vertices], _F32) if depths_only else prims
+
+
+def _clip_all(kind, indices, edges, verts, masks, flat):
+    """Each primitive not wholly outside, clipped where it crosses a plane (draw_pipe_clip.c)."""
+    rows, dists = verts.table()
     out = []
-    if batch.kind == POINTS:
-        for (a,) in batch.indices:
+    if kind == POINTS:
+        for (a,) in indices:
             if not masks[a]:
                 out.append((POINTS, [a], False))
-    elif batch.kind == LINES:
-        for a, b in batch.indices:
+    elif kind == LINES:
+        for a, b in indices:
             if masks[a] & masks[b]:
                 continue
             if masks[a] | masks[b]:
@@ -246,8 +275,7 @@ def primitives(ctx, state, batch):
             else:
                 out.append((LINES, [a, b], False))
     else:
-        edges = batch.edge_mask()
-        for tri, tri_edges in zip(batch.indices, edges):
+        for tri, tri_edges in zip(indices, edges):
             m = masks[tri]
             if m[0] & m[1] & m[2]:
                 continue
@@ -262,9 +290,21 @@ def primitives(ctx, state, batch):
                 flags = [polygon_edges[i - 1], polygon_edges[i] if i == len(polygon) - 1 else False,
                          polygon_edges[0] if i == 2 else False]
                 out.append(("polygon", [polygon[i - 1], polygon[i], polygon[0]], flags, i == 2))
-    rows, _ = verts.table()
-    window = _window(state, rows)
-    return _faces(state, out, rows, window, verts.edgeflag)
+    return out
+
+
+def _determinant(window, tris):
+    """draw_pipe_cull.c's determinant of window-space triangles, in float32; > 0 is CCW (y up)."""
+    a, b, c = (window[tris[:, i]] for i in range(3))
+    return (a[:, 0] - c[:, 0]) * (b[:, 1] - c[:, 1]) - (a[:, 1] - c[:, 1]) * (b[:, 0] - c[:, 0])
+
+
+def _culled(state, window, tris):
+    """Which triangles GL_CULL_FACE discards (zero-area ones too, as the cull stage does)."""
+    det = _determinant(window, tris)
+    front = (det > 0.0) == (state.front_face == E.GL_CCW)
+    mode = state.cull_face_mode
+    return (det == 0.0) | (mode == E.GL_FRONT_AND_BACK) | ((mode == E.GL_FRONT) == front)
 
 
 def _faces(state, prims, rows, window, edgeflag):
@@ -282,13 +322,10 @@ def _faces(state, prims, rows, window, edgeflag):
             yield kind, [vertex(i) for i in indices], False
             continue
         _, tri, flags, reset = prim
-        a, b, c = (window[i] for i in tri)
-        det = _F32((a[0] - c[0]) * (b[1] - c[1])) - _F32((a[1] - c[1]) * (b[0] - c[0]))
-        front = (det > 0.0) == (state.front_face == E.GL_CCW)
-        if cull:
-            if det == 0.0 or state.cull_face_mode == E.GL_FRONT_AND_BACK or \
-                    (state.cull_face_mode == E.GL_FRONT) == front:
-                continue
+        tris = np.array([tri])
+        if cull and _culled(state, window, tris)[0]:
+            continue
+        front = (_determinant(window, tris)[0] > 0.0) == (state.front_face == E.GL_CCW)
         back = two_side and not front
         mode = state.polygon_mode[0 if front else 1]
         if mode == E.GL_FILL:

@@ -93,9 +93,10 @@ class Selection:
         return out
 
     def draw(self, state, batch):
-        for _, vertices, _ in primitives(current(), state, batch):
-            for row in vertices:
-                self.hit_at(row[2])
+        depths = primitives(current(), state, batch, depths_only=True)
+        if len(depths):
+            self.hit_at(depths.min())
+            self.hit_at(depths.max())
 
     def pixels(self, state, token):
         pass  # GL says: nothing (the raster position made its hit when it was set)
