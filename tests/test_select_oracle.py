@@ -18,7 +18,7 @@ from test_core_oracle import program
 pytestmark = pytest.mark.usefixtures("needs_oracle")
 
 W, H = 96, 80
-DEPTH_UNITS = 512  # two float32 steps of a depth near 1
+DEPTH_UNITS = 512  # two float32 steps of a depth near 1 (measured on these scenes: 256 at most)
 
 HELPERS = '''
 from OpenGL.GLU import gluPickMatrix, gluPerspective
@@ -268,3 +268,24 @@ def test_feedback(name):
         else:
             assert ours[key] == expected, key
     assert any(np.asarray(v).any() for v in mesa.values() if isinstance(v, np.ndarray)), "no feedback at all"
+
+
+def test_nothing_is_drawn_in_select_or_feedback():
+    """Draws, pixel rectangles and glClear change no pixel outside GL_RENDER (Mesa's frame: red)."""
+    body = """
+        perspective()
+        glClearColor(1, 0, 0, 1); glClear(GL_COLOR_BUFFER_BIT)
+        def body():
+            glClearColor(0, 1, 0, 1); glClear(GL_COLOR_BUFFER_BIT)
+            cube(0.8)
+            glRasterPos3f(0, 0, 0)
+            glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, bytes([255] * 16))
+            glBitmap(8, 1, 0, 0, 1, 1, bytes([255]))
+        select('s', body)
+        feedback('f', body, GL_3D)
+        record('px', np.frombuffer(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE), np.uint8))
+    """
+    comparison = O.compare_programs(program(HELPERS + "\n" + textwrap.dedent(body)), W, H)
+    comparison.assert_close(name="select-nothing-drawn")
+    assert comparison.oracle.frame[..., 0].min() == 255 and comparison.oracle.frame[..., 1].max() == 0
+    assert comparison.glenv.records["px"].tolist() == comparison.oracle.records["px"].tolist()

@@ -40,6 +40,8 @@ def glClear(ctx, mask):
     allowed = E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT | E.GL_STENCIL_BUFFER_BIT | E.GL_ACCUM_BUFFER_BIT
     if int(mask) & ~allowed:
         _fail(E.GL_INVALID_VALUE, "glClear", f"unknown bits in mask {int(mask):#x}")
+    if ctx.render_sink is not None:
+        return  # GL_SELECT / GL_FEEDBACK: Mesa's _mesa_Clear clears in GL_RENDER only
     ctx.renderer.clear(ctx.state, int(mask))
     if int(mask) & E.GL_ACCUM_BUFFER_BIT:
         clear_accum(ctx)
