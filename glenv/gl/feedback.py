@@ -86,26 +86,35 @@ def _client_view(buffer, dtype):
 # -- the pipeline ---------------------------------------------------------------------------
 
 class _Vertices:
-    """Per-vertex float32 arrays: clip position, front colour, back colour, texcoord 0, and the
-    user clip distances; clipping appends interpolated vertices."""
+    """Per-vertex float32 rows (clip position, front colour, back colour, texcoord 0) and user clip
+    distances; clipping appends interpolated vertices (the arrays grow by doubling)."""
 
     def __init__(self, clip, color, back, texcoord, distances):
-        self.rows = [np.concatenate([clip, color, back, texcoord], axis=1).astype(_F32)]
-        self.distances = [distances.astype(_F32)]
         self.count = len(clip)
+        self._rows = np.empty((max(2 * self.count, 16), 16), _F32)
+        self._rows[:self.count] = np.concatenate([clip, color, back, texcoord], axis=1)
+        self._distances = np.empty((len(self._rows), distances.shape[1]), _F32)
+        self._distances[:self.count] = distances
         self.edgeflag = [True] * self.count
 
     def table(self):
-        return np.concatenate(self.rows), np.concatenate(self.distances)
+        return self._rows[:self.count], self._distances[:self.count]
 
     def interpolate(self, rows, distances, t, out, inside, edgeflag):
         """Mesa's interp(): out + t * (in - out) for every attribute (float32)."""
+        if self.count == len(self._rows):
+            self._rows = np.concatenate([self._rows, np.empty_like(self._rows)])
+            self._distances = np.concatenate([self._distances, np.empty_like(self._distances)])
         t = _F32(t)
-        self.rows.append((rows[out] + t * (rows[inside] - rows[out]))[None])
-        self.distances.append((distances[out] + t * (distances[inside] - distances[out]))[None])
+        self._rows[self.count] = rows[out] + t * (rows[inside] - rows[out])
+        self._distances[self.count] = distances[out] + t * (distances[inside] - distances[out])
         self.edgeflag.append(edgeflag)
         self.count += 1
         return self.count - 1
+
+    def copy_colours(self, index, source):
+        """copy_flat: GL_FLAT's provoking colours onto a clipped line end."""
+        self._rows[index, 4:12] = self._rows[source, 4:12]
 
 
 def _clip_distance(rows, distances, vertex, plane):
@@ -180,8 +189,8 @@ def _clip_line(verts, rows, distances, a, b, masks, flat):
     for end, other, t in ((a, b, t0), (b, a, t1)):
         if masks[end]:
             new = verts.interpolate(rows, distances, t, end, other, True)
-            if flat:  # GL_FLAT: the provoking (last) vertex's colours (copy_flat)
-                verts.rows[-1][0, 4:12] = rows[b, 4:12]
+            if flat:  # GL_FLAT: the provoking (last) vertex's colours
+                verts.copy_colours(new, b)
             ends.append(new)
         else:
             ends.append(end)
@@ -310,36 +319,37 @@ def _culled(state, window, tris):
 def _faces(state, prims, rows, window, edgeflag):
     """Cull, two-sided colour and polygon mode (draw's cull, twoside and unfilled stages)."""
     two_side = bool(state.enables.get(E.GL_LIGHTING)) and state.light_model_two_side
-    cull = state.enables.get(E.GL_CULL_FACE)
-
-    def vertex(i, back=False):
-        colour = rows[i, 8:12] if back else rows[i, 4:8]
-        return np.concatenate([window[i], colour, rows[i, 12:16]])
-
+    front_rows = np.concatenate([window, rows[:, 4:8], rows[:, 12:16]], axis=1)
+    back_rows = np.concatenate([window, rows[:, 8:12], rows[:, 12:16]], axis=1) if two_side else front_rows
+    polygons = [prim for prim in prims if prim[0] == "polygon"]
+    if polygons:  # every triangle's facing and culling at once
+        tris = np.array([prim[1] for prim in polygons]).reshape(-1, 3)
+        fronts = iter(((_determinant(window, tris) > 0.0) == (state.front_face == E.GL_CCW)).tolist())
+        culled = iter((_culled(state, window, tris) if state.enables.get(E.GL_CULL_FACE)
+                       else np.zeros(len(tris), bool)).tolist())
     for prim in prims:
         kind, indices = prim[0], prim[1]
         if kind != "polygon":
-            yield kind, [vertex(i) for i in indices], False
+            yield kind, [front_rows[i] for i in indices], False
             continue
         _, tri, flags, reset = prim
-        tris = np.array([tri])
-        if cull and _culled(state, window, tris)[0]:
+        front = next(fronts)
+        if next(culled):
             continue
-        front = (_determinant(window, tris)[0] > 0.0) == (state.front_face == E.GL_CCW)
-        back = two_side and not front
+        out = front_rows if front else back_rows
         mode = state.polygon_mode[0 if front else 1]
         if mode == E.GL_FILL:
-            yield "polygon", [vertex(i, back) for i in tri], False
+            yield "polygon", [out[i] for i in tri], False
         elif mode == E.GL_LINE:
             for edge in (2, 0, 1):  # draw_pipe_unfilled.c: v2->v0, v0->v1, v1->v2
                 start, end = tri[edge], tri[(edge + 1) % 3]
                 if flags[edge] and edgeflag[start]:
-                    yield LINES, [vertex(start, back), vertex(end, back)], reset
+                    yield LINES, [out[start], out[end]], reset
                     reset = False
         else:
             for edge in range(3):
                 if flags[edge] and edgeflag[tri[edge]]:
-                    yield POINTS, [vertex(tri[edge], back)], False
+                    yield POINTS, [out[tri[edge]]], False
 
 
 # -- the sinks ------------------------------------------------------------------------------
@@ -354,33 +364,37 @@ class Feedback:
         self.count = 0
 
     def token(self, value):
-        if self.count < self.size:
-            self.buffer[self.count] = value
-        self.count += 1
+        self.extend([value])
+
+    def extend(self, values):
+        """Write values at the count, as far as the buffer reaches; the count goes on (overflow)."""
+        room = max(min(len(values), self.size - self.count), 0)
+        if room:
+            self.buffer[self.count:self.count + room] = values[:room]
+        self.count += len(values)
+
+    def _layout(self):
+        """The columns of a pipeline vertex row (x y z w, rgba, strq) that this type writes."""
+        size, color, texture = FEEDBACK_TYPES[self.type]
+        return list(range(size)) + ([4, 5, 6, 7] if color else []) + ([8, 9, 10, 11] if texture else [])
 
     def vertex(self, row):
         """_mesa_feedback_vertex: window x, y (z, w), colour, texcoord as the type asks."""
-        size, color, texture = FEEDBACK_TYPES[self.type]
-        for value in row[:size]:
-            self.token(value)
-        if color:
-            for value in row[4:8]:
-                self.token(value)
-        if texture:
-            for value in row[8:12]:
-                self.token(value)
+        self.extend(np.asarray(row)[self._layout()].tolist())
 
     def draw(self, state, batch):
+        columns = self._layout()
+        values = []
         for kind, vertices, reset in primitives(current(), state, batch):
             if kind == POINTS:
-                self.token(E.GL_POINT_TOKEN)
+                values.append(E.GL_POINT_TOKEN)
             elif kind == LINES:
-                self.token(E.GL_LINE_RESET_TOKEN if reset else E.GL_LINE_TOKEN)
+                values.append(E.GL_LINE_RESET_TOKEN if reset else E.GL_LINE_TOKEN)
             else:
-                self.token(E.GL_POLYGON_TOKEN)
-                self.token(len(vertices))
+                values += [E.GL_POLYGON_TOKEN, len(vertices)]
             for row in vertices:
-                self.vertex(row)
+                values += row[columns].tolist()
+        self.extend(values)
 
     def pixels(self, state, token):
         """glBitmap / glDrawPixels / glCopyPixels: their token and the raster position."""
