@@ -148,6 +148,7 @@ SELECT = {
             glPopName()
             glBegin(GL_POINTS); glVertex3f(0, 0, 0.5); glEnd()
         select('small', small, size=4)
+        record('sizes', [int(glGetIntegerv(p)) for p in (GL_SELECTION_BUFFER_SIZE, GL_MAX_NAME_STACK_DEPTH)])
         record('mode', glGetIntegerv(GL_RENDER_MODE))
         record('depth', glGetIntegerv(GL_NAME_STACK_DEPTH))
     """,
@@ -164,6 +165,8 @@ FEEDBACK = {
             glBegin(GL_QUADS); glVertex3f(-0.6, -0.6, 0); glVertex3f(0.6, -0.6, 0); glVertex3f(0.6, 0.6, 0.4); glVertex3f(-0.6, 0.6, 0.4); glEnd()
         for kind in (GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE):
             feedback(f't{int(kind)}', body, kind)
+            record(f'q{int(kind)}', [int(glGetIntegerv(p)) for p in (GL_FEEDBACK_BUFFER_SIZE, GL_FEEDBACK_BUFFER_TYPE,
+                                                                     GL_RENDER_MODE)])
     """,
     "clipped-polygons": """
         perspective()
