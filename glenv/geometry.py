@@ -88,8 +88,8 @@ def decompose(mode, n, indexed=False):
 def pipeline_decomposition(mode, n, indexed=False):
     """(triangles, edge flags) as Mesa's draw pipeline splits the primitive, or None where that is
     the decomposition `decompose` already gives. Mesa hands QUADS, QUAD_STRIP and POLYGON to its
-    draw module whole when a pipeline stage is needed (a polygon mode other than GL_FILL, polygon
-    stipple), which splits them as draw_decompose_tmp.h does with the last vertex provoking; the
+    draw module whole when a pipeline stage is needed (renderer._needs_draw_pipeline: unfilled
+    modes, polygon stipple and offset, two-sided lighting), which splits them as draw_decompose_tmp.h does with the last vertex provoking; the
     provoking vertices stay those of `decompose`."""
     if mode == E.GL_QUADS and not indexed:
         tris, _ = _indexed_quad_triangles(n)
@@ -286,7 +286,8 @@ class Immediate:
     (first vertex, value) started whenever the current value object changes.
     """
 
-    __slots__ = ("mode", "vertices", "normals", "color_runs", "texcoord_runs", "color", "texcoords")
+    __slots__ = ("mode", "vertices", "normals", "color_runs", "texcoord_runs", "color", "texcoords",
+                 "material_runs")
 
     def __init__(self, mode):
         self.mode = mode
@@ -295,6 +296,7 @@ class Immediate:
         self.color_runs = []
         self.texcoord_runs = []
         self.color = self.texcoords = None  # the value objects of the current runs
+        self.material_runs = None  # glMaterial inside: [(first vertex, (front, back))], see gl/immediate.py
 
     def add(self, state, x, y, z, w):
         """One vertex with the current attributes (glVertex's slow path; gl/immediate.py inlines this)."""

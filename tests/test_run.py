@@ -39,6 +39,9 @@ CASES = {
     # is drawn yellow, one square per hit): the last frame shows what Mesa's selection chose
     "pick_mouse.py": (4, [("mouse", "left down 5 68, left up 5 68"), ("mouse", "left down 80 14, left up 80 14"),
                           ("mouse", "left down 40 36, left up 40 36")]),
+    "bezier_wave.py": (2, []),
+    "nurbs_pond.py": (2, []),
+    "nurbs_curves.py": (2, [("keys", "-")]),
     "pyopengl_surface.py": (1, []),  # PyOpenGL's wider import surface, call forms and buffer objects
 }
 

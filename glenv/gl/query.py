@@ -4,7 +4,7 @@ import numpy as np
 from .. import enums as E
 from .. import matrix as M
 from ..context import current
-from ..state import (PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS, CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_CLIENT_ATTRIB_DEPTH, MAX_LIGHTS,
+from ..state import (FOG_COORD_SLOT, PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS, CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_CLIENT_ATTRIB_DEPTH, MAX_LIGHTS,
                      MAX_LIST_NESTING, MAX_TEXTURE_UNITS, UNIT_CAPS)
 from ._entry import _entry, _entry_zero, _enum, _fail, _output, _outside_begin
 from .arrays import _TYPES
@@ -74,6 +74,8 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_CURRENT_COLOR: lambda ctx, state: state.color,
     E.GL_CURRENT_NORMAL: lambda ctx, state: state.normal,
     E.GL_CURRENT_TEXTURE_COORDS: lambda ctx, state: state.texcoords[state.active_texture],
+    E.GL_CURRENT_FOG_COORD: lambda ctx, state: state.texcoords[FOG_COORD_SLOT][:1],
+    E.GL_FOG_COORD_SRC: lambda ctx, state: (state.fog_coord_source,),
     E.GL_COLOR_CLEAR_VALUE: lambda ctx, state: state.clear_color,
     E.GL_DEPTH_CLEAR_VALUE: lambda ctx, state: (state.clear_depth,),
     E.GL_STENCIL_CLEAR_VALUE: lambda ctx, state: (state.clear_stencil,),
@@ -134,6 +136,10 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_MAX_ELEMENTS_VERTICES: lambda ctx, state: (3000,),
     E.GL_MAX_ELEMENTS_INDICES: lambda ctx, state: (3000,),
     E.GL_MAX_EVAL_ORDER: lambda ctx, state: (30,),
+    E.GL_MAP1_GRID_DOMAIN: lambda ctx, state: state.map_grid1[1:],
+    E.GL_MAP1_GRID_SEGMENTS: lambda ctx, state: state.map_grid1[:1],
+    E.GL_MAP2_GRID_DOMAIN: lambda ctx, state: state.map_grid2[1:3] + state.map_grid2[4:],
+    E.GL_MAP2_GRID_SEGMENTS: lambda ctx, state: (state.map_grid2[0], state.map_grid2[3]),
     E.GL_MAX_PIXEL_MAP_TABLE: lambda ctx, state: (256,),
     E.GL_LINE_STIPPLE_REPEAT: lambda ctx, state: state.line_stipple[:1],
     E.GL_POINT_SIZE_MIN: lambda ctx, state: (state.point_size_min,),
