@@ -292,3 +292,29 @@ def test_nothing_is_drawn_in_select_or_feedback():
     comparison.assert_close(name="select-nothing-drawn")
     assert comparison.oracle.frame[..., 0].min() == 255 and comparison.oracle.frame[..., 1].max() == 0
     assert comparison.glenv.records["px"].tolist() == comparison.oracle.records["px"].tolist()
+
+
+def test_return_values_have_pyopengl_shapes():
+    """glRenderMode returns what PyOpenGL's wrapper returns: hit records that unpack as
+    (near, far, names), feedback items as (token, Vertex...) with .vertex/.color/.texture."""
+    import glenv
+    from glenv import gl as G
+
+    with glenv.Context(32, 24):
+        buffer = G.glSelectBuffer(32)
+        assert G.glRenderMode(G.GL_SELECT) == 0
+        G.glInitNames()
+        G.glPushName(5)
+        G.glBegin(G.GL_TRIANGLES); G.glVertex3f(0, 0, 0.5); G.glVertex3f(0.5, 0, 0.5); G.glVertex3f(0, 0.5, 0); G.glEnd()
+        (near, far, names), = G.glRenderMode(G.GL_RENDER)
+        assert names == [5] and buffer[:4].tolist() == [1, int(buffer[1]), int(buffer[2]), 5]
+        assert abs(near - 0.5) < 1e-6 and abs(far - 0.75) < 1e-6  # window depths of z = 0 and 0.5
+        G.glFeedbackBuffer(64, G.GL_3D_COLOR)
+        G.glRenderMode(G.GL_FEEDBACK)
+        G.glColor3f(0.25, 0.5, 0.75)
+        G.glBegin(G.GL_POINTS); G.glVertex2f(0, 0); G.glEnd()
+        G.glPassThrough(3.0)
+        (token, vertex), (pass_token, value) = G.glRenderMode(G.GL_RENDER)
+        assert token == G.GL_POINT_TOKEN and vertex.vertex.tolist() == [16.0, 12.0, 0.5] and vertex.texture is None
+        assert vertex.color.tolist() == [0.25, 0.5, 0.75, 1.0]
+        assert pass_token == G.GL_PASS_THROUGH_TOKEN and value == 3.0
