@@ -16,7 +16,6 @@ from ..context import current
 from ..errors import GLError
 from ..geometry import LINES, POINTS, TRIANGLES
 from ..state import MAX_CLIP_PLANES
-from . import _entry as _machinery
 from ._entry import _Silenced, _entry, _fail, _outside_begin, _recorded
 
 _F32 = np.float32
