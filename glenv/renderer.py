@@ -14,6 +14,7 @@ import numpy as np
 
 from . import enums as E
 from .geometry import LINES, POINTS, TRIANGLES, Batch
+from .glsl.draw import draw as glsl_draw, raster_position as glsl_raster_position
 from .matrix import safe_inverse
 from .shadergen import ProgramCache, key_of
 from .state import MAX_TEXTURE_UNITS
@@ -50,6 +51,8 @@ class GpuBatch:
             self.index = None if identity else mgl.buffer(indices.astype(np.int32).tobytes())
         for unit in range(batch.texcoords.shape[0]):
             self.sources[f"a_texcoord{unit}"] = functools.partial(texcoord, unit)
+        for index, values in batch.attribs.items():  # GLSL generic attributes, fed by glenv.glsl.draw
+            self.sources[f"g{index}"] = (lambda v: (lambda: v[order]))(values) if flat else (lambda v: lambda: v)(values)
         self.buffers = {}
         self.count = batch.indices.size
         self.vaos = {}
@@ -62,14 +65,18 @@ class GpuBatch:
             entry = self.buffers[name] = (self.mgl.buffer(array.tobytes()), array.shape[1])
         return entry
 
-    def vao(self, program):
-        vao = self.vaos.get(program.glo)
+    def vao(self, program, feeds=None):
+        """`feeds`: attribute name -> source name where they differ (a GLSL program's generic attributes)."""
+        key = program.glo if feeds is None else (program.glo, tuple(feeds.items()))
+        vao = self.vaos.get(key)
         if vao is None:
             used = program.extra["uniforms"]
-            content = [(*self._buffer(name), name) for name in self.sources if name in used]
+            if feeds is None:
+                feeds = {name: name for name in self.sources if name in used}
+            content = [(*self._buffer(source), name) for name, source in feeds.items()]
             content = [(buffer, f"{size}f", name) for buffer, size, name in content]
             vao = self.mgl.vertex_array(program, content, index_buffer=self.index, index_element_size=4)
-            self.vaos[program.glo] = vao
+            self.vaos[key] = vao
         return vao
 
     def release(self):
@@ -172,7 +179,7 @@ def _stippled_lines(state, batch):
         np.zeros((0, 3 * len(sources), 4))
     triples = np.arange(3 * len(sources), dtype=np.int32).reshape(-1, 3)
     return Batch(LINES, runs(batch.positions), runs(batch.normals), runs(batch.colors), texcoords,
-                 triples[:, :2], triples[:, 2])
+                 triples[:, :2], triples[:, 2], attribs={i: runs(v) for i, v in batch.attribs.items()})
 
 
 def _smooth_line_quads(state, batch):
@@ -363,18 +370,22 @@ class Renderer:
 
     def _draw(self, state, batch):
         self.context.check_usable()
+        if batch.kind == LINES and state.enables.get(E.GL_LINE_STIPPLE):
+            batch = _stippled_lines(state, batch)
+        if state.program:
+            program = self.context.glsl_objects.objects.get(state.program)
+            if program is not None and program.sources:  # an empty linked program is fixed function
+                glsl_draw(self, state, batch, program)
+                self._release_stippled(state, batch)
+                return
         textures = self.context.textures
         key = key_of(state, textures, self.context.texgen)
         if batch.kind == POINTS:
             key = self._point_key(state, key)
-        elif batch.kind == LINES:
-            if state.enables.get(E.GL_LINE_STIPPLE):
-                batch = _stippled_lines(state, batch)
-            if state.enables.get(E.GL_LINE_SMOOTH):
-                self._draw_smooth_lines(state, replace(key, line_smooth=True), batch)
-                if state.enables.get(E.GL_LINE_STIPPLE):
-                    batch.release()
-                return
+        elif batch.kind == LINES and state.enables.get(E.GL_LINE_SMOOTH):
+            self._draw_smooth_lines(state, replace(key, line_smooth=True), batch)
+            self._release_stippled(state, batch)
+            return
         elif batch.kind == TRIANGLES and state.enables.get(E.GL_POLYGON_STIPPLE):
             key = replace(key, polygon_stipple=True)
         if key.units:
@@ -383,19 +394,34 @@ class Renderer:
         self.apply_draw_state(state)
         self._apply_clip_planes(key.clip_planes)
         self._set_uniforms(state, key, program)
+        self._bind_units(state, key)
+        # GL_POINTS are their own provoking vertices; points from glPolygonMode(GL_POINT) take
+        # their polygon's (Mesa's unfilled stage runs after flat shading)
+        gpu = self._gpu(batch, state.shade_model == E.GL_FLAT)
+        gpu.vao(program).render(_MODES[batch.kind], vertices=gpu.count)
+        self.draw_calls += 1
+        self._release_stippled(state, batch)
+
+    @staticmethod
+    def _release_stippled(state, batch):
+        if state.enables.get(E.GL_LINE_STIPPLE) and batch.kind == LINES:  # runs cut for this transform only
+            batch.release()
+
+    def _bind_units(self, state, key):
+        textures = self.context.textures
         for index, unit in enumerate(key.units):
             if unit.target:
                 textures.resolve(unit.target, state.units[index].bindings[unit.target]).bind(index)
-        # GL_POINTS are their own provoking vertices; points from glPolygonMode(GL_POINT) take
-        # their polygon's (Mesa's unfilled stage runs after flat shading)
-        flat = state.shade_model == E.GL_FLAT
+
+    @staticmethod
+    def mode_of(batch):
+        return _MODES[batch.kind]
+
+    def _gpu(self, batch, flat):
         gpu = batch.gpu.get(flat)
         if gpu is None:
             gpu = batch.gpu[flat] = GpuBatch(self.mgl, batch, flat)
-        gpu.vao(program).render(_MODES[batch.kind], vertices=gpu.count)
-        self.draw_calls += 1
-        if state.enables.get(E.GL_LINE_STIPPLE) and batch.kind == LINES:  # runs cut for this transform only
-            batch.release()
+        return gpu
 
     def _point_key(self, state, key):
         """`key` for a point draw: legacy snapped squares, Mesa's smooth discs or sprites, and
@@ -567,6 +593,11 @@ class Renderer:
         a texture has no texgen; `untextured_matrix` says whether its texture matrix still applies
         (glRasterPos: yes, rastpos.c; the vertex program of select/feedback: no, texcoords as given)."""
         self.context.check_usable()
+        program = self.context.glsl_objects.objects.get(state.program) if state.program else None
+        if program is not None and "vertex" in program.sources:
+            clip, color, texcoords = glsl_raster_position(self, state, position, program)
+            eye = np.asarray(state.modelview.top, np.float64) @ np.asarray(position, np.float64)
+            return clip, color, texcoords, float(np.linalg.norm(eye[:3]))
         key = key_of(state, self.context.textures, "vertex")
         key = replace(key, flat_lit=False, fragment_lighting=False, point_snap=False,
                       units=tuple(replace(unit, fragment=False, affine=False) for unit in key.units))

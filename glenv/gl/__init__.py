@@ -39,6 +39,7 @@ from .points import *  # noqa: F401,F403
 from .texture import *  # noqa: F401,F403
 from .texenv import *  # noqa: F401,F403
 from .texgen import *  # noqa: F401,F403
+from .shader import *  # noqa: F401,F403
 from .eval import *  # noqa: F401,F403
 from .datatypes import ArrayDatatype, GLenumArray, GLintArray  # noqa: F401 (PyOpenGL's GL has these)
 

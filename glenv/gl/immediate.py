@@ -75,7 +75,7 @@ def _draw_by_material(ctx, batch, runs):
             state.front_material, state.back_material = runs[which[chunk[0]]][1]
             part = Batch(batch.kind, batch.positions, batch.normals, batch.colors, batch.texcoords,
                          batch.indices[chunk], batch.provoking[chunk], None if edges is None else edges[chunk],
-                         None if split is None else (split[0][chunk], split[1][chunk]))
+                         None if split is None else (split[0][chunk], split[1][chunk]), attribs=batch.attribs)
             ctx.renderer.draw(state, part)
             part.release()
     finally:
@@ -119,6 +119,7 @@ def _submit(ctx, batch, mode=None):
     if mode == E.GL_QUADS:
         recorded = Batch.from_primitive(mode, batch.positions, batch.normals, batch.colors, batch.texcoords,
                                         indexed=True)
+        recorded.attribs = batch.attribs
     op = DrawOp(recorded)
     if compiler.executes:
         now = op if recorded is batch else DrawOp(batch)
