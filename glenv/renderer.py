@@ -593,11 +593,6 @@ class Renderer:
         a texture has no texgen; `untextured_matrix` says whether its texture matrix still applies
         (glRasterPos: yes, rastpos.c; the vertex program of select/feedback: no, texcoords as given)."""
         self.context.check_usable()
-        program = self.context.glsl_objects.objects.get(state.program) if state.program else None
-        if program is not None and "vertex" in program.sources:
-            clip, color, texcoords = glsl_raster_position(self, state, position, program)
-            eye = np.asarray(state.modelview.top, np.float64) @ np.asarray(position, np.float64)
-            return clip, color, texcoords, float(np.linalg.norm(eye[:3]))
         key = key_of(state, self.context.textures, "vertex")
         key = replace(key, flat_lit=False, fragment_lighting=False, point_snap=False,
                       units=tuple(replace(unit, fragment=False, affine=False) for unit in key.units))
@@ -639,6 +634,12 @@ class Renderer:
         """glRasterPos's point through the vertex stage (vertex_outputs): (clip coordinates, lit
         front colour, per unit the texcoords after texgen and the texture matrix, the raster
         distance)."""
+        self.context.check_usable()
+        program = self.context.glsl_objects.objects.get(state.program) if state.program else None
+        if program is not None and "vertex" in program.sources:
+            clip, color, texcoords = glsl_raster_position(self, state, position, program)
+            eye = np.asarray(state.modelview.top, np.float64) @ np.asarray(position, np.float64)
+            return clip, color, texcoords, float(np.linalg.norm(eye[:3]))
         clip, color, _, units = self.vertex_outputs(state, [position], [state.normal], [state.color],
                                                     [[t] for t in state.texcoords])
         texcoords = tuple(tuple(float(c) for c in unit[0]) for unit in units)
