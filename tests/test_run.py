@@ -36,11 +36,18 @@ CASES = {
                                  ("menu", "1"), ("mouse", "wheel up 5 5, right down 20 20, right up 20 20"),
                                  ("menu", "Blue"), ("menu", "20"), ("mouse", "move 100 90")]),
     "random_stars.py": (4, []),  # seeded generators, a 0 ms timer re-armed from itself
+    # picking under the mouse: nothing, the quad half outside, then overlapping cubes (the nearest
+    # is drawn yellow, one square per hit): the last frame shows what Mesa's selection chose
+    "pick_mouse.py": (4, [("mouse", "left down 5 68, left up 5 68"), ("mouse", "left down 80 14, left up 80 14"),
+                          ("mouse", "left down 40 36, left up 40 36")]),
     "bezier_wave.py": (2, []),
     "nurbs_pond.py": (2, []),
     "nurbs_curves.py": (2, [("keys", "-")]),
     "pyopengl_surface.py": (1, []),  # PyOpenGL's wider import surface, call forms and buffer objects
     "glsl_shaders.py": (3, [("keys", "t")]),
+    # bitmaps and a list font, glDrawPixels, a clip plane, stipples, smooth points and lines,
+    # fog coordinates, a two-sided grid in GL_LINE mode; 'c' and 's' switch clip and stipple off
+    "redbook_chapters.py": (2, [("keys", "cs")]),
 }
 
 ORACLE_SHIM = textwrap.dedent("""
