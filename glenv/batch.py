@@ -497,10 +497,13 @@ class Worker:
         home = threading.get_ident()
 
         def create(width, height, options=None):
-            from .context import Context
-            from .toolkits.session import BUFFER_OPTIONS
+            import inspect
 
-            buffers = tuple((key, options[key]) for key in BUFFER_OPTIONS if key in (options or {}))
+            from .context import Context
+
+            # the window's buffers: whatever of the options glenv.Context takes (depth_bits, accum_bits...)
+            takes = set(inspect.signature(Context).parameters) - {"width", "height", "backend", "texgen"}
+            buffers = tuple(sorted((key, value) for key, value in (options or {}).items() if key in takes))
             if threading.get_ident() != home:  # a program drawing on its own thread: a context of
                 # that thread (it cannot be reused, or closed, from ours; it goes with the process)
                 return Context(int(width), int(height), backend=self.backend, texgen=texgen or "vertex",

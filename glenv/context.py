@@ -228,6 +228,9 @@ class Context:
         for texture in list(self.textures.objects.values()) + list(self.textures.defaults.values()):
             texture.release()
         self.textures = TextureRegistry(self)
+        if self.accum_buffer is not None:
+            self.accum_buffer.release()
+            self.accum_buffer = None
         if texgen is not None:
             self.texgen = texgen
         self._initial_state()

@@ -219,10 +219,11 @@ glutMainLoop()
 def test_run_many_same_frames_and_a_crashed_worker_loses_one_job(tmp_path):
     (tmp_path / "a_killer.py").write_text(KILLER)
     # after the killer, one worker runs them all on its reused contexts: display modes (buffer
-    # options), two windows, a program drawing on its own thread, seeded random numbers
+    # options, an accumulation buffer), two windows, a program drawing on its own thread, seeded
+    # random numbers
     programs = [str(tmp_path / "a_killer.py")] + [str(PROGRAMS / f"{name}.py") for name in (
         "sphere_map_quadrics", "display_modes", "multitexture", "glfw_two_windows", "glfw_render_thread",
-        "random_stars", "display_lists_attrib")]
+        "random_stars", "accum_blur", "display_lists_attrib")]
     reference = {batch.program_name(p): runner.run(p, frames=2, size=(40, 30)).frames[-1][1] for p in programs[1:]}
     out = tmp_path / "out"
     results = list(batch.run_many(programs, output=f"{out}/{{program}}/{{frame:02d}}.png", jobs=1,
