@@ -1,6 +1,7 @@
 """GLFW programs headless: glenv.toolkits.glfw's window, input script and clock, and our
 programs (tests/programs/glfw_*.py) frame for frame against the real glfw window on Mesa's GLX
 (a private Xvfb, glenv.toolkits.reference), with the scripted input changing what they draw."""
+import threading
 import pytest
 
 import glenv
@@ -273,3 +274,23 @@ def test_failures_are_one_line(tmp_path, capsys, source, option, code, says):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and says in err[0], err
     assert not out.exists()
+
+
+def test_wait_events_is_not_held_up_by_threads_of_other_libraries(headless):
+    # a thread that never touched a context of ours (a dask or logging thread, say) is not a
+    # render thread: the idle program is still exposed and closed instead of spinning
+    stop = threading.Event()
+    other = threading.Thread(target=stop.wait, daemon=True)
+    other.start()
+    try:
+        g = headless(frames=3)
+        g.init()
+        window = g.create_window(8, 8, "idle", None, None)
+        waits = 0
+        while not g.window_should_close(window) and waits < 50:
+            g.wait_events()
+            waits += 1
+        assert g.window_should_close(window) and waits < 50
+    finally:
+        stop.set()
+        other.join()

@@ -153,6 +153,7 @@ class _State:
         self.time_offset = 0.0
         self.monitor = Monitor()
         self.local = threading.local()
+        self.drawing_threads = set()  # threads that made a window's context current
         self.swap_interval = 0
 
 
@@ -386,6 +387,8 @@ def make_context_current(window):
     """Makes the window's context current on this thread (None: no context)."""
     session.backend.make_current(None if window is None else window.native)
     _state.local.window = window
+    if window is not None:
+        _state.drawing_threads.add(threading.current_thread())
 
 
 def get_current_context():
@@ -479,8 +482,10 @@ def poll_events():
 def wait_events():
     """poll_events; with nothing scripted left, an expose (the refresh callbacks) instead of
     blocking forever, and a program that waits on without drawing has its windows closed
-    (glenv.toolkits.session). Left to the clock where another thread may be drawing."""
-    if _pump() or threading.active_count() > 1:
+    (glenv.toolkits.session). Left to the clock while another thread that made a context of
+    ours current still runs (it may be drawing); threads of other libraries do not count."""
+    me = threading.current_thread()
+    if _pump() or any(t is not me and t.is_alive() for t in _state.drawing_threads):
         _time.sleep(0)
         return
     for w in _state.windows:
