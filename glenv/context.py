@@ -181,6 +181,9 @@ class Context:
         # the stencil masks start as all ones of this framebuffer's 8 stencil bits (Mesa reads back 0xFF)
         self.state.stencil_func = (E.GL_ALWAYS, 0, 0xFF)
         self.state.stencil_writemask = 0xFF
+        self.state.stencil_back_func, self.state.stencil_back_writemask = self.state.stencil_func, 0xFF
+        if not self.double_buffer:  # a single-buffered window draws and reads its front buffer
+            self.state.draw_buffer = self.state.read_buffer = E.GL_FRONT
         self.state.viewport = (0, 0, width, height)
         self.state.scissor_box = (0, 0, width, height)
         # per-context GL bookkeeping that is not fixed-function state (the glenv.gl chapters own it)

@@ -306,9 +306,11 @@ class Renderer:
         raw, enabled = self.raw, state.enables.get
         self._apply("scissor", (_bool(enabled(E.GL_SCISSOR_TEST)), state.scissor_box),
                     lambda v: (self._enable(E.GL_SCISSOR_TEST, v[0]), raw.glScissor(*v[1])))
-        self._apply("color_mask", state.color_mask, lambda v: raw.glColorMask(*map(_bool, v)))
+        color_mask = state.color_mask if state.draw_buffer != E.GL_NONE else (False,) * 4  # glDrawBuffer(GL_NONE)
+        self._apply("color_mask", color_mask, lambda v: raw.glColorMask(*map(_bool, v)))
         self._apply("depth_mask", state.depth_mask, lambda v: raw.glDepthMask(_bool(v)))
-        self._apply("stencil_mask", state.stencil_writemask, raw.glStencilMask)
+        self._apply("stencil_mask", (state.stencil_writemask, state.stencil_back_writemask),
+                    lambda v: (raw.glStencilMaskSeparate(E.GL_FRONT, v[0]), raw.glStencilMaskSeparate(E.GL_BACK, v[1])))
 
     def apply_draw_state(self, state):
         raw, enabled = self.raw, state.enables.get
@@ -317,13 +319,18 @@ class Renderer:
         self._apply("depth_range", state.depth_range, lambda v: raw.glDepthRange(*v))
         self._apply("depth", (_bool(enabled(E.GL_DEPTH_TEST)), state.depth_func),
                     lambda v: (self._enable(E.GL_DEPTH_TEST, v[0]), raw.glDepthFunc(v[1])))
-        self._apply("blend", (_bool(enabled(E.GL_BLEND)), state.blend_func),
-                    lambda v: (self._enable(E.GL_BLEND, v[0]), raw.glBlendFunc(*v[1])))
+        self._apply("blend", (_bool(enabled(E.GL_BLEND)), state.blend_func, state.blend_equation, state.blend_color),
+                    lambda v: (self._enable(E.GL_BLEND, v[0]), raw.glBlendFuncSeparate(*v[1]),
+                               raw.glBlendEquationSeparate(*v[2]), raw.glBlendColor(*v[3])))
+        self._apply("logic_op", (_bool(enabled(E.GL_COLOR_LOGIC_OP)), state.logic_op),
+                    lambda v: (self._enable(E.GL_COLOR_LOGIC_OP, v[0]), raw.glLogicOp(v[1])))
         self._apply("cull", (_bool(enabled(E.GL_CULL_FACE)), state.cull_face_mode, state.front_face),
                     lambda v: (self._enable(E.GL_CULL_FACE, v[0]), raw.glCullFace(v[1]), raw.glFrontFace(v[2])))
-        self._apply("stencil", (_bool(enabled(E.GL_STENCIL_TEST)), state.stencil_func, state.stencil_op),
-                    lambda v: (self._enable(E.GL_STENCIL_TEST, v[0]), raw.glStencilFunc(*v[1]),
-                               raw.glStencilOp(*v[2])))
+        self._apply("stencil", (_bool(enabled(E.GL_STENCIL_TEST)), state.stencil_func, state.stencil_op,
+                                state.stencil_back_func, state.stencil_back_op),
+                    lambda v: (self._enable(E.GL_STENCIL_TEST, v[0]),
+                               raw.glStencilFuncSeparate(E.GL_FRONT, *v[1]), raw.glStencilOpSeparate(E.GL_FRONT, *v[2]),
+                               raw.glStencilFuncSeparate(E.GL_BACK, *v[3]), raw.glStencilOpSeparate(E.GL_BACK, *v[4])))
         # glPolygonMode is done by draw() (per face, edge flags): GL itself always fills
         offset_caps = (E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT)
         self._apply("polygon_offset", (tuple(_bool(enabled(c)) for c in offset_caps), state.polygon_offset),

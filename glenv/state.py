@@ -41,7 +41,7 @@ GLOBAL_CAPS = frozenset({
     E.GL_CLIP_PLANE2, E.GL_CLIP_PLANE3, E.GL_CLIP_PLANE4, E.GL_CLIP_PLANE5, E.GL_CLIP_PLANE0 + 6,
     E.GL_CLIP_PLANE0 + 7,
     E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_COVERAGE, E.GL_POINT_SPRITE,
-    E.GL_VERTEX_PROGRAM_TWO_SIDE, E.GL_VERTEX_PROGRAM_POINT_SIZE,
+    E.GL_VERTEX_PROGRAM_TWO_SIDE, E.GL_VERTEX_PROGRAM_POINT_SIZE, E.GL_INDEX_LOGIC_OP, E.GL_COLOR_SUM,
 }) | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)}
 # The evaluator maps (glMap1/glMap2 targets): components per point and the default point,
 # order 1 on [0, 1] (Mesa's init_1d_map/init_2d_map).
@@ -212,13 +212,28 @@ class State:
     clear_stencil: int = 0
     depth_func: int = E.GL_LESS
     depth_mask: bool = True
-    blend_func: tuple = (E.GL_ONE, E.GL_ZERO)
+    blend_func: tuple = (E.GL_ONE, E.GL_ZERO, E.GL_ONE, E.GL_ZERO)  # src RGB, dst RGB, src alpha, dst alpha
+    blend_equation: tuple = (E.GL_FUNC_ADD, E.GL_FUNC_ADD)  # RGB, alpha
+    blend_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    logic_op: int = E.GL_COPY
+    # glDrawBuffer / glReadBuffer: the enums as given (one colour buffer is drawn; see gl/drawbuffer.py)
+    draw_buffer: int = E.GL_BACK
+    read_buffer: int = E.GL_BACK
+    # colour-index state of an RGBA context: kept and read back, never drawn with (Mesa does the same)
+    index: float = 1.0
+    index_clear: int = 0
+    index_writemask: int = 0xFFFFFFFF
+    sample_coverage: tuple = (1.0, False)  # value, invert
     color_mask: tuple = (True, True, True, True)
     alpha_func: tuple = (E.GL_ALWAYS, 0.0)
     scissor_box: tuple = (0, 0, 0, 0)
     stencil_func: tuple = (E.GL_ALWAYS, 0, 0xFFFFFFFF)
     stencil_op: tuple = (E.GL_KEEP, E.GL_KEEP, E.GL_KEEP)
     stencil_writemask: int = 0xFFFFFFFF
+    # the back face's (glStencil*Separate); glStencilFunc / Op / Mask set both faces
+    stencil_back_func: tuple = (E.GL_ALWAYS, 0, 0xFFFFFFFF)
+    stencil_back_op: tuple = (E.GL_KEEP, E.GL_KEEP, E.GL_KEEP)
+    stencil_back_writemask: int = 0xFFFFFFFF
     # rasterization
     cull_face_mode: int = E.GL_BACK
     front_face: int = E.GL_CCW
@@ -273,8 +288,10 @@ ATTRIB_GROUPS = {
                          "light_model_local_viewer", "light_model_two_side", "color_material_face",
                          "color_material_mode", "shade_model"), _LIGHTING_CAPS, False),
     E.GL_DEPTH_BUFFER_BIT: (("depth_func", "depth_mask", "clear_depth"), (E.GL_DEPTH_TEST,), False),
-    E.GL_COLOR_BUFFER_BIT: (("alpha_func", "blend_func", "color_mask", "clear_color"),
-                            (E.GL_ALPHA_TEST, E.GL_BLEND, E.GL_DITHER, E.GL_COLOR_LOGIC_OP), False),
+    E.GL_COLOR_BUFFER_BIT: (("alpha_func", "blend_func", "color_mask", "clear_color", "blend_equation",
+                             "blend_color", "logic_op", "draw_buffer", "index_clear", "index_writemask"),
+                            (E.GL_ALPHA_TEST, E.GL_BLEND, E.GL_DITHER, E.GL_COLOR_LOGIC_OP, E.GL_INDEX_LOGIC_OP),
+                            False),
     E.GL_TRANSFORM_BIT: (("matrix_mode", "clip_planes"), (E.GL_NORMALIZE, E.GL_RESCALE_NORMAL) +
                          tuple(E.GL_CLIP_PLANE0 + i for i in range(8)), False),
     E.GL_VIEWPORT_BIT: (("viewport", "depth_range"), (), False),
@@ -284,7 +301,8 @@ ATTRIB_GROUPS = {
     E.GL_TEXTURE_BIT: (("units", "active_texture"), (), True),
     E.GL_FOG_BIT: (("fog_mode", "fog_density", "fog_start", "fog_end", "fog_color", "fog_coord_source"),
                    (E.GL_FOG,), False),
-    E.GL_STENCIL_BUFFER_BIT: (("stencil_func", "stencil_op", "stencil_writemask", "clear_stencil"),
+    E.GL_STENCIL_BUFFER_BIT: (("stencil_func", "stencil_op", "stencil_writemask", "clear_stencil",
+                               "stencil_back_func", "stencil_back_op", "stencil_back_writemask"),
                               (E.GL_STENCIL_TEST,), False),
     E.GL_SCISSOR_BIT: (("scissor_box",), (E.GL_SCISSOR_TEST,), False),
     E.GL_LINE_BIT: (("line_width", "line_stipple"), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE), False),
@@ -293,7 +311,9 @@ ATTRIB_GROUPS = {
                       "point_attenuation", "point_sprite_origin"), (E.GL_POINT_SMOOTH, E.GL_POINT_SPRITE), False),
     E.GL_HINT_BIT: (("hints",), (), False),
     E.GL_EVAL_BIT: (("map_grid1", "map_grid2"), EVAL_CAPS, False),
-    E.GL_PIXEL_MODE_BIT: (("pixel_zoom", "pixel_transfer"), (), False),
+    E.GL_PIXEL_MODE_BIT: (("pixel_zoom", "pixel_transfer", "read_buffer"), (), False),
+    E.GL_MULTISAMPLE_BIT: (("sample_coverage",), (E.GL_MULTISAMPLE, E.GL_SAMPLE_ALPHA_TO_COVERAGE,
+                                                  E.GL_SAMPLE_COVERAGE), False),
 }
 
 

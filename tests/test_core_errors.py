@@ -29,7 +29,9 @@ PNAMES = [GL_MATRIX_MODE, GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_MODELVIE
           GL_VIEWPORT, GL_SCISSOR_BOX, GL_LINE_WIDTH, GL_POINT_SIZE, GL_ALPHA_TEST_FUNC, GL_ALPHA_TEST_REF,
           GL_COLOR_MATERIAL_PARAMETER, GL_LIST_BASE, GL_FOG_HINT, GL_CURRENT_COLOR, GL_DEPTH_TEST, GL_LIGHTING,
           GL_LIGHT_MODEL_AMBIENT, GL_CURRENT_RASTER_POSITION, GL_CURRENT_RASTER_COLOR, GL_ZOOM_X, GL_RED_SCALE,
-          GL_MAP_COLOR, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT, GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX]
+          GL_MAP_COLOR, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT, GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX,
+          GL_DRAW_BUFFER, GL_LOGIC_OP_MODE, GL_BLEND_COLOR, GL_BLEND_EQUATION_ALPHA, GL_BLEND_SRC_ALPHA,
+          GL_STENCIL_BACK_REF, GL_STENCIL_BACK_FAIL]
 
 def snap(tag):
     state = [np.asarray(glGetFloatv(p), dtype=np.float64).ravel() for p in PNAMES]
@@ -125,6 +127,25 @@ CASES = [
     ("pointparameter-pname", "", "glPointParameterf(GL_LIGHTING, 1.0)", INVALID_ENUM),
     ("pointparameter-negative", "glPointParameterf(GL_POINT_SIZE_MIN, 2.0)", "glPointParameterf(GL_POINT_SIZE_MIN, -1.0)",
      INVALID_VALUE),
+    ("drawbuffer-enum", "glDrawBuffer(GL_FRONT)", "glDrawBuffer(GL_TRIANGLES)", INVALID_ENUM),
+    ("drawbuffer-right", "", "glDrawBuffer(GL_RIGHT)", INVALID_OPERATION),
+    ("drawbuffer-aux", "", "glDrawBuffer(GL_AUX0)", INVALID_OPERATION),
+    ("readbuffer-attachment", "", "glReadBuffer(GL_COLOR_ATTACHMENT0)", INVALID_OPERATION),
+    ("readbuffer-enum", "", "glReadBuffer(GL_DEPTH)", INVALID_ENUM),
+    ("drawbuffers-front", "", "glDrawBuffers(1, [GL_FRONT])", INVALID_ENUM),
+    ("drawbuffers-two", "", "glDrawBuffers(2, [GL_BACK_LEFT, GL_FRONT_LEFT])", INVALID_OPERATION),
+    ("drawbuffers-too-many", "", "glDrawBuffers(9, [GL_NONE] * 9)", INVALID_VALUE),
+    ("drawbuffers-negative", "", "glDrawBuffers(-1, [GL_BACK_LEFT])", INVALID_VALUE),
+    ("logicop", "glLogicOp(GL_XOR)", "glLogicOp(GL_TRIANGLES)", INVALID_ENUM),
+    ("blend-equation", "glBlendEquation(GL_MIN)", "glBlendEquation(GL_ONE)", INVALID_ENUM),
+    ("blend-equation-separate", "", "glBlendEquationSeparate(GL_FUNC_ADD, GL_ONE)", INVALID_ENUM),
+    ("blend-func-separate", "glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE)",
+     "glBlendFuncSeparate(GL_ONE, GL_ONE, GL_LESS, GL_ONE)", INVALID_ENUM),
+    ("stencil-func-separate-face", "", "glStencilFuncSeparate(GL_LINE, GL_LESS, 1, 1)", INVALID_ENUM),
+    ("stencil-func-separate-func", "", "glStencilFuncSeparate(GL_BACK, GL_LINE, 1, 1)", INVALID_ENUM),
+    ("stencil-op-separate", "glStencilOpSeparate(GL_BACK, GL_INCR, GL_KEEP, GL_KEEP)",
+     "glStencilOpSeparate(GL_BACK, GL_KEEP, 0x9999, GL_KEEP)", INVALID_ENUM),
+    ("stencil-mask-separate", "", "glStencilMaskSeparate(GL_LINE, 1)", INVALID_ENUM),
 ]
 
 # Calls GL forbids between glBegin and glEnd: INVALID_OPERATION, and no effect.
@@ -135,7 +156,11 @@ INSIDE_BEGIN = ["glBegin(GL_LINES)", "glEnable(GL_DEPTH_TEST)", "glMatrixMode(GL
                 "glFogi(GL_FOG_MODE, GL_LINEAR)", "glFrustum(-1, 1, -1, 1, 1, 10)", "glEnableClientState(GL_VERTEX_ARRAY)",
                 "glRasterPos2f(0.5, 0.5)", "glWindowPos2f(3, 4)", "glPixelZoom(2, 2)",
                 "glBitmap(8, 1, 0, 0, 1, 1, bytes(1))", "glClipPlane(GL_CLIP_PLANE1, (0, 1, 0, 0))",
-                "glLineStipple(2, 0x0F0F)", "glPolygonStipple(bytes(128))", "glPointParameterf(GL_POINT_SIZE_MAX, 9.0)"]
+                "glLineStipple(2, 0x0F0F)", "glPolygonStipple(bytes(128))", "glPointParameterf(GL_POINT_SIZE_MAX, 9.0)",
+                "glDrawBuffer(GL_FRONT)", "glReadBuffer(GL_FRONT)", "glDrawBuffers(1, [GL_NONE])", "glLogicOp(GL_XOR)",
+                "glBlendColor(1, 0, 0, 1)", "glBlendEquation(GL_MAX)", "glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE)",
+                "glStencilFuncSeparate(GL_BACK, GL_LESS, 1, 1)", "glStencilMaskSeparate(GL_BACK, 1)",
+                "glSampleCoverage(0.5, GL_TRUE)", "glClearIndex(2)", "glIndexMask(3)"]
 CASES += [(f"inside-begin-{call.split('(')[0]}", "glBegin(GL_TRIANGLES)", call, INVALID_OPERATION)
           for call in INSIDE_BEGIN]
 

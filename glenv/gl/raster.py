@@ -59,7 +59,8 @@ def glColorMask(ctx, r, g, b, a):
 
 @_recorded
 def glBlendFunc(ctx, src, dst):
-    ctx.state.blend_func = (_enum(src, _BLEND_FACTORS, "glBlendFunc"), _enum(dst, _BLEND_FACTORS, "glBlendFunc"))
+    src, dst = _enum(src, _BLEND_FACTORS, "glBlendFunc"), _enum(dst, _BLEND_FACTORS, "glBlendFunc")
+    ctx.state.blend_func = (src, dst, src, dst)  # RGB and alpha alike
 
 
 @_recorded
@@ -87,17 +88,19 @@ def glScissor(ctx, x, y, width, height):
 @_recorded
 def glStencilFunc(ctx, func, ref, mask):
     ref = min(max(int(ref), 0), 255)  # GL clamps ref to [0, 2^stencil_bits - 1]
-    ctx.state.stencil_func = (_enum(func, _COMPARE, "glStencilFunc"), ref, int(mask) & 0xFFFFFFFF)
+    ctx.state.stencil_func = ctx.state.stencil_back_func = (_enum(func, _COMPARE, "glStencilFunc"), ref,
+                                                            int(mask) & 0xFFFFFFFF)
 
 
 @_recorded
 def glStencilOp(ctx, sfail, dpfail, dppass):
-    ctx.state.stencil_op = tuple(_enum(v, _STENCIL_OPS, "glStencilOp") for v in (sfail, dpfail, dppass))
+    ctx.state.stencil_op = ctx.state.stencil_back_op = tuple(_enum(v, _STENCIL_OPS, "glStencilOp")
+                                                             for v in (sfail, dpfail, dppass))
 
 
 @_recorded
 def glStencilMask(ctx, mask):
-    ctx.state.stencil_writemask = int(mask) & 0xFFFFFFFF
+    ctx.state.stencil_writemask = ctx.state.stencil_back_writemask = int(mask) & 0xFFFFFFFF
 
 
 @_recorded
