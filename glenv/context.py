@@ -11,7 +11,7 @@ import threading
 from . import enums as E
 from .errors import ContextError
 from .rawgl import RawGL
-from .state import CLIENT_CAPS, State
+from .state import CLIENT_CAPS, FOG_COORD_SLOT, SECONDARY_COLOR_SLOT, State
 
 BACKENDS = ("egl", "osmesa")
 _INSTALL_HINT = {
@@ -244,9 +244,9 @@ class Context:
 
     def client_enabled(self):
         """The GL client-array capabilities enabled now (texture arrays of the client-active unit)."""
-        unit = self.state.client_active_texture
-        kinds = {k if not isinstance(k, tuple) else ("texcoord" if k == ("texcoord", unit) else None) for k in self.client_enables}
-        return {cap for cap, kind in CLIENT_CAPS.items() if kind in kinds}
+        keys = {"texcoord": ("texcoord", self.state.client_active_texture), "fogcoord": ("texcoord", FOG_COORD_SLOT),
+                "secondarycolor": ("texcoord", SECONDARY_COLOR_SLOT)}  # as gl/enable.py's array_key
+        return {cap for cap, kind in CLIENT_CAPS.items() if keys.get(kind, kind) in self.client_enables}
 
     def check_usable(self):
         if self.closed:

@@ -17,7 +17,7 @@ from .geometry import LINES, POINTS, TRIANGLES, Batch
 from .glsl.draw import draw as glsl_draw, raster_position as glsl_raster_position
 from .matrix import safe_inverse
 from .shadergen import ProgramCache, key_of
-from .state import MAX_TEXTURE_UNITS
+from .state import MAX_TEXTURE_UNITS, SECONDARY_COLOR_SLOT
 
 _MODES = {TRIANGLES: moderngl.TRIANGLES, LINES: moderngl.LINES, POINTS: moderngl.POINTS}
 _F32 = np.float32
@@ -39,7 +39,8 @@ class GpuBatch:
                 "a_color": lambda: batch.colors[provoking], "a_lit_position": lambda: batch.positions[provoking],
                 "a_lit_normal": lambda: batch.normals[provoking],
             }
-            texcoord = lambda unit: batch.texcoords[unit, order]  # noqa: E731
+            # GL_FLAT colours the secondary colour by the provoking vertex too
+            texcoord = lambda unit: batch.texcoords[unit, provoking if unit == SECONDARY_COLOR_SLOT else order]  # noqa: E731
             self.index = None
         else:
             self.sources = {"a_position": lambda: batch.positions, "a_normal": lambda: batch.normals,

@@ -9,7 +9,8 @@ import pathlib
 from dataclasses import dataclass
 
 from . import enums as E
-from .state import COMBINE_ORDER, FOG_COORD_SLOT, GLENV_TEXGEN_HINT, MAX_CLIP_PLANES, MAX_TEXTURE_UNITS, combine_state
+from .state import (COMBINE_ORDER, FOG_COORD_SLOT, GLENV_TEXGEN_HINT, MAX_CLIP_PLANES, MAX_TEXTURE_UNITS,
+                    SECONDARY_COLOR_SLOT, combine_state)
 
 TEXGEN_CODES = {E.GL_OBJECT_LINEAR: 1, E.GL_EYE_LINEAR: 2, E.GL_SPHERE_MAP: 3, E.GL_REFLECTION_MAP: 4,
                 E.GL_NORMAL_MAP: 5}
@@ -45,6 +46,12 @@ class LightKey:
     attenuated: bool
 
 
+# ShaderKey.color_sum: the secondary colour is the vertices' own (GL_COLOR_SUM, lighting off) or
+# lighting's specular term (GL_SEPARATE_SPECULAR_COLOR, which sums whatever GL_COLOR_SUM says);
+# lit in GL_SINGLE_COLOR the secondary colour is 0, so there is nothing to add.
+COLOR_SUM_VERTEX, COLOR_SUM_SPECULAR = 1, 2
+
+
 @dataclass(frozen=True)
 class ShaderKey:
     lights: tuple = None  # None: lighting off; else one LightKey per enabled light
@@ -67,6 +74,7 @@ class ShaderKey:
     polygon_stipple: bool = False  # a stippled polygon draw (set by the renderer for TRIANGLES batches)
     clip_planes: int = 0  # bit i: GL_CLIP_PLANEi is enabled (gl_ClipDistance[i] is written)
     fog_coord: bool = False  # fog from the vertices' glFogCoord (GL_FOG_COORD_SRC = GL_FOG_COORD)
+    color_sum: int = 0  # added after texturing: COLOR_SUM_VERTEX (glSecondaryColor) or COLOR_SUM_SPECULAR
     pixels: int = 0  # a pixel rectangle: PIXELS_IMAGE (glDrawPixels/glCopyPixels) or PIXELS_BITMAP
 
     @property
@@ -90,6 +98,8 @@ class ShaderKey:
                              + ("/fragment" if unit.fragment else ""))
         if self.fog:
             parts.append(f"fog={self.fog:#x}" + ("/coord" if self.fog_coord else ""))
+        if self.color_sum:
+            parts.append("separate-specular" if self.color_sum == COLOR_SUM_SPECULAR else "color-sum")
         if self.alpha_func:
             parts.append(f"alpha={self.alpha_func:#x}")
         if self.polygon_stipple:
@@ -173,10 +183,13 @@ def key_of(state, textures, default_texgen="vertex"):
         units=units, alpha_func=alpha_func, fog=state.fog_mode if state.enables.get(E.GL_FOG) else 0,
         shininess_zero=shininess_zero,
         fog_coord=bool(state.enables.get(E.GL_FOG)) and state.fog_coord_source == E.GL_FOG_COORD,
+        color_sum=(COLOR_SUM_SPECULAR if state.light_model_color_control == E.GL_SEPARATE_SPECULAR_COLOR else 0)
+        if lights is not None else (COLOR_SUM_VERTEX if state.enables.get(E.GL_COLOR_SUM) else 0),
         clip_planes=sum(1 << i for i in range(MAX_CLIP_PLANES) if state.enables.get(E.GL_CLIP_PLANE0 + i)))
 
 
 assert FOG_COORD_SLOT == 8, "ff.vert reads the fog coordinate as a_texcoord8"
+assert SECONDARY_COLOR_SLOT == 9, "ff.vert reads the secondary colour as a_texcoord9"
 
 
 def _glsl_bools(values):
@@ -203,6 +216,11 @@ def preamble(key):
         "SPRITE_UNITS": key.sprite_units,
         "PIXELS": key.pixels,
         "FOG_COORD": int(key.fog_coord),
+        "COLOR_SUM": key.color_sum,
+        "SEPARATE_SPECULAR": int(key.color_sum == COLOR_SUM_SPECULAR),
+        # the vertex stage hands the fragment stage a secondary colour (per-fragment lighting makes its own)
+        "VERTEX_SECONDARY": int(key.color_sum == COLOR_SUM_VERTEX
+                                or (key.color_sum == COLOR_SUM_SPECULAR and not key.fragment_lighting)),
         "CLIP_PLANES": key.clip_planes,
         "POLYGON_STIPPLE": int(key.polygon_stipple),
         "SHININESS_ZERO": int(key.shininess_zero),

@@ -24,7 +24,10 @@ MAX_CLIP_PLANES = 8
 # the units' own: it is per vertex, current, interpolated and compiled into lists exactly as they
 # are, so batches, display lists and glPushAttrib(GL_CURRENT_BIT) carry it without a channel of its own.
 FOG_COORD_SLOT = MAX_TEXTURE_UNITS
-TEXCOORD_SLOTS = MAX_TEXTURE_UNITS + 1
+# The secondary colour (glSecondaryColor, GL 1.4) rides the same way in the slot after it:
+# (r, g, b, 1), current (0, 0, 0, 1) at first, as the texcoord default is.
+SECONDARY_COLOR_SLOT = MAX_TEXTURE_UNITS + 1
+TEXCOORD_SLOTS = MAX_TEXTURE_UNITS + 2
 
 # Capabilities stored per texture unit: enables dict keys are (cap, unit) for these.
 UNIT_CAPS = frozenset({
@@ -86,7 +89,7 @@ DEFAULT_ON = frozenset({E.GL_DITHER, E.GL_MULTISAMPLE})
 # client-array capabilities -> the array they enable (glEnableClientState)
 CLIENT_CAPS = {E.GL_VERTEX_ARRAY: "vertex", E.GL_NORMAL_ARRAY: "normal", E.GL_COLOR_ARRAY: "color",
                E.GL_TEXTURE_COORD_ARRAY: "texcoord", E.GL_INDEX_ARRAY: "index", E.GL_EDGE_FLAG_ARRAY: "edge",
-               E.GL_FOG_COORD_ARRAY: "fogcoord"}
+               E.GL_FOG_COORD_ARRAY: "fogcoord", E.GL_SECONDARY_COLOR_ARRAY: "secondarycolor"}
 
 GLENV_TEXGEN_HINT = 0x1F0F0  # glenv's own hint target (outside GL's enum ranges)
 
@@ -191,6 +194,7 @@ class State:
     light_model_ambient: tuple = (0.2, 0.2, 0.2, 1.0)
     light_model_local_viewer: bool = False
     light_model_two_side: bool = False
+    light_model_color_control: int = E.GL_SINGLE_COLOR  # GL_SEPARATE_SPECULAR_COLOR: specular after texturing
     color_material_face: int = E.GL_FRONT_AND_BACK
     color_material_mode: int = E.GL_AMBIENT_AND_DIFFUSE
     shade_model: int = E.GL_SMOOTH
@@ -285,7 +289,8 @@ ATTRIB_GROUPS = {
     E.GL_CURRENT_BIT: (("color", "normal", "texcoords", "raster"), (), False),
     E.GL_ENABLE_BIT: ((), tuple(GLOBAL_CAPS), True),
     E.GL_LIGHTING_BIT: (("lights", "front_material", "back_material", "light_model_ambient",
-                         "light_model_local_viewer", "light_model_two_side", "color_material_face",
+                         "light_model_local_viewer", "light_model_two_side", "light_model_color_control",
+                         "color_material_face",
                          "color_material_mode", "shade_model"), _LIGHTING_CAPS, False),
     E.GL_DEPTH_BUFFER_BIT: (("depth_func", "depth_mask", "clear_depth"), (E.GL_DEPTH_TEST,), False),
     E.GL_COLOR_BUFFER_BIT: (("alpha_func", "blend_func", "color_mask", "clear_color", "blend_equation",

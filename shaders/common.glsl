@@ -87,8 +87,15 @@ uniform vec4 u_material_specular[2];
 uniform vec4 u_material_emission[2];
 uniform float u_material_shininess[2];
 
+#if SEPARATE_SPECULAR
+vec3 g_specular;  // GL_SEPARATE_SPECULAR_COLOR: light()'s specular sum, kept out of its colour
+#endif
+
 // The GL 1.x lighting equation for one face (side 0 front, 1 back), colour clamped to [0,1].
 vec4 light(vec3 eye, vec3 n, vec4 vertex_color, int side) {
+#if SEPARATE_SPECULAR
+    g_specular = vec3(0.0);
+#endif
     vec4 ambient = u_material_ambient[side];
     vec4 diffuse = u_material_diffuse[side];
     vec4 specular = u_material_specular[side];
@@ -149,7 +156,11 @@ vec4 light(vec3 eye, vec3 n, vec4 vertex_color, int side) {
 #else
             float highlight = pow(max(n_dot_h, 0.0), clamp(shininess, -128.0, 128.0));
 #endif
+#if SEPARATE_SPECULAR
+            g_specular += attenuation * highlight * u_light_specular[i].rgb * specular.rgb;
+#else
             term += highlight * u_light_specular[i].rgb * specular.rgb;
+#endif
         }
         color += attenuation * term;
     }

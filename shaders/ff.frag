@@ -6,6 +6,12 @@ in vec4 v_color;
 #if TWO_SIDE
 in vec4 v_back_color;
 #endif
+#if VERTEX_SECONDARY
+in vec4 v_secondary;
+#if TWO_SIDE && SEPARATE_SPECULAR
+in vec4 v_back_secondary;
+#endif
+#endif
 #if FRAGMENT_EVAL
 in vec4 v_eye;
 in vec3 v_normal;
@@ -191,6 +197,13 @@ void main() {
     vec4 color = v_color;
 #endif
     vec4 primary_color = color;  // GL_PRIMARY_COLOR for GL_COMBINE
+#if COLOR_SUM && !VERTEX_SECONDARY
+    vec3 secondary = clamp(g_specular, 0.0, 1.0);  // per-fragment lighting's, of the face just lit
+#elif COLOR_SUM && TWO_SIDE && SEPARATE_SPECULAR
+    vec3 secondary = gl_FrontFacing ? v_secondary.rgb : v_back_secondary.rgb;
+#elif COLOR_SUM
+    vec3 secondary = v_secondary.rgb;
+#endif
     vec4 crossbar[8] = vec4[8](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));  // each unit's texture sample, for GL_TEXTUREn combine sources
 #if CROSSBAR && UNIT0_TARGET
     CROSSBAR_SAMPLE(0, u_sampler0, TEXCOORD0, UNIT0_FRAGMENT_TEXGEN, UNIT0_FRAGMENT, UNIT0_CLAMP);
@@ -271,6 +284,9 @@ void main() {
 #elif UNIT7_TARGET
     APPLY_UNIT(7, u_sampler7, TEXCOORD7, UNIT7_FRAGMENT_TEXGEN, UNIT7_FRAGMENT, UNIT7_ENV, UNIT7_FORMAT,
                UNIT7_CLAMP);
+#endif
+#if COLOR_SUM
+    color.rgb = min(color.rgb + secondary, 1.0);  // the colour sum, after texturing and before fog
 #endif
 #if FOG
     float fog_factor;

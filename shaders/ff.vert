@@ -40,6 +40,16 @@ uniform mat3 u_normal_matrix;  // upper 3x3 of the inverse-transpose modelview
 uniform float u_normal_rescale;
 #endif
 
+#if COLOR_SUM == 1
+in vec4 a_texcoord9;  // the secondary-colour slot (state.SECONDARY_COLOR_SLOT)
+#endif
+#if VERTEX_SECONDARY
+out vec4 v_secondary;
+#if TWO_SIDE && SEPARATE_SPECULAR
+out vec4 v_back_secondary;
+#endif
+#endif
+
 #if FOG_COORD
 in vec4 a_texcoord8;  // the fog-coordinate slot (state.FOG_COORD_SLOT): glFogCoord in .x
 #endif
@@ -131,6 +141,12 @@ void main() {
     // the attributes glRasterPos latched (colour, texcoords after the texture matrix, fog).
     gl_Position = a_position;
     v_color = a_color;
+#if VERTEX_SECONDARY
+    v_secondary = vec4(0.0);  // (the raster position's secondary colour is not kept)
+#if TWO_SIDE && SEPARATE_SPECULAR
+    v_back_secondary = vec4(0.0);
+#endif
+#endif
 #if FOG
     v_fog_coord = 0.0;  // as Mesa's st_DrawPixels/st_Bitmap: their pass-through vertex shader has no fog coordinate
 #endif
@@ -211,14 +227,23 @@ void main() {
     vec3 lit_n = n;
 #endif
     v_color = light(lit_eye, lit_n, vertex_color, 0);
+#if SEPARATE_SPECULAR
+    v_secondary = vec4(clamp(g_specular, 0.0, 1.0), 0.0);
+#endif
 #if TWO_SIDE
     v_back_color = light(lit_eye, -lit_n, vertex_color, 1);
+#if SEPARATE_SPECULAR
+    v_back_secondary = vec4(clamp(g_specular, 0.0, 1.0), 0.0);
+#endif
 #endif
 #else
     v_color = vertex_color;
 #if TWO_SIDE
     v_back_color = vertex_color;
 #endif
+#endif
+#if COLOR_SUM == 1
+    v_secondary = clamp(a_texcoord9, 0.0, 1.0);
 #endif
 #if FRAGMENT_EVAL
     v_eye = eye;

@@ -7,7 +7,7 @@ import numpy as np
 from .. import enums as E
 from ..context import current
 from ..geometry import Batch
-from ..state import TEXCOORD_SLOTS
+from ..state import SECONDARY_COLOR_SLOT, TEXCOORD_SLOTS
 from ._entry import _compile_fail, _entry, _fail, _outside_begin, _typed, _unit_of
 from .buffers import BufferOffset, bound_pointer
 from .enable import array_key
@@ -167,7 +167,9 @@ def _gather(ctx, order):
     normals = attribute("normal", state.normal, 3, True)
     colors = attribute("color", state.color, 4, True)
     # the last slot is the current fog coordinate (state.FOG_COORD_SLOT; no fog-coordinate array)
-    texcoords = np.stack([attribute(("texcoord", u), state.texcoords[u], 4, False) for u in range(TEXCOORD_SLOTS)])
+    # and then the secondary colour (state.SECONDARY_COLOR_SLOT), normalized as colours are
+    texcoords = np.stack([attribute(("texcoord", u), state.texcoords[u], 4, u == SECONDARY_COLOR_SLOT)
+                          for u in range(TEXCOORD_SLOTS)])
     return positions, normals, colors, texcoords
 
 

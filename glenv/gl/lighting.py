@@ -163,7 +163,8 @@ def _light_model(ctx, pname, params):
     elif pname == E.GL_LIGHT_MODEL_TWO_SIDE:
         state.light_model_two_side = params[0] != 0.0
     elif pname == E.GL_LIGHT_MODEL_COLOR_CONTROL:
-        _enum(params[0], (E.GL_SINGLE_COLOR, E.GL_SEPARATE_SPECULAR_COLOR), "glLightModel")
+        state.light_model_color_control = _enum(params[0], (E.GL_SINGLE_COLOR, E.GL_SEPARATE_SPECULAR_COLOR),
+                                                "glLightModel")
     else:
         _fail(E.GL_INVALID_ENUM, "glLightModel", f"{int(pname):#x} is not a light model parameter")
 

@@ -8,7 +8,7 @@ from ..state import (FOG_COORD_SLOT, PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS, CLIENT
                      MAX_LIST_NESTING, MAX_TEXTURE_UNITS, UNIT_CAPS)
 from ._entry import _entry, _entry_zero, _enum, _fail, _output, _outside_begin
 from .arrays import _TYPES
-from . import blend, drawbuffer
+from . import blend, colorsum, drawbuffer
 from .buffers import binding_query
 from .enable import _cap_key
 from .extensions import VERSION, extension_string
@@ -186,7 +186,7 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
 }
 
 
-for _chapter in (blend, drawbuffer):  # chapters that keep their own glGet values
+for _chapter in (blend, colorsum, drawbuffer):  # chapters that keep their own glGet values
     _QUERIES.update(_chapter.QUERIES)
 
 
