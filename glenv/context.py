@@ -11,7 +11,7 @@ import threading
 from . import enums as E
 from .errors import ContextError
 from .rawgl import RawGL
-from .state import CLIENT_CAPS, FOG_COORD_SLOT, SECONDARY_COLOR_SLOT, State
+from .state import CLIENT_CAPS, EDGE_FLAG_SLOT, FOG_COORD_SLOT, SECONDARY_COLOR_SLOT, State
 
 BACKENDS = ("egl", "osmesa")
 _INSTALL_HINT = {
@@ -245,7 +245,7 @@ class Context:
     def client_enabled(self):
         """The GL client-array capabilities enabled now (texture arrays of the client-active unit)."""
         keys = {"texcoord": ("texcoord", self.state.client_active_texture), "fogcoord": ("texcoord", FOG_COORD_SLOT),
-                "secondarycolor": ("texcoord", SECONDARY_COLOR_SLOT)}  # as gl/enable.py's array_key
+                "secondarycolor": ("texcoord", SECONDARY_COLOR_SLOT), "edge": ("texcoord", EDGE_FLAG_SLOT)}  # as array_key
         return {cap for cap, kind in CLIENT_CAPS.items() if keys.get(kind, kind) in self.client_enables}
 
     def check_usable(self):

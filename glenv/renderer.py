@@ -353,7 +353,8 @@ class Renderer:
         if batch.kind == TRIANGLES and state.polygon_mode != (E.GL_FILL, E.GL_FILL):
             # core GL has one polygon mode for both faces and no edge flags: decompose here
             for part in batch.unfilled(self._polygon_modes(state, batch)):
-                self._draw(state, part)
+                if not part.empty:  # (edge flags may leave no edge to draw)
+                    self._draw(state, part)
                 part.release()
             return
         self._draw(state, batch)

@@ -27,7 +27,11 @@ FOG_COORD_SLOT = MAX_TEXTURE_UNITS
 # The secondary colour (glSecondaryColor, GL 1.4) rides the same way in the slot after it:
 # (r, g, b, 1), current (0, 0, 0, 1) at first, as the texcoord default is.
 SECONDARY_COLOR_SLOT = MAX_TEXTURE_UNITS + 1
-TEXCOORD_SLOTS = MAX_TEXTURE_UNITS + 2
+# The edge flag (glEdgeFlag) too, as (flag, 0, 0, 1): gl/immediate.py's _submit folds the vertices'
+# flags into the batch's triangle edges (Batch.edges), which glPolygonMode(GL_LINE / GL_POINT) draws.
+EDGE_FLAG_SLOT = MAX_TEXTURE_UNITS + 2
+TEXCOORD_SLOTS = MAX_TEXTURE_UNITS + 3
+_CURRENT_TEXCOORDS = [(0.0, 0.0, 0.0, 1.0)] * (TEXCOORD_SLOTS - 1) + [(1.0, 0.0, 0.0, 1.0)]  # the edge flag starts TRUE
 
 # Capabilities stored per texture unit: enables dict keys are (cap, unit) for these.
 UNIT_CAPS = frozenset({
@@ -184,7 +188,7 @@ class State:
     # current vertex attributes
     color: tuple = (1.0, 1.0, 1.0, 1.0)
     normal: tuple = (0.0, 0.0, 1.0)
-    texcoords: list = field(default_factory=lambda: [(0.0, 0.0, 0.0, 1.0)] * TEXCOORD_SLOTS)  # + fog coordinate
+    texcoords: list = field(default_factory=lambda: list(_CURRENT_TEXCOORDS))  # + fog coordinate, secondary colour, edge flag
     # lighting
     lights: list = field(default_factory=lambda: [
         Light(diffuse=(1.0, 1.0, 1.0, 1.0), specular=(1.0, 1.0, 1.0, 1.0))]  # GL_LIGHT0 is white

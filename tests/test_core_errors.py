@@ -31,7 +31,8 @@ PNAMES = [GL_MATRIX_MODE, GL_MODELVIEW_MATRIX, GL_PROJECTION_MATRIX, GL_MODELVIE
           GL_LIGHT_MODEL_AMBIENT, GL_CURRENT_RASTER_POSITION, GL_CURRENT_RASTER_COLOR, GL_ZOOM_X, GL_RED_SCALE,
           GL_MAP_COLOR, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT, GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX,
           GL_DRAW_BUFFER, GL_LOGIC_OP_MODE, GL_BLEND_COLOR, GL_BLEND_EQUATION_ALPHA, GL_BLEND_SRC_ALPHA,
-          GL_STENCIL_BACK_REF, GL_STENCIL_BACK_FAIL, GL_LIGHT_MODEL_COLOR_CONTROL, GL_CURRENT_SECONDARY_COLOR]
+          GL_STENCIL_BACK_REF, GL_STENCIL_BACK_FAIL, GL_LIGHT_MODEL_COLOR_CONTROL, GL_CURRENT_SECONDARY_COLOR,
+          GL_EDGE_FLAG]
 
 def snap(tag):
     state = [np.asarray(glGetFloatv(p), dtype=np.float64).ravel() for p in PNAMES]
@@ -149,6 +150,11 @@ CASES = [
     ("secondary-pointer-type", "", "glSecondaryColorPointer(3, GL_INT + 100, 0, DATA)", INVALID_ENUM),
     ("secondary-pointer-size", "", "glSecondaryColorPointer(2, GL_FLOAT, 0, DATA)", INVALID_VALUE),
     ("secondary-pointer-stride", "", "glSecondaryColorPointer(3, GL_FLOAT, -1, DATA)", INVALID_VALUE),
+    ("multidraw-count", "", "glMultiDrawArrays(GL_TRIANGLES, [0], [-1], 1)", INVALID_VALUE),
+    ("multidraw-mode", "", "glMultiDrawArrays(0x99, [0], [3], 1)", INVALID_ENUM),
+    ("multidraw-drawcount", "", "glMultiDrawArrays(GL_TRIANGLES, [0], [3], -1)", INVALID_VALUE),
+    ("index-pointer-type", "", "glIndexPointer(GL_BYTE, 0, DATA)", INVALID_ENUM),
+    ("edge-flag-pointer-stride", "", "glEdgeFlagPointer(-1, DATA)", INVALID_VALUE),
     ("light-model-color-control", "glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR)",
      "glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_ONE)", INVALID_ENUM),
 ]

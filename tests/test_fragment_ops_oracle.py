@@ -152,3 +152,21 @@ def test_two_sided_stencil():
         record('called', (glGetIntegerv(GL_STENCIL_BACK_FUNC), glGetIntegerv(GL_STENCIL_BACK_REF)))
     """
     check(textwrap.dedent(body), "two-sided-stencil")
+
+
+def test_multi_draw():
+    body = """
+        flat2d()
+        vertices = np.array([[-1.0 + 0.25 * i, -0.8 + 1.6 * (i % 2)] for i in range(9)], np.float32)
+        colours = np.array([[1 - i / 8, i / 8, 0.5] for i in range(9)], np.float32)
+        glEnableClientState(GL_VERTEX_ARRAY); glVertexPointer(2, GL_FLOAT, 0, vertices)
+        glEnableClientState(GL_COLOR_ARRAY); glColorPointer(3, GL_FLOAT, 0, colours)
+        glMultiDrawArrays(GL_TRIANGLE_STRIP, [0, 4], [4, 5], 2)
+        glTranslatef(0.0, 0.0, 0.0)
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)
+        import ctypes
+        first, second = np.array([0, 2, 1], np.uint32), np.array([5, 7, 8], np.uint32)
+        pointers = (ctypes.c_void_p * 2)(first.ctypes.data, second.ctypes.data)  # a C program's GLvoid *[]
+        glMultiDrawElements(GL_TRIANGLES, np.array([3, 3], np.int32), GL_UNSIGNED_INT, pointers, 2)
+    """
+    check(textwrap.dedent(body), "multi-draw")

@@ -98,9 +98,10 @@ def test_extension_table_is_honest():
 def test_functions_no_chapter_has_are_null_functions():
     import glenv.gl as gl
 
-    assert not gl.glIndexf and not gl.glDrawBuffers  # colour-index mode, GL 2.0's draw buffers: not emulated
-    with pytest.raises(NullFunctionError, match="glDrawBuffers"):
-        gl.glDrawBuffers(1, [gl.GL_BACK])
+    assert not gl.glGenQueries and not gl.glBeginQuery  # GL 1.5's occlusion queries: not emulated
+    with pytest.raises(NullFunctionError, match="glGenQueries"):
+        gl.glGenQueries(1)
+    assert gl.glIndexf and gl.glDrawBuffers  # kept as state (gl/drawbuffer.py)
     assert gl.glBegin and callable(gl.glBegin) and gl.glCreateShader  # GLSL is a chapter (gl/shader.py)
 
 

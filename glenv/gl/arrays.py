@@ -94,6 +94,16 @@ def glFogCoordPointer(type, stride, pointer):
 
 
 @_entry
+def glEdgeFlagPointer(stride, pointer):
+    """Edge flags, one GLboolean per vertex (PyOpenGL passes them as bytes / uint8 / bool arrays)."""
+    pointer = np.asarray(pointer, np.uint8) if isinstance(pointer, (list, tuple, np.ndarray)) else pointer
+    _pointer("edge", 1, E.GL_UNSIGNED_BYTE, stride, pointer, "glEdgeFlagPointer", (1,), (E.GL_UNSIGNED_BYTE,))
+
+
+glEdgeFlagPointerb = glEdgeFlagPointer
+
+
+@_entry
 def glTexCoordPointer(size, type, stride, pointer):
     _pointer("texcoord", size, type, stride, pointer, "glTexCoordPointer", (1, 2, 3, 4), _FLOATISH)
 
@@ -245,6 +255,59 @@ def glDrawRangeElements(mode, start, end, count, type, indices):
     if int(end) < int(start):  # checked first, as Mesa's _mesa_validate_DrawRangeElements
         _fail(E.GL_INVALID_VALUE, "glDrawRangeElements", "end < start")
     glDrawElements(mode, count, type, indices)
+
+
+_INDEX_TYPES = (E.GL_UNSIGNED_BYTE, E.GL_UNSIGNED_SHORT, E.GL_UNSIGNED_INT)
+
+
+def _multi(values, drawcount):
+    return [int(v) for v in np.atleast_1d(np.asarray(values, dtype=np.int64)).ravel()[:drawcount]]
+
+
+@_entry
+def glMultiDrawArrays(mode, first, count, drawcount):
+    """glDrawArrays once per (first[i], count[i]) (GL 1.4), all validated first as Mesa does."""
+    ctx = current()
+    _outside_begin(ctx, "glMultiDrawArrays")
+    if int(drawcount) < 0:
+        _fail(E.GL_INVALID_VALUE, "glMultiDrawArrays", "negative drawcount")
+    firsts, counts = _multi(first, int(drawcount)), _multi(count, int(drawcount))
+    for n in counts or [0]:
+        _check_draw(ctx, mode, n, "glMultiDrawArrays")
+    for start, n in zip(firsts, counts):
+        glDrawArrays(mode, start, n)
+
+
+@_entry
+def glMultiDrawElements(mode, count, type, indices, drawcount):
+    """glDrawElements once per (count[i], indices[i]) (GL 1.4), all validated first as Mesa does."""
+    ctx = current()
+    _outside_begin(ctx, "glMultiDrawElements")
+    if int(drawcount) < 0:
+        _fail(E.GL_INVALID_VALUE, "glMultiDrawElements", "negative drawcount")
+    if int(mode) not in _PRIMITIVES:
+        _fail(E.GL_INVALID_ENUM, "glMultiDrawElements", f"{int(mode):#x} is not a valid primitive mode")
+    if int(type) not in _INDEX_TYPES:
+        _fail(E.GL_INVALID_ENUM, "glMultiDrawElements", f"{int(type):#x} is not an index type")
+    counts = _multi(count, int(drawcount))
+    if any(n < 0 for n in counts):
+        _fail(E.GL_INVALID_VALUE, "glMultiDrawElements", "negative count")
+    itemsize = {E.GL_UNSIGNED_BYTE: 1, E.GL_UNSIGNED_SHORT: 2, E.GL_UNSIGNED_INT: 4}[int(type)]
+    for n, pointer in zip(counts, list(indices)[:len(counts)]):
+        if isinstance(pointer, int) and not isinstance(bound_pointer(ctx, E.GL_ELEMENT_ARRAY_BUFFER, pointer),
+                                                       BufferOffset):
+            pointer = ctypes.string_at(pointer, n * itemsize)  # a C array of pointers: client addresses
+        glDrawElements(mode, n, type, pointer)
+
+
+@_entry
+def glIndexPointer(type, stride, pointer):
+    """Colour indices: kept (an RGBA context draws nothing with them, as on Mesa)."""
+    _pointer("index", 1, type, stride, pointer, "glIndexPointer", (1,),
+             (E.GL_UNSIGNED_BYTE, E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE))
+
+
+glMultiDrawArraysEXT, glMultiDrawElementsEXT = glMultiDrawArrays, glMultiDrawElements
 
 
 def _draw_elements_typed(gl_type, dtype):

@@ -79,6 +79,7 @@ def glSampleCoverage(ctx, value, invert):
 
 
 glBlendEquationEXT, glBlendColorEXT, glBlendFuncSeparateEXT = glBlendEquation, glBlendColor, glBlendFuncSeparate
+glBlendEquationSeparateEXT = glBlendEquationSeparate
 glSampleCoverageARB = glSampleCoverage
 
 QUERIES = {  # glGet pname -> f(ctx, state), as query._QUERIES

@@ -1,7 +1,7 @@
 """glEnable / glDisable and the client-array enables (Mesa's enable.c)."""
 from .. import enums as E
 from ..context import current
-from ..state import CLIENT_CAPS as _CLIENT_CAPS, FOG_COORD_SLOT, GLOBAL_CAPS, SECONDARY_COLOR_SLOT, UNIT_CAPS
+from ..state import CLIENT_CAPS as _CLIENT_CAPS, EDGE_FLAG_SLOT, FOG_COORD_SLOT, GLOBAL_CAPS, SECONDARY_COLOR_SLOT, UNIT_CAPS
 from ._entry import _entry, _fail, _outside_begin, _recorded
 from .lighting import _track_color_material
 
@@ -55,6 +55,8 @@ def array_key(ctx, kind):
         return ("texcoord", FOG_COORD_SLOT)
     if kind == "secondarycolor":
         return ("texcoord", SECONDARY_COLOR_SLOT)
+    if kind == "edge":
+        return ("texcoord", EDGE_FLAG_SLOT)
     return kind
 
 

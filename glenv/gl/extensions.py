@@ -198,6 +198,51 @@ EXTENSIONS = {
         GL_FOG_COORDINATE_ARRAY_TYPE_EXT GL_FOG_COORDINATE_EXT GL_FOG_COORDINATE_SOURCE_EXT
         GL_FRAGMENT_DEPTH_EXT glFogCoordPointerEXT glFogCoorddEXT glFogCoorddvEXT
         glFogCoordfEXT glFogCoordfvEXT
+    """,    "GL_EXT_secondary_color": """
+        GL_COLOR_SUM_EXT GL_CURRENT_SECONDARY_COLOR_EXT GL_SECONDARY_COLOR_ARRAY_EXT
+        GL_SECONDARY_COLOR_ARRAY_POINTER_EXT GL_SECONDARY_COLOR_ARRAY_SIZE_EXT
+        GL_SECONDARY_COLOR_ARRAY_STRIDE_EXT GL_SECONDARY_COLOR_ARRAY_TYPE_EXT
+        glSecondaryColor3bEXT glSecondaryColor3bvEXT glSecondaryColor3dEXT
+        glSecondaryColor3dvEXT glSecondaryColor3fEXT glSecondaryColor3fvEXT
+        glSecondaryColor3iEXT glSecondaryColor3ivEXT glSecondaryColor3sEXT
+        glSecondaryColor3svEXT glSecondaryColor3ubEXT glSecondaryColor3ubvEXT
+        glSecondaryColor3uiEXT glSecondaryColor3uivEXT glSecondaryColor3usEXT
+        glSecondaryColor3usvEXT glSecondaryColorPointerEXT
+    """,
+    "GL_EXT_blend_color": """
+        GL_BLEND_COLOR_EXT GL_CONSTANT_ALPHA_EXT GL_CONSTANT_COLOR_EXT
+        GL_ONE_MINUS_CONSTANT_ALPHA_EXT GL_ONE_MINUS_CONSTANT_COLOR_EXT glBlendColorEXT
+    """,
+    "GL_EXT_blend_minmax": """
+        GL_BLEND_EQUATION_EXT GL_FUNC_ADD_EXT GL_MAX_EXT GL_MIN_EXT glBlendEquationEXT
+    """,
+    "GL_EXT_blend_subtract": """
+        GL_FUNC_REVERSE_SUBTRACT_EXT GL_FUNC_SUBTRACT_EXT
+    """,
+    "GL_EXT_blend_func_separate": """
+        GL_BLEND_DST_ALPHA_EXT GL_BLEND_DST_RGB_EXT GL_BLEND_SRC_ALPHA_EXT GL_BLEND_SRC_RGB_EXT
+        glBlendFuncSeparateEXT
+    """,
+    "GL_EXT_multi_draw_arrays": """
+        glMultiDrawArraysEXT glMultiDrawElementsEXT
+    """,
+    "GL_ARB_draw_buffers": """
+        GL_DRAW_BUFFER0_ARB GL_DRAW_BUFFER10_ARB GL_DRAW_BUFFER11_ARB GL_DRAW_BUFFER12_ARB
+        GL_DRAW_BUFFER13_ARB GL_DRAW_BUFFER14_ARB GL_DRAW_BUFFER15_ARB GL_DRAW_BUFFER1_ARB
+        GL_DRAW_BUFFER2_ARB GL_DRAW_BUFFER3_ARB GL_DRAW_BUFFER4_ARB GL_DRAW_BUFFER5_ARB
+        GL_DRAW_BUFFER6_ARB GL_DRAW_BUFFER7_ARB GL_DRAW_BUFFER8_ARB GL_DRAW_BUFFER9_ARB
+        GL_MAX_DRAW_BUFFERS_ARB glDrawBuffersARB
+    """,
+    "GL_EXT_blend_equation_separate": """
+        GL_BLEND_EQUATION_ALPHA_EXT GL_BLEND_EQUATION_RGB_EXT glBlendEquationSeparateEXT
+    """,
+    "GL_ARB_multisample": """
+        GL_MULTISAMPLE_ARB GL_MULTISAMPLE_BIT_ARB GL_SAMPLES_ARB GL_SAMPLE_ALPHA_TO_COVERAGE_ARB
+        GL_SAMPLE_ALPHA_TO_ONE_ARB GL_SAMPLE_BUFFERS_ARB GL_SAMPLE_COVERAGE_ARB
+        GL_SAMPLE_COVERAGE_INVERT_ARB GL_SAMPLE_COVERAGE_VALUE_ARB glSampleCoverageARB
+    """,
+    "GL_EXT_separate_specular_color": """
+        GL_LIGHT_MODEL_COLOR_CONTROL_EXT GL_SEPARATE_SPECULAR_COLOR_EXT GL_SINGLE_COLOR_EXT
     """,
 }
 
@@ -211,6 +256,9 @@ EMULATED = frozenset({
     "GL_SGIS_texture_edge_clamp", "GL_ARB_texture_border_clamp", "GL_EXT_draw_range_elements",
     "GL_ARB_transpose_matrix", "GL_EXT_fog_coord", "GL_ARB_point_parameters", "GL_EXT_point_parameters",
     "GL_ARB_point_sprite", "GL_ARB_shader_objects", "GL_ARB_vertex_shader", "GL_ARB_fragment_shader",
+    "GL_EXT_secondary_color", "GL_EXT_blend_color", "GL_EXT_blend_minmax", "GL_EXT_blend_subtract",
+    "GL_EXT_blend_func_separate", "GL_EXT_multi_draw_arrays", "GL_ARB_draw_buffers", "GL_EXT_blend_equation_separate",
+    "GL_ARB_multisample", "GL_EXT_separate_specular_color",
 })
 # the others, by the feature a program using them misses
 MISSING = {

@@ -7,9 +7,9 @@ import numpy as np
 
 from .. import enums as E
 from ..context import _local, current
-from ..geometry import Batch, Immediate
+from ..geometry import TRIANGLES, Batch, Immediate
 from ..lists import INHERIT_COLOR, INHERIT_NORMAL, INHERIT_TEXCOORD, DrawOp
-from ..state import FOG_COORD_SLOT, MAX_TEXTURE_UNITS, TEXCOORD_SLOTS
+from ..state import EDGE_FLAG_SLOT, FOG_COORD_SLOT, MAX_TEXTURE_UNITS, TEXCOORD_SLOTS
 from ._entry import _compile_fail, _deferred_error, _entry, _fail, _recorded
 
 
@@ -41,7 +41,7 @@ def glEnd():
     normal = ctx.state.normal
     ctx.state.normal = (float(normal[0]), float(normal[1]), float(normal[2]))  # glNormal3f stored it raw
     if immediate.vertices and immediate.material_runs:
-        _draw_by_material(ctx, immediate.to_batch(TEXCOORD_SLOTS), immediate.material_runs)
+        _draw_by_material(ctx, _with_edge_flags(immediate.to_batch(TEXCOORD_SLOTS)), immediate.material_runs)
     elif immediate.vertices:
         _submit(ctx, immediate.to_batch(TEXCOORD_SLOTS), immediate.mode)
         if ctx.compiler is not None:
@@ -110,6 +110,7 @@ def _submit(ctx, batch, mode=None):
     """
     if batch.empty:
         return
+    batch = _with_edge_flags(batch)
     compiler = ctx.compiler
     if compiler is None:
         ctx.renderer.draw(ctx.state, batch)
@@ -117,8 +118,8 @@ def _submit(ctx, batch, mode=None):
         return
     recorded = batch
     if mode == E.GL_QUADS:
-        recorded = Batch.from_primitive(mode, batch.positions, batch.normals, batch.colors, batch.texcoords,
-                                        indexed=True)
+        recorded = _with_edge_flags(Batch.from_primitive(mode, batch.positions, batch.normals, batch.colors,
+                                                         batch.texcoords, indexed=True))
         recorded.attribs = batch.attribs
     op = DrawOp(recorded)
     if compiler.executes:
@@ -131,6 +132,22 @@ def _submit(ctx, batch, mode=None):
             if now is not op:
                 now.release()
     compiler.list.add(op)
+
+
+def _with_edge_flags(batch):
+    """`batch` with its vertices' edge flags (state.EDGE_FLAG_SLOT) folded into its triangles' edges:
+    as Mesa's unfilled stage, edge j (v_j -> v_j+1) of a triangle is drawn where the primitive
+    has that edge and v_j's flag is set. (A list's vertices that inherit the flag keep theirs set.)"""
+    if batch.kind != TRIANGLES or batch.texcoords.shape[0] <= EDGE_FLAG_SLOT:
+        return batch
+    off = batch.texcoords[EDGE_FLAG_SLOT, :, 0] == 0.0
+    if not off.any():
+        return batch
+    batch.edges = batch.edge_mask() & ~off[batch.indices]
+    if batch.pipeline_split is not None:
+        indices, edges = batch.pipeline_split
+        batch.pipeline_split = (indices, edges & ~off[indices])
+    return batch
 
 
 def _attribute_recorder(ctx, name, value):
@@ -449,6 +466,15 @@ def glFogCoordf(coord):
 
 def glFogCoordfv(coord):
     glFogCoordf(coord[0])
+
+
+def glEdgeFlag(flag):
+    """The current edge flag: which polygon edges glPolygonMode(GL_LINE / GL_POINT) draws."""
+    _texcoord(EDGE_FLAG_SLOT, 1.0 if flag else 0.0, 0.0, 0.0, 1.0)
+
+
+def glEdgeFlagv(flag):
+    glEdgeFlag(np.asarray(flag).ravel()[0])
 
 
 glFogCoordd = glFogCoordf

@@ -4,7 +4,7 @@ import numpy as np
 from .. import enums as E
 from .. import matrix as M
 from ..context import current
-from ..state import (FOG_COORD_SLOT, PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS, CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_CLIENT_ATTRIB_DEPTH, MAX_LIGHTS,
+from ..state import (EDGE_FLAG_SLOT, FOG_COORD_SLOT, PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS, CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_CLIENT_ATTRIB_DEPTH, MAX_LIGHTS,
                      MAX_LIST_NESTING, MAX_TEXTURE_UNITS, UNIT_CAPS)
 from ._entry import _entry, _entry_zero, _enum, _fail, _output, _outside_begin
 from .arrays import _TYPES
@@ -73,6 +73,8 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_CURRENT_NORMAL: lambda ctx, state: state.normal,
     E.GL_CURRENT_TEXTURE_COORDS: lambda ctx, state: state.texcoords[state.active_texture],
     E.GL_CURRENT_FOG_COORD: lambda ctx, state: state.texcoords[FOG_COORD_SLOT][:1],
+    E.GL_EDGE_FLAG: lambda ctx, state: (state.texcoords[EDGE_FLAG_SLOT][0] != 0.0,),
+    E.GL_EDGE_FLAG_ARRAY_STRIDE: lambda ctx, state: (getattr(ctx.client_arrays.get(("texcoord", EDGE_FLAG_SLOT)), "stride", 0),),
     E.GL_FOG_COORD_SRC: lambda ctx, state: (state.fog_coord_source,),
     E.GL_COLOR_CLEAR_VALUE: lambda ctx, state: state.clear_color,
     E.GL_DEPTH_CLEAR_VALUE: lambda ctx, state: (state.clear_depth,),
