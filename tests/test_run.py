@@ -40,6 +40,8 @@ CASES = {
     "nurbs_curves.py": (2, [("keys", "-")]),
     "pyopengl_surface.py": (1, []),  # PyOpenGL's wider import surface, call forms and buffer objects
     "glsl_shaders.py": (3, [("keys", "t")]),
+    # a drag: the XOR band over separate-specular and edge-flagged outlines
+    "rubber_band_edges.py": (2, [("mouse", "left down 10 60, move 50 20, move 70 15")]),
 }
 
 ORACLE_SHIM = textwrap.dedent("""
