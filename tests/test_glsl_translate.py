@@ -265,7 +265,7 @@ def test_builtin_struct_types_constants_and_matrix_variants(mgl):
     v, _, names = link(mgl, vs, "void main() { gl_FragColor = gl_Color; }")
     assert {"gl_LightSourceParameters", "gl_MaxLights", "gl_FogCoord", "gl_MultiTexCoord6"} <= v.builtins
     assert "struct glenv_LightSourceParameters" in v.source and "const int glenv_MaxLights = 8;" in v.source
-    assert {"a_texcoord2", "a_texcoord6", "a_texcoord8", "a_secondary_color", "glenv_Fog.scale",
+    assert {"a_texcoord2", "a_texcoord6", "a_texcoord8", "a_texcoord9", "glenv_Fog.scale",
             "glenv_BackLightProduct[1].ambient"} <= names
 
 

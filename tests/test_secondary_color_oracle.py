@@ -128,3 +128,21 @@ def test_separate_specular_two_sided():
     body = LIT.format(control="GL_SEPARATE_SPECULAR_COLOR", shade="GL_SMOOTH").replace(
         "light_on(0)", "light_on(0); glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE)")
     check(textwrap.dedent(TEXTURE) + textwrap.dedent(body), "specular-two-sided")
+
+
+def test_glsl_reads_gl_secondary_color():
+    body = """
+        flat2d()
+        from OpenGL.GL import shaders
+        vertex = shaders.compileShader(
+            "void main() { gl_Position = ftransform(); gl_FrontColor = gl_Color + gl_SecondaryColor; }",
+            GL_VERTEX_SHADER)
+        glUseProgram(shaders.compileProgram(vertex))
+        glColor3f(0.5, 0.0, 0.0)
+        glBegin(GL_TRIANGLES)
+        glSecondaryColor3f(0.0, 0.5, 0.0); glVertex2f(-1, -0.9)
+        glSecondaryColor3f(0.0, 0.0, 0.8); glVertex2f(1, -0.9); glVertex2f(0, 0.9)
+        glEnd()
+        glUseProgram(0)
+    """
+    check(textwrap.dedent(body), "glsl-secondary-color")

@@ -21,8 +21,7 @@ from .translate import translated, user_name
 
 _F32 = np.float32
 # built-in attributes with no array in a batch: their current values (GL's defaults)
-_DEFAULTS = {"a_secondary_color": (0.0, 0.0, 0.0, 1.0),
-             **{f"a_texcoord{i}": (0.0, 0.0, 0.0, 1.0) for i in range(TEXCOORD_SLOTS)}}
+_DEFAULTS = {f"a_texcoord{i}": (0.0, 0.0, 0.0, 1.0) for i in range(TEXCOORD_SLOTS)}  # gl_SecondaryColor's slot too
 
 
 def draw(renderer, state, batch, program):

@@ -27,7 +27,7 @@ import functools
 import re
 from dataclasses import dataclass, field
 
-from ..state import FOG_COORD_SLOT, MAX_TEXTURE_UNITS
+from ..state import FOG_COORD_SLOT, MAX_TEXTURE_UNITS, SECONDARY_COLOR_SLOT
 
 MAX_LIGHTS = 8
 MAX_CLIP_PLANES = 8
@@ -125,9 +125,10 @@ CONSTANTS = {"gl_MaxLights": MAX_LIGHTS, "gl_MaxClipPlanes": MAX_CLIP_PLANES,
              "gl_MaxVaryingFloats": 128}
 
 # vertex attributes: built-in -> (input name the renderer's batches use, type); the fog
-# coordinate rides in the batches' texture-coordinate slot after the units' (state.FOG_COORD_SLOT)
+# coordinate and the secondary colour ride in the batches' texture-coordinate slots after the units'
+# (state.FOG_COORD_SLOT, SECONDARY_COLOR_SLOT)
 ATTRIBUTES = {"gl_Vertex": ("a_position", "vec4"), "gl_Normal": ("a_normal", "vec3"),
-              "gl_Color": ("a_color", "vec4"), "gl_SecondaryColor": ("a_secondary_color", "vec4"),
+              "gl_Color": ("a_color", "vec4"), "gl_SecondaryColor": (f"a_texcoord{SECONDARY_COLOR_SLOT}", "vec4"),
               "gl_FogCoord": (f"a_texcoord{FOG_COORD_SLOT}", "vec4"),
               **{f"gl_MultiTexCoord{i}": (f"a_texcoord{i}", "vec4") for i in range(MAX_TEXTURE_COORDS)}}
 _ATTRIBUTE_READS = {"gl_FogCoord": f"a_texcoord{FOG_COORD_SLOT}.x"}  # a float built-in in a vec4 slot
