@@ -5,8 +5,8 @@ headless window loop.
 The headless window loop
 ------------------------
 There is no window system: glutCreateWindow makes a context (`session.create_context(w, h,
-mode)`, by default a glenv.Context with the buffers glutInitDisplayMode asked for: see
-`context_options`), and glutMainLoop runs a fixed script instead of waiting for events:
+context_options(mode))`, by default a glenv.Context with the buffers glutInitDisplayMode
+asked for), and glutMainLoop runs a fixed script instead of waiting for events:
 
   1. every window's reshape callback with its size (or glViewport(0, 0, w, h) without one),
      in creation order, then visibility (GLUT_VISIBLE) / window status (GLUT_FULLY_RETAINED);
@@ -14,7 +14,8 @@ mode)`, by default a glenv.Context with the buffers glutInitDisplayMode asked fo
        ("key", b"a")           keyboard (b"a", x, y), then keyboard-up
        ("special", code)       special (GLUT_KEY_UP, x, y), then special-up
        ("mouse", b, s, x, y)   mouse (button, GLUT_DOWN/GLUT_UP, x, y); a press of a button
-                               with an attached menu opens the menu instead (as freeglut)
+                               with an attached menu opens the menu instead (as freeglut):
+                               till that button's release, motion and clicks are the menu's
        ("motion", x, y)        motion while a button is held, passive motion otherwise
        ("wheel", dir, x, y)    mouse-wheel (0, +1 up / -1 down, x, y); without one, the mouse
                                callback gets button 3 (up) / 4 (down) pressed and released
@@ -25,9 +26,10 @@ mode)`, by default a glenv.Context with the buffers glutInitDisplayMode asked fo
      the first mouse event;
   3. `session.frames` rounds of: clock = i * 1000 / fps ms; sizes asked for by
      glutReshapeWindow / glutFullScreen are applied (reshape callback); due timers fire (the
-     rule below); every window's display (hidden ones too) (top-level windows and their sub-windows, in creation
-     order); the first top-level window's frame is captured (at its glutSwapBuffers, or
-     after its display for a single-buffered program that never swaps); the idle callback.
+     rule below); every window's display, hidden ones too, in creation order; the first
+     top-level window's frame is captured at each of its glutSwapBuffers, or after its
+     display when that did not swap (a single-buffered program: what it drew; tools/corpus.py
+     reads Mesa's frame at the same points); the idle callback.
 
 Timers: a round fires, in order of due time then registration, exactly the timers that were
 registered before the round began and are due by its clock. A timer registered during a round
@@ -46,7 +48,8 @@ simulated clock, so animations are reproducible frame by frame.
 Sub-windows get their own context (their drawing never reaches the saved frame, as a child X
 window's does not reach its parent's buffer); glutSetWindow makes a window's context current.
 glutReshapeWindow / glutFullScreen resize the window at the next round's start (the context's
-buffers take the new size, so later saved frames have it).
+buffers take the new size, so later saved frames have it), whatever size the session gave
+the window first (`glenv run --size` is the size glutCreateWindow makes).
 
 The loop talks to GL only through `session.gl` (glenv.gl by default), so the same module
 drives a program on Mesa's real GL in the test oracle. `glenv run` installs a session with
@@ -187,6 +190,7 @@ class HeadlessSession:
         self.last_frame = None
         self.mouse = self.initial_mouse
         self.buttons = set()  # mouse buttons held down
+        self.menu_open = None  # the button holding a menu open
         self.entered = False
         self.start_time = _time.monotonic()
 
@@ -215,6 +219,17 @@ class HeadlessSession:
     def callbacks(self):
         current = self.windows.get(self.window)
         return current.callbacks if current is not None else {}
+
+    def release_program(self):
+        """Drop what references the program (callbacks, timers, menus), so that its objects are
+        collected now, while its GL context is still current (a texture class whose __del__
+        calls glDeleteTextures then runs as it would in a live window)."""
+        for window in self.windows.values():
+            window.callbacks.clear()
+        self.global_callbacks.clear()
+        self.timers.clear()
+        self.menus.clear()
+        self.events = []
 
     def capture(self):
         main = self.main
@@ -576,6 +591,14 @@ def glutExtensionSupported(name):
 def glutGetProcAddress(name):
     name = name.decode() if isinstance(name, bytes) else str(name)
     return globals().get(name) or getattr(session.GL(), name, None)
+
+
+def glutGetModeValues(mode):
+    """The values a display-mode criterion can take (GLUT_MULTISAMPLE: none headless)."""
+    return []
+
+
+GLUT_GUARD_CALLBACKS = False  # PyOpenGL's flag; callbacks here are plain Python calls
 
 
 def glutGameModeString(string):
@@ -986,17 +1009,24 @@ def deliver(event):
     if kind == "mouse":
         button, state, x, y = (int(a) for a in args)
         session.mouse = (x, y)
+        if button in window.menus or session.menu_open is not None:
+            # the press opens the attached menu: motion and buttons are the menu's till the release
+            if session.menu_open is None and state == _E.GLUT_DOWN:
+                session.menu_open = button
+            elif session.menu_open == button and state == _E.GLUT_UP:
+                session.menu_open = None
+            return
         if state == _E.GLUT_DOWN:
             session.buttons.add(button)
         else:
             session.buttons.discard(button)
-        if button in window.menus:
-            return  # the press opens the attached menu; freeglut does not call the mouse callback
         if "Mouse" in cb:
             cb["Mouse"](button, state, x, y)
     elif kind == "motion":
         x, y = (int(a) for a in args)
         session.mouse = (x, y)
+        if session.menu_open is not None:
+            return
         name = "Motion" if session.buttons else "PassiveMotion"
         if name in cb:
             cb[name](x, y)
@@ -1056,7 +1086,7 @@ def _round(index):
             session.swapped = False
         display()
         if window is main and not session.swapped and window.number in session.windows:
-            session.capture()  # a single-buffered program shows what display drew
+            session.capture()  # what display drew (tools/corpus.py reads GL_BACK / GL_FRONT then)
     if main is not None and main.number in session.windows:
         _make_current(main)
 
