@@ -150,8 +150,11 @@ _FORMATS = {
 class Context:
     """A headless GL context with a framebuffer of width × height: RGBA8 + depth24/stencil8 by
     default; depth_bits (0, 24, 32), stencil_bits (0, 8), alpha_bits (0, 8) choose others (a
-    GLUT window's glutInitDisplayMode); double_buffer is what GL_DOUBLEBUFFER reports (False, as
-    for the oracle's pbuffer; frames are read from the one colour buffer either way).
+    GLUT window's glutInitDisplayMode); double_buffer is what GL_DOUBLEBUFFER reports (frames are
+    read from the one colour buffer either way): True a double-buffered window (draws and reads
+    GL_BACK), False a single-buffered one (GL_FRONT only, GL_BACK is GL_INVALID_OPERATION), None
+    (the default) an offscreen surface as the oracle's EGL pbuffer: not double-buffered, yet it
+    draws to GL_BACK, reads GL_FRONT and takes both (Mesa's pbuffers).
 
     It is made current for glenv.gl on creation; `make_current()` switches back to it.
     `texgen` is the default evaluation of sphere/reflection/normal-map texgen: "vertex" (GL's
@@ -159,7 +162,7 @@ class Context:
     """
 
     def __init__(self, width, height, backend=None, texgen="vertex", depth_bits=24, stencil_bits=8,
-                 alpha_bits=8, double_buffer=False):
+                 alpha_bits=8, double_buffer=None):
         width, height = int(width), int(height)
         if width < 1 or height < 1:
             raise ValueError(f"context size must be positive, got {width}x{height}")
@@ -174,6 +177,7 @@ class Context:
         # those tests pass everything; without alpha, destination alpha reads 1
         self.depth_bits, self.stencil_bits, self.alpha_bits = depth_bits, stencil_bits, alpha_bits
         self.double_buffer = bool(double_buffer)
+        self.has_back_buffer = double_buffer is not False  # glDrawBuffer(GL_BACK) is valid
         self.backend, (self.mgl, load, self._osmesa) = _create_backend(backend)
         self.raw = RawGL(load)
         self.owner_thread = threading.get_ident()
@@ -183,8 +187,8 @@ class Context:
         self.state.stencil_func = (E.GL_ALWAYS, 0, 0xFF)
         self.state.stencil_writemask = 0xFF
         self.state.stencil_back_func, self.state.stencil_back_writemask = self.state.stencil_func, 0xFF
-        if not self.double_buffer:  # a single-buffered window draws and reads its front buffer
-            self.state.draw_buffer = self.state.read_buffer = E.GL_FRONT
+        self.state.draw_buffer = E.GL_BACK if self.has_back_buffer else E.GL_FRONT
+        self.state.read_buffer = E.GL_BACK if self.double_buffer else E.GL_FRONT
         self.state.viewport = (0, 0, width, height)
         self.state.scissor_box = (0, 0, width, height)
         # per-context GL bookkeeping that is not fixed-function state (the glenv.gl chapters own it)

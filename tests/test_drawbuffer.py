@@ -16,7 +16,7 @@ def single():
 
 @pytest.fixture
 def double():
-    ctx = glenv.Context(16, 16)
+    ctx = glenv.Context(16, 16, double_buffer=True)
     yield ctx
     ctx.close()
 
@@ -36,6 +36,17 @@ def test_double_buffered_starts_on_back(double):
     assert glGetIntegerv(GL_DRAW_BUFFER) == GL_BACK and glGetIntegerv(GL_READ_BUFFER) == GL_BACK
     glReadBuffer(GL_FRONT)
     assert glGetIntegerv(GL_READ_BUFFER) == GL_FRONT
+
+
+def test_offscreen_context_is_a_pbuffer():
+    ctx = glenv.Context(16, 16)  # as the oracle's EGL pbuffer: back buffer drawn, front read
+    try:
+        assert glGetIntegerv(GL_DOUBLEBUFFER) == 0
+        assert glGetIntegerv(GL_DRAW_BUFFER) == GL_BACK and glGetIntegerv(GL_READ_BUFFER) == GL_FRONT
+        glDrawBuffer(GL_BACK_LEFT)
+        assert glGetIntegerv(GL_DRAW_BUFFER) == GL_BACK_LEFT
+    finally:
+        ctx.close()
 
 
 def test_draw_buffer_none_writes_no_colour(double):

@@ -62,7 +62,7 @@ SCENES = {
         record('after-pop', (glGetIntegerv(GL_BLEND_SRC_ALPHA), glGetIntegerv(GL_BLEND_EQUATION)))
     """,
     "draw-buffer-none-and-front": """
-        record('initial-draw', glGetIntegerv(GL_DRAW_BUFFER))
+        record('initial', (glGetIntegerv(GL_DRAW_BUFFER), glGetIntegerv(GL_READ_BUFFER), glGetIntegerv(GL_DOUBLEBUFFER)))
         glDrawBuffer(GL_NONE)
         glColor3f(1, 1, 1)
         glBegin(GL_QUADS); glVertex2f(0.3, -0.9); glVertex2f(1.1, -0.9); glVertex2f(1.1, 0.9); glVertex2f(0.3, 0.9); glEnd()

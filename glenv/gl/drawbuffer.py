@@ -2,7 +2,8 @@
 framebuffer, and the colour-index state of an RGBA context.
 
 The model: glenv has one colour buffer, which is the window's back buffer of a double-buffered
-context and its front buffer of a single-buffered one. Every buffer a context has (GL_FRONT,
+context and its front buffer of a single-buffered one (glenv.Context's double_buffer: a plain
+Context is an offscreen surface as Mesa's pbuffer, starting on GL_BACK / reading GL_FRONT). Every buffer a context has (GL_FRONT,
 GL_BACK, GL_LEFT, GL_FRONT_AND_BACK…) names that one buffer, so drawing to GL_FRONT of a
 double-buffered window shows at the next captured frame (on Mesa it is on screen at once and
 the swap then shows the back buffer; a program that draws a rubber band to GL_FRONT over a
@@ -28,7 +29,7 @@ def _buffer(ctx, buffer, function, allow_none=True):
     buffer = int(buffer)
     if buffer == E.GL_NONE and allow_none:
         return buffer
-    if buffer in _FRONT_ONLY or (buffer in _BACK and ctx.double_buffer):
+    if buffer in _FRONT_ONLY or (buffer in _BACK and ctx.has_back_buffer):
         return buffer
     if buffer in _BACK or buffer in _MISSING:
         _fail(E.GL_INVALID_OPERATION, function, f"this window has no buffer {buffer:#x}")
