@@ -46,6 +46,12 @@ def glReadBuffer(ctx, buffer):
     ctx.state.read_buffer = _buffer(ctx, buffer, "glReadBuffer")
 
 
+def check_read_colour(ctx, function):
+    """Reading colour with glReadBuffer(GL_NONE): GL_INVALID_OPERATION, as Mesa (no read buffer)."""
+    if ctx.state.read_buffer == E.GL_NONE:
+        _fail(E.GL_INVALID_OPERATION, function, "the read buffer is GL_NONE")
+
+
 @_entry
 def glDrawBuffers(*args):
     """glDrawBuffers(n, bufs) or PyOpenGL's glDrawBuffers(bufs). A window framebuffer takes one

@@ -14,6 +14,7 @@ from ..context import current
 from ..shadergen import PIXELS_BITMAP, PIXELS_DEPTH, PIXELS_IMAGE
 from ..state import RasterPos
 from ._entry import _entry, _fail, _recorded
+from .drawbuffer import check_read_colour
 from .pixels import _TYPES, _check_format_type, _source_bytes, decode_pixels, depth_transfer, pixel_transfer
 
 
@@ -143,6 +144,8 @@ def glCopyPixels(ctx, x, y, width, height, type):
         _fail(E.GL_INVALID_OPERATION, "glCopyPixels", "glenv copies colour and depth pixel rectangles only")
     if type == E.GL_DEPTH and not ctx.depth_bits:
         _fail(E.GL_INVALID_OPERATION, "glCopyPixels", "GL_DEPTH without a depth buffer")
+    if type == E.GL_COLOR:
+        check_read_colour(ctx, "glCopyPixels")
     state = ctx.state
     if not state.raster.valid or width == 0 or height == 0:
         return

@@ -8,6 +8,7 @@ from .. import enums as E
 from ..context import current
 from ..state import PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS
 from ._entry import _entry, _enum, _fail, _into, _output, _outside_begin, _recorded
+from .drawbuffer import check_read_colour
 
 
 # pixel formats: components and how they become RGBA (index into the group, or a constant)
@@ -190,6 +191,8 @@ def glReadPixels(x, y, width, height, format, type, array=None):
     gl_type = _enum(type, (E.GL_UNSIGNED_BYTE, E.GL_FLOAT, E.GL_UNSIGNED_INT), "glReadPixels", "type")
     if width < 0 or height < 0:
         _fail(E.GL_INVALID_VALUE, "glReadPixels", "negative width or height")
+    if fmt not in (E.GL_DEPTH_COMPONENT, E.GL_STENCIL_INDEX):
+        check_read_colour(ctx, "glReadPixels")
     dtype = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_FLOAT: np.float32, E.GL_UNSIGNED_INT: np.uint32}[gl_type]
     pixels = ctx.renderer.read_pixels(int(x), int(y), int(width), int(height), fmt, dtype)
     if array is not None:  # PyOpenGL's output array, filled row by row from the bottom
