@@ -218,6 +218,7 @@ class State:
     clear_color: tuple = (0.0, 0.0, 0.0, 0.0)
     clear_depth: float = 1.0
     clear_stencil: int = 0
+    accum_clear: tuple = (0.0, 0.0, 0.0, 0.0)  # glClearAccum, clamped to [-1, 1]
     depth_func: int = E.GL_LESS
     depth_mask: bool = True
     blend_func: tuple = (E.GL_ONE, E.GL_ZERO, E.GL_ONE, E.GL_ZERO)  # src RGB, dst RGB, src alpha, dst alpha
@@ -323,6 +324,7 @@ ATTRIB_GROUPS = {
     E.GL_PIXEL_MODE_BIT: (("pixel_zoom", "pixel_transfer", "read_buffer"), (), False),
     E.GL_MULTISAMPLE_BIT: (("sample_coverage",), (E.GL_MULTISAMPLE, E.GL_SAMPLE_ALPHA_TO_COVERAGE,
                                                   E.GL_SAMPLE_COVERAGE), False),
+    E.GL_ACCUM_BUFFER_BIT: (("accum_clear",), (), False),
 }
 
 

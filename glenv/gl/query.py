@@ -8,11 +8,16 @@ from ..state import (EDGE_FLAG_SLOT, FOG_COORD_SLOT, PIXEL_MAPS, PIXEL_TRANSFER_
                      MAX_LIST_NESTING, MAX_TEXTURE_UNITS, UNIT_CAPS)
 from ._entry import _entry, _entry_zero, _enum, _fail, _output, _outside_begin
 from .arrays import _TYPES
-from . import blend, colorsum, drawbuffer
+from .accum import QUERIES as _ACCUM_QUERIES
+from .blend import QUERIES as _BLEND_QUERIES
 from .buffers import binding_query
+from .colorsum import QUERIES as _COLOR_SUM_QUERIES
+from .drawbuffer import QUERIES as _DRAW_BUFFER_QUERIES
 from .enable import _cap_key
 from .extensions import VERSION, extension_string
+from .feedback import QUERIES as _FEEDBACK_QUERIES
 from .raster import _HINT_TARGETS
+from .select import QUERIES as _SELECT_QUERIES
 from .texture import MAX_TEXTURE_SIZE, texture_query
 
 
@@ -148,7 +153,6 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_POINT_DISTANCE_ATTENUATION: lambda ctx, state: state.point_attenuation,
     E.GL_POINT_SPRITE_COORD_ORIGIN: lambda ctx, state: (state.point_sprite_origin,),
     E.GL_LINE_STIPPLE_PATTERN: lambda ctx, state: state.line_stipple[1:],
-    E.GL_MAX_NAME_STACK_DEPTH: lambda ctx, state: (64,),
     E.GL_SUBPIXEL_BITS: lambda ctx, state: (8,),
     E.GL_POINT_SIZE_RANGE: lambda ctx, state: (1.0, 255.0),
     E.GL_LINE_WIDTH_RANGE: lambda ctx, state: (1.0, 255.0),
@@ -185,12 +189,10 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_POINT_DISTANCE_ATTENUATION: lambda ctx, state: state.point_attenuation,
     E.GL_POINT_SPRITE_COORD_ORIGIN: lambda ctx, state: (state.point_sprite_origin,),
     E.GL_LINE_STIPPLE_PATTERN: lambda ctx, state: state.line_stipple[1:],
-    E.GL_RENDER_MODE: lambda ctx, state: (E.GL_RENDER,), E.GL_SAMPLE_BUFFERS: lambda ctx, state: (0,), E.GL_AUX_BUFFERS: lambda ctx, state: (0,),
+    **_FEEDBACK_QUERIES, **_SELECT_QUERIES, **_ACCUM_QUERIES, **_BLEND_QUERIES, **_COLOR_SUM_QUERIES,
+    **_DRAW_BUFFER_QUERIES,
+    E.GL_SAMPLE_BUFFERS: lambda ctx, state: (0,), E.GL_AUX_BUFFERS: lambda ctx, state: (0,),
 }
-
-
-for _chapter in (blend, colorsum, drawbuffer):  # chapters that keep their own glGet values
-    _QUERIES.update(_chapter.QUERIES)
 
 
 def _query(ctx, pname):
