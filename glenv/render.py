@@ -53,6 +53,7 @@ import math
 import os
 import sys
 import time
+import weakref
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -164,6 +165,7 @@ def builtin_environment():
 
 
 _halved_cache = {}
+_coarser_cache = weakref.WeakKeyDictionary()  # EnvMap -> {face size: the halved lat-long map or None}
 
 
 def _builtin_rgb():
@@ -608,6 +610,44 @@ def _source(name, defines):
     return "\n".join(lines + [(root / "mapping.glsl").read_text(), (root / name).read_text()])
 
 
+class RenderPrograms:
+    """The shaders/render programs compiled on one context, shared by every SceneRenderer on it
+    (glenv.batch renders scene after scene on one context). stats: compiled and hits."""
+
+    def __init__(self, mgl):
+        self.mgl = mgl
+        self.entries = {}  # (vert, frag, defines) -> (program, description)
+        self.stats = {"compiled": 0, "hits": 0}
+
+    def get(self, key, label):
+        entry = self.entries.get(key)
+        if entry is None:
+            vert, frag, defines = key
+            defines = dict(defines)
+            program = self.mgl.program(vertex_shader=_source(vert, defines), fragment_shader=_source(frag, defines))
+            entry = self.entries[key] = (program, label + " " + " ".join(f"{k}={v}" for k, v in defines.items()))
+            self.stats["compiled"] += 1
+        else:
+            self.stats["hits"] += 1
+        return entry
+
+    def release(self):
+        for program, _ in self.entries.values():
+            program.release()
+        self.entries.clear()
+
+
+_render_programs = weakref.WeakKeyDictionary()  # glenv Context -> RenderPrograms
+
+
+def render_programs(ctx):
+    """The RenderPrograms of the glenv Context `ctx` (made on first use)."""
+    cache = _render_programs.get(ctx)
+    if cache is None:
+        cache = _render_programs[ctx] = RenderPrograms(ctx.mgl)
+    return cache
+
+
 @dataclass
 class RenderReport:
     image: np.ndarray = None                             # (H, W, 4) float32, top row first
@@ -720,11 +760,13 @@ class SceneRenderer:
         if env.param.name == getattr(param, "name", param) and getattr(param, "rotation", None) is None:
             return env
         if env.param.name == "latlong":  # a source far finer than the target only costs time
-            data = env.data[0]
-            while data.shape[1] > 8 * size and data.shape[0] % 2 == 0 and data.shape[1] % 2 == 0:
-                data = _halve(data)
-            if data is not env.data[0]:
-                env = EnvMap(data.astype(np.float32), "latlong")
+            per_env = _coarser_cache.setdefault(env, {})  # every scene on this map needs the same
+            if size not in per_env:
+                data = env.data[0]
+                while data.shape[1] > 8 * size and data.shape[0] % 2 == 0 and data.shape[1] % 2 == 0:
+                    data = _halve(data)
+                per_env[size] = EnvMap(data.astype(np.float32), "latlong") if data is not env.data[0] else None
+            env = per_env[size] or env
         try:  # glenv.envmap's GPU converter on this context: ~10x less CPU than the float64 path
             converted = env.convert(param, size=size, device="gpu", ctx=self.mgl, filter=filter, samples=samples)
         except Exception:  # noqa: BLE001 - any GPU failure: the CPU path computes the same map
@@ -762,8 +804,7 @@ class SceneRenderer:
     def _program(self, vert, frag, defines, label):
         key = (vert, frag, tuple(sorted(defines.items())))
         if key not in self.programs:
-            program = self.mgl.program(vertex_shader=_source(vert, defines), fragment_shader=_source(frag, defines))
-            self.programs[key] = (program, label + " " + " ".join(f"{k}={v}" for k, v in defines.items()))
+            self.programs[key] = render_programs(self.ctx).get(key, label)
         return self.programs[key][0]
 
     def _setup(self):
@@ -909,16 +950,18 @@ class SceneRenderer:
             pass
 
     def release(self):
-        self._forget_converter()
+        """Frees what this scene made; the programs and the GPU converter stay with a context
+        the caller owns (the next scene on it reuses them), and go with one made here."""
+        if self.own_ctx:
+            self._forget_converter()
         for tex in self.textures:
             tex.release()
         self.textures = []
-        for program, _ in self.programs.values():
-            program.release()
         self.programs = {}
         for obj in (self.vbo, self.ibo, self.fbo, self.color, self.depth):
             obj.release()
         if self.own_ctx:
+            render_programs(self.ctx).release()
             self.ctx.close()
 
 
@@ -1085,9 +1128,14 @@ class FixedFunctionRenderer(SceneRenderer):
         return []
 
     def release(self):
-        self._forget_converter()
         if self.own_ctx:
+            self._forget_converter()
             self.ctx.close()
+            return
+        names = [n for n in (self.cube_name, self.sphere_name, self.base_name) if n is not None]
+        if names:  # a context the caller keeps: the next scene on it starts with no textures of ours
+            self.ctx.make_current()
+            self.gl.glDeleteTextures(names)
 
 
 def make_renderer(scene, ctx=None):
@@ -1140,8 +1188,8 @@ def save_image(path, image):
 class _Progress:
     """A one-line progress bar on stderr (only for more than one frame or scene)."""
 
-    def __init__(self, total, stream=None):
-        self.total, self.done = total, 0
+    def __init__(self, total, stream=None, command="render"):
+        self.total, self.done, self.command = total, 0, command
         self.stream = stream or sys.stderr
         self.start = time.perf_counter()
 
@@ -1152,7 +1200,7 @@ class _Progress:
         width = 24
         filled = int(width * self.done / self.total)
         elapsed = time.perf_counter() - self.start
-        self.stream.write(f"\rglenv render [{'#' * filled}{'-' * (width - filled)}] {self.done}/{self.total} "
+        self.stream.write(f"\rglenv {self.command} [{'#' * filled}{'-' * (width - filled)}] {self.done}/{self.total} "
                           f"{elapsed:5.1f}s {label[:40]:<40}")
         if self.done == self.total:
             self.stream.write("\n")
@@ -1165,7 +1213,9 @@ def add_parser(subparsers):
         description="Render a reflective object in an environment map. With no arguments: a teapot "
                     f"in the built-in studio environment, written to ./{DEFAULT_OUTPUT}. "
                     "Scene files (TOML) may be given; options override their values.")
-    p.add_argument("scenes", nargs="*", metavar="SCENE.toml", help="scene files (default: the built-in scene)")
+    p.add_argument("scenes", nargs="*", metavar="SCENE.toml",
+                   help="scene files, scene lists (TOML [[scenes]] or JSON) or globs of them "
+                        "(default: the built-in scene)")
     p.add_argument("--object", help="sphere | teapot | torus | cube | FILE.obj")
     p.add_argument("--environment", "--env", dest="environment",
                    help="environment map: a file or a folder of six faces (default: built-in studio)")
@@ -1188,7 +1238,8 @@ def add_parser(subparsers):
     p.add_argument("--reflectivity", type=float, help="decal blend factor (default 0.6)")
     p.add_argument("--tessellation", type=int, help="sphere/torus slices")
     p.add_argument("--frames", type=int, default=1, help="frames of a camera orbit (output needs %%04d)")
-    p.add_argument("-o", "--output", help=f".png or .exr (default {DEFAULT_OUTPUT}; a scene's own output)")
+    p.add_argument("-o", "--output", help=f".png or .exr (default {DEFAULT_OUTPUT}; a scene's own output); "
+                                          "for many scenes a pattern such as out/{scene}/{frame:04d}.png")
     p.set_defaults(handler=main)
     return p
 
@@ -1205,9 +1256,23 @@ def _triple(text, name):
 
 def scenes_from_args(args):
     """The validated scenes the command line asks for (options applied over each file)."""
+    scenes = [load_scene(path) for path in args.scenes] or [Scene()]
+    if args.output and len(scenes) > 1:
+        raise RenderError("-o names one output: with several scene files, set output in each file "
+                          "(or give a pattern such as out/{scene}.png)")
+    out = []
+    for scene in scenes:
+        scene = apply_overrides(scene, args)
+        if args.output:
+            scene.output = args.output
+        out.append(scene.validated())
+    return out
+
+
+def apply_overrides(scene, args):
+    """A copy of `scene` with the command line's scene options (not -o) set over it."""
     from .runner import parse_size
 
-    scenes = [load_scene(path) for path in args.scenes] or [Scene()]
     overrides = {k: getattr(args, k) for k in ("object", "environment", "environment_layout", "mapping",
                                                 "intermediate", "omap", "evaluation", "background",
                                                 "supersampling", "base_texture", "texenv", "reflectivity",
@@ -1218,21 +1283,14 @@ def scenes_from_args(args):
             overrides["size"] = parse_size(args.size)
         except RunError as exc:
             raise RenderError(str(exc)) from None
-    if args.output and len(scenes) > 1:
-        raise RenderError("-o names one output: with several scene files, set output in each file")
-    out = []
-    for scene in scenes:
-        scene = dataclasses.replace(scene, **overrides)
-        if args.output:
-            scene.output = args.output
-        if args.eye:
-            scene.camera.eye = _triple(args.eye, "eye")
-        if args.target:
-            scene.camera.target = _triple(args.target, "target")
-        if args.fov is not None:
-            scene.camera.fov = args.fov
-        out.append(scene.validated())
-    return out
+    scene = dataclasses.replace(scene, camera=dataclasses.replace(scene.camera), **overrides)
+    if args.eye:
+        scene.camera.eye = _triple(args.eye, "eye")
+    if args.target:
+        scene.camera.target = _triple(args.target, "target")
+    if args.fov is not None:
+        scene.camera.fov = args.fov
+    return scene
 
 
 def _frame_path(output, index, frames):

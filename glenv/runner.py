@@ -439,7 +439,8 @@ def program_ended(exc, result, script, timeout, normal=(), bad_input=()):
 
 
 def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0, argv=(),
-        backend=None, texgen=None, inspect=None, events=(), seed=0, timeout=DEFAULT_TIMEOUT, on_stuck=None):
+        backend=None, texgen=None, inspect=None, events=(), seed=0, timeout=DEFAULT_TIMEOUT, on_stuck=None,
+        create_context=None):
     """Run the GLUT program `script` headlessly; returns RunResult, raises RunError (one line,
     exit code).
 
@@ -448,6 +449,8 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
     seed: random / numpy.random seed (None: unseeded); timeout: seconds (None: no limit);
     on_stuck: called when the program swallows the watchdog's exception (see `watchdog`).
     inspect: called with the glenv Context once the program has run, before it is closed.
+    create_context(width, height, options): the contexts of the program's windows; those it
+    returns stay open (glenv.batch reuses them). Default: new glenv.Contexts, closed after.
     """
     from . import glut
 
@@ -465,7 +468,9 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
             result.frames[:] = [(index, rgba)]
         result.captured = index + 1
 
-    def create_context(width, height, options):
+    own_contexts = create_context is None
+
+    def new_context(width, height, options):
         from .context import Context
 
         kwargs = {key: options[key] for key in ("depth_bits", "stencil_bits", "alpha_bits", "double_buffer",
@@ -477,12 +482,12 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
         return Context(width, height, **kwargs)
 
     session = glut.HeadlessSession(frames=frames, size=size, keys=keys, special=special, fps=fps,
-                                   on_frame=on_frame, create_context=create_context, events=events)
+                                   on_frame=on_frame, create_context=create_context or new_context, events=events)
     # a GLFW or pygame program: glenv.toolkits' window modules, the same options (GLUT's stay mapped)
     from . import toolkits
 
     toolkit = toolkits.session_for(script, frames=frames, size=size, keys=keys, special=special, fps=fps,
-                                   on_frame=on_frame, create_context=create_context, events=events)
+                                   on_frame=on_frame, create_context=create_context or new_context, events=events)
     name = os.path.basename(script)
     failure = None
     try:
@@ -497,7 +502,7 @@ def run(script, frames=1, output=None, size=None, keys=(), special=(), fps=60.0,
             inspect(contexts[0])
         session.release_program()
         gc.collect()  # the program's objects go while a context is current (their __del__ may call GL)
-        for context in reversed(contexts):
+        for context in reversed(contexts if own_contexts else []):
             if context is not None and hasattr(context, "close"):
                 try:
                     context.close()
@@ -598,26 +603,32 @@ def add_parser(subparsers):
     return p
 
 
-def main(args):
+def options_from_args(args):
+    """run()'s keyword arguments from the command line's options (not the script, its
+    arguments or -o): glenv.batch runs many programs with them."""
     size = parse_size(args.size) if args.size else None
     events = script_events(args.input_events or [])
     seed = parse_seed(args.seed)
     timeout = parse_timeout(args.timeout)
+    if not args.fps > 0:
+        raise RunError(f"--fps must be > 0, got {args.fps}", 2)
+    return {"frames": args.frames, "size": size, "events": events, "fps": args.fps, "texgen": args.texgen,
+            "seed": seed, "timeout": timeout}
+
+
+def main(args):
+    options = options_from_args(args)
     output = args.output
     if output is None:
         output = Path(args.script).stem + ".png"
-    if not args.fps > 0:
-        raise RunError(f"--fps must be > 0, got {args.fps}", 2)
     name = os.path.basename(args.script)
 
     def on_stuck():  # the program catches everything: end the process, writing nothing
-        print(f"glenv run: {name} did not finish within {timeout:g} s and ignores being stopped; "
+        print(f"glenv run: {name} did not finish within {options['timeout']:g} s and ignores being stopped; "
               "a longer --timeout lets it run on", file=sys.stderr, flush=True)
         os._exit(124)
 
-    result = run(args.script, frames=args.frames, output=output, size=size, events=events,
-                 fps=args.fps, argv=args.args, texgen=args.texgen, seed=seed, timeout=timeout,
-                 on_stuck=on_stuck)
+    result = run(args.script, output=output, argv=args.args, on_stuck=on_stuck, **options)
     if result.message:
         print(f"glenv run: {result.message}", file=sys.stderr)
     if len(result.written) == 1:
