@@ -79,3 +79,12 @@ def test_colour_index_state_and_sample_coverage(double):
     glSampleCoverage(0.25, GL_FALSE)
     glPopAttrib()
     assert glGetIntegerv(GL_SAMPLE_COVERAGE_INVERT) == 1
+
+
+def test_reset_restores_the_window_buffers(double):
+    glDrawBuffer(GL_NONE)
+    glReadBuffer(GL_FRONT)
+    glLogicOp(GL_XOR)
+    double.reset()
+    assert glGetIntegerv(GL_DRAW_BUFFER) == GL_BACK and glGetIntegerv(GL_READ_BUFFER) == GL_BACK
+    assert glGetIntegerv(GL_LOGIC_OP_MODE) == GL_COPY
