@@ -11,7 +11,7 @@ import threading
 from . import enums as E
 from .errors import ContextError
 from .rawgl import RawGL
-from .state import CLIENT_CAPS, State
+from .state import CLIENT_CAPS, EDGE_FLAG_SLOT, FOG_COORD_SLOT, SECONDARY_COLOR_SLOT, State
 
 BACKENDS = ("egl", "osmesa")
 _INSTALL_HINT = {
@@ -150,8 +150,11 @@ _FORMATS = {
 class Context:
     """A headless GL context with a framebuffer of width × height: RGBA8 + depth24/stencil8 by
     default; depth_bits (0, 24, 32), stencil_bits (0, 8), alpha_bits (0, 8) choose others (a
-    GLUT window's glutInitDisplayMode); double_buffer is what GL_DOUBLEBUFFER reports (False, as
-    for the oracle's pbuffer; frames are read from the one colour buffer either way); accum_bits=16
+    GLUT window's glutInitDisplayMode); double_buffer is what GL_DOUBLEBUFFER reports (frames are
+    read from the one colour buffer either way): True a double-buffered window (draws and reads
+    GL_BACK), False a single-buffered one (GL_FRONT only, GL_BACK is GL_INVALID_OPERATION), None
+    (the default) an offscreen surface as the oracle's EGL pbuffer: not double-buffered, yet it
+    draws to GL_BACK, reads GL_FRONT and takes both (Mesa's pbuffers); accum_bits=16
     adds an accumulation buffer (none by default, as the oracle's pbuffer has none).
 
     It is made current for glenv.gl on creation; `make_current()` switches back to it.
@@ -160,7 +163,7 @@ class Context:
     """
 
     def __init__(self, width, height, backend=None, texgen="vertex", depth_bits=24, stencil_bits=8,
-                 alpha_bits=8, double_buffer=False, accum_bits=0):
+                 alpha_bits=8, double_buffer=None, accum_bits=0):
         width, height = int(width), int(height)
         if width < 1 or height < 1:
             raise ValueError(f"context size must be positive, got {width}x{height}")
@@ -175,6 +178,7 @@ class Context:
         # those tests pass everything; without alpha, destination alpha reads 1
         self.depth_bits, self.stencil_bits, self.alpha_bits = depth_bits, stencil_bits, alpha_bits
         self.double_buffer = bool(double_buffer)
+        self.has_back_buffer = double_buffer is not False  # glDrawBuffer(GL_BACK) is valid
         if accum_bits not in (0, 16):
             raise ValueError(f"unsupported accum_bits={accum_bits}: 0 or 16 (Mesa's 16-bit accumulation buffer)")
         # an accumulation buffer only when asked for, as Mesa's GLX visual (GLUT_ACCUM) gives one
@@ -198,6 +202,9 @@ class Context:
         # the stencil masks start as all ones of this framebuffer's 8 stencil bits (Mesa reads back 0xFF)
         self.state.stencil_func = (E.GL_ALWAYS, 0, 0xFF)
         self.state.stencil_writemask = 0xFF
+        self.state.stencil_back_func, self.state.stencil_back_writemask = self.state.stencil_func, 0xFF
+        self.state.draw_buffer = E.GL_BACK if self.has_back_buffer else E.GL_FRONT
+        self.state.read_buffer = E.GL_BACK if self.double_buffer else E.GL_FRONT
         self.state.viewport = (0, 0, self.width, self.height)
         self.state.scissor_box = (0, 0, self.width, self.height)
         # per-context GL bookkeeping that is not fixed-function state (the glenv.gl chapters own it)
@@ -287,9 +294,9 @@ class Context:
 
     def client_enabled(self):
         """The GL client-array capabilities enabled now (texture arrays of the client-active unit)."""
-        unit = self.state.client_active_texture
-        kinds = {k if not isinstance(k, tuple) else ("texcoord" if k == ("texcoord", unit) else None) for k in self.client_enables}
-        return {cap for cap, kind in CLIENT_CAPS.items() if kind in kinds}
+        keys = {"texcoord": ("texcoord", self.state.client_active_texture), "fogcoord": ("texcoord", FOG_COORD_SLOT),
+                "secondarycolor": ("texcoord", SECONDARY_COLOR_SLOT), "edge": ("texcoord", EDGE_FLAG_SLOT)}  # as array_key
+        return {cap for cap, kind in CLIENT_CAPS.items() if keys.get(kind, kind) in self.client_enables}
 
     def check_usable(self):
         if self.closed:
