@@ -89,7 +89,7 @@ def pipeline_decomposition(mode, n, indexed=False):
     """(triangles, edge flags) as Mesa's draw pipeline splits the primitive, or None where that is
     the decomposition `decompose` already gives. Mesa hands QUADS, QUAD_STRIP and POLYGON to its
     draw module whole when a pipeline stage is needed (renderer._needs_draw_pipeline: unfilled
-    modes, polygon stipple and offset, two-sided lighting), which splits them as draw_decompose_tmp.h does with the last vertex provoking; the
+    modes, polygon stipple; renderer._clips: a vertex to clip), which splits them as draw_decompose_tmp.h does with the last vertex provoking; the
     provoking vertices stay those of `decompose`."""
     if mode == E.GL_QUADS and not indexed:
         tris, _ = _indexed_quad_triangles(n)

@@ -243,14 +243,12 @@ def _smooth_line_quads(state, batch):
 
 
 def _needs_draw_pipeline(state):
-    """Whether Mesa sends this state's triangles through its draw module's pipeline stages
-    (draw_need_pipeline: polygon stipple, unfilled modes, polygon offset, two-sided lighting),
-    which splits quads, quad strips and polygons along other diagonals (geometry.pipeline_decomposition)."""
-    enabled = state.enables.get
-    return bool(enabled(E.GL_POLYGON_STIPPLE) or state.polygon_mode != (E.GL_FILL, E.GL_FILL)
-                or enabled(E.GL_POLYGON_OFFSET_FILL) or enabled(E.GL_POLYGON_OFFSET_LINE)
-                or enabled(E.GL_POLYGON_OFFSET_POINT)
-                or (enabled(E.GL_LIGHTING) and state.light_model_two_side))
+    """Whether Mesa sends this state's triangles through its draw module's pipeline stages,
+    which split quads, quad strips and polygons along other diagonals
+    (geometry.pipeline_decomposition): polygon stipple and unfilled modes do; two-sided
+    lighting and polygon offset, which draw_need_pipeline also names, do not on llvmpipe
+    (seen: a lit two-sided or offset quad inside the view keeps the filled split)."""
+    return bool(state.enables.get(E.GL_POLYGON_STIPPLE) or state.polygon_mode != (E.GL_FILL, E.GL_FILL))
 
 
 def _clips(state, batch):  # Renderer._clips caches it per batch and transform

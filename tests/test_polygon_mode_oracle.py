@@ -64,9 +64,10 @@ def test_polygon_mode_split(name):
     check(setup + textwrap.dedent(case["body"]), f"polygon-mode-{name}")
 
 
-# Two-sided lighting and polygon offset are draw-pipeline stages on Mesa too: the same split.
+# A floor that crosses the near plane is clipped in Mesa's draw pipeline: the same split, with
+# or without two-sided lighting and polygon offset (which alone keep the filled split, below).
 # (The hidden scene of issue 11: linear fog, a local-viewer spot light and two-sided lighting
-# differed in the rows nearest the camera, where its floor quads are largest.)
+# differed in the rows nearest the camera, where its floor quads are largest and clipped.)
 FLOOR = """
     glMatrixMode(GL_PROJECTION); glLoadIdentity(); glFrustum(-0.1, 0.1, -0.075, 0.075, 0.1, 50.0)
     glMatrixMode(GL_MODELVIEW); glLoadIdentity()
@@ -130,3 +131,26 @@ def test_a_vertex_outside_the_view_volume_splits_like_the_pipeline(x):
     # Mesa clips such a primitive in its draw pipeline, splitting the quad (v0,v1,v3),(v1,v2,v3);
     # one wholly inside keeps (v0,v1,v2),(v0,v2,v3). Smooth colours show the diagonal.
     check(textwrap.dedent(OFFSCREEN).format(x=x), f"offscreen-quad{x}")
+
+
+INSIDE = """
+    flat2d()
+    {setup}
+    glBegin(GL_QUADS)
+    glColor3f(1, 0, 0); glVertex2f(-0.8, -0.8)
+    glColor3f(0, 1, 0); glVertex2f(0.8, -0.8)
+    glColor3f(0, 0, 1); glVertex2f(0.8, 0.8)
+    glColor3f(1, 1, 0); glVertex2f(-0.8, 0.8)
+    glEnd()
+"""
+INSIDE_CASES = {
+    "offset": "glEnable(GL_POLYGON_OFFSET_FILL); glPolygonOffset(1, 1)",
+    "two-sided-lit": "glEnable(GL_LIGHTING); glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE); glEnable(GL_COLOR_MATERIAL)",
+    "stipple": "glEnable(GL_POLYGON_STIPPLE)",
+}
+
+
+@pytest.mark.parametrize("name", list(INSIDE_CASES))
+def test_which_states_split_a_quad_inside_the_view(name):
+    # stipple splits along (v0,v1,v3),(v1,v2,v3); offset and two-sided lighting keep (v0,v1,v2),(v0,v2,v3)
+    check(textwrap.dedent(INSIDE).format(setup=INSIDE_CASES[name]), f"inside-quad-{name}")
