@@ -1,15 +1,23 @@
-"""Lat-long 4096x2048 -> cube 6x1024^2 -> lat-long, glenv (GPU path) against py360convert.
+"""Lat-long 4096x2048 <-> cube 6x1024^2, float32, bilinear: glenv (GPU path) against py360convert.
 
-Both get the same float32 input (a smooth analytic environment), both use bilinear filtering;
-errors are RMS against the input after the round trip (convention-free) and, for glenv, of the
-cube against the exact analytic values. Timings are the best of --repeat warm runs (context
-creation and shader compilation excluded, reported separately).
+Both get the same float32 input (a smooth analytic environment) and use bilinear filtering.
+Each direction (lat-long -> cube like py360convert's e2c, cube -> lat-long like its c2e) is
+timed alone, glenv and py360convert alternating, --repeat rounds; the medians are reported in
+wall and CPU seconds (this process, llvmpipe's rasterizer threads included; CPU time does not
+depend on what else the machine runs). Errors: RMS against the input after the round trip
+(convention-free) and, for glenv, of the cube against the exact analytic values.
 
-    python benchmarks/bench_envmap_convert.py [--width 4096] [--face 1024] [--repeat 3]
+--stages splits one warm glenv conversion into upload, sampling (the draws) and readback, each
+against a floor: a plain copy of the same bytes into an llvmpipe texture and out of an
+llvmpipe framebuffer.
+
+    pip install 'glenv[bench]'   # py360convert, the comparison
+    python benchmarks/bench_envmap_convert.py [--width 4096] [--face 1024] [--repeat 5] [--stages]
 """
 import argparse
 import os
 import platform
+import statistics
 import sys
 import time
 
@@ -17,28 +25,93 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
-from glenv.envmap import EnvMap, evaluate  # noqa: E402
+from glenv.envmap import EnvMap, evaluate, gpu  # noqa: E402
+from glenv.envmap import params as P  # noqa: E402
 from glenv.envmap.accuracy import analytic_env  # noqa: E402
-
-
-def best_of(n, fn):
-    times, result = [], None
-    for _ in range(n):
-        t = time.perf_counter()
-        result = fn()
-        times.append(time.perf_counter() - t)
-    return min(times), result
 
 
 def rms(a, b):
     return float(np.sqrt(np.mean((np.asarray(a, np.float64) - np.asarray(b, np.float64)) ** 2)))
 
 
+def timed(fn):
+    t, c = time.perf_counter(), time.process_time()
+    result = fn()
+    return (time.perf_counter() - t, time.process_time() - c), result
+
+
+def best(fn, mgl, repeat=5):
+    """Best (wall, CPU) of `repeat` calls of fn, each finished on the GPU."""
+    return min(timed(lambda: (fn(), mgl.finish()))[0] for _ in range(repeat))
+
+
+def stages(mgl, data, src, dst, size):
+    """(upload, sampling, readback) and the floors (upload, readback), each (wall, CPU)."""
+    conv = gpu.Converter.for_context(mgl)
+    src, dst = P.get(src), P.get(dst)
+    dh, dw = dst.face_shape(size)
+    c = data.shape[3]
+    prog = conv.program(src, dst, "bilinear", 1, False)
+    upload = best(lambda: conv.upload_source(data, src, "bilinear"), mgl)
+    tex = conv.upload_source(data, src, "bilinear")
+    fbo = conv.framebuffer(dw, dh)
+    vao = mgl.vertex_array(prog, [])
+    prog["src_cube" if src.faces == 6 else "src_tex"].value = gpu.SOURCE_UNIT
+    for key, value in {"src_size": (data.shape[2], data.shape[1]), "dst_size": (dw, dh)}.items():
+        if key in prog:
+            prog[key].value = value
+    out = np.empty((dst.faces, dh, dw, c), np.float32)
+    fbo.use()
+    fbo.viewport = (0, 0, dw, dh)
+    tex.use(gpu.SOURCE_UNIT)
+
+    def draw():
+        for face in range(dst.faces):
+            if "dst_face" in prog:
+                prog["dst_face"].value = face
+            vao.render(mode=mgl.TRIANGLES, vertices=3)
+            mgl.finish()  # as run()'s readback after each face: llvmpipe drops overdrawn draws
+
+    def read():
+        for face in range(dst.faces):
+            fbo.read_into(out[face], components=c, dtype="f4")
+
+    sampling, readback = best(draw, mgl), best(read, mgl)
+    vao.release()
+    # The floor: the same bytes into a plain float texture of as many texels, and out of a
+    # float framebuffer of the output face size, as many times as there are faces.
+    f, h, w, _ = data.shape
+    plain = mgl.texture((w, h * f), c, dtype="f4")
+    flat = np.ascontiguousarray(data.reshape(h * f, w, c))
+    plain.write(flat)  # allocation, not timed
+    floor_upload = best(lambda: plain.write(flat), mgl)
+    floor_read = best(lambda: [fbo.read_into(out[face], components=c, dtype="f4") for face in range(dst.faces)], mgl)
+    plain.release()
+    return upload, sampling, readback, floor_upload, floor_read
+
+
+def print_stages(mgl, label, data, src, dst, size):
+    upload, sampling, readback, floor_upload, floor_read = stages(mgl, data, src, dst, size)
+    dh, dw = P.get(dst).face_shape(size)
+    in_mb = data.nbytes / 1e6
+    out_mb = P.get(dst).faces * dh * dw * data.shape[3] * 4 / 1e6
+    total = sum(s[1] for s in (upload, sampling, readback))
+    print(f"{label} stages (best of 5, CPU ms; MB/s on the CPU-time clock):")
+    for name, stage, floor, mb in (("upload", upload, floor_upload, in_mb), ("sampling", sampling, None, None),
+                                   ("readback", readback, floor_read, out_mb)):
+        line = f"  {name:9s} {stage[1] * 1e3:6.1f} ms CPU {stage[0] * 1e3:6.1f} ms wall  {100 * stage[1] / total:3.0f}%"
+        if floor is not None:
+            line += (f"  {mb / stage[1]:6.0f} MB/s, floor (plain copy) {floor[1] * 1e3:5.1f} ms = "
+                     f"{mb / floor[1]:6.0f} MB/s: {floor[1] / stage[1]:4.0%} of it")
+        print(line)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--width", type=int, default=4096)
     ap.add_argument("--face", type=int, default=1024)
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--stages", action="store_true", help="also split glenv's time into upload / sampling / readback")
     args = ap.parse_args(argv)
     h, w, n = args.width // 2, args.width, args.face
 
@@ -46,53 +119,59 @@ def main(argv=None):
     exact_cube = evaluate(analytic_env, "cube", n)
     env = EnvMap(latlong, "latlong")
 
-    t = time.perf_counter()
-    env.convert("cube", size=8)  # context + program compilation
-    setup = time.perf_counter() - t
+    (setup, _), _ = timed(lambda: env.convert("cube", size=8))  # context + program compilation
     try:
         import py360convert
     except ImportError:
         py360convert = None
-        print("py360convert not installed (pip install py360convert): glenv timings only")
+        print("py360convert not installed (pip install 'glenv[bench]'): glenv timings only")
     image = latlong[0]
+    cube = env.convert("cube", size=n, filter="bilinear")
+    cube.convert("latlong", size=h, filter="bilinear")  # warm: programs and kept textures
+    faces = py360convert.e2c(image, face_w=n, mode="bilinear", cube_format="list") if py360convert else None
 
-    def glenv_round_trip():
-        cube = env.convert("cube", size=n, filter="bilinear")
-        return cube, cube.convert("latlong", size=h, filter="bilinear")
-
-    def p360_round_trip():
-        faces = py360convert.e2c(image, face_w=n, mode="bilinear", cube_format="list")
-        return py360convert.c2e(faces, h, w, mode="bilinear", cube_format="list")
-
-    # Interleaved, best of each: other load on the machine slows both alike.
-    # CPU seconds (this process, llvmpipe's threads included) are reported too: they do not
-    # depend on what else the machine runs.
-    t_glenv, t_p360, c_glenv, c_p360 = [], [], [], []
+    sides = {
+        "e2c": (lambda: env.convert("cube", size=n, filter="bilinear"),
+                lambda: py360convert.e2c(image, face_w=n, mode="bilinear", cube_format="list")),
+        "c2e": (lambda: cube.convert("latlong", size=h, filter="bilinear"),
+                lambda: py360convert.c2e(faces, h, w, mode="bilinear", cube_format="list")),
+    }
+    times = {(name, who): [] for name in sides for who in ("glenv", "py360")}
+    results = {}
+    # Alternating rounds: other load on the machine slows both alike.
     for _ in range(args.repeat):
-        t, c = time.perf_counter(), time.process_time()
-        cube, back = glenv_round_trip()
-        t_glenv.append(time.perf_counter() - t)
-        c_glenv.append(time.process_time() - c)
-        if py360convert:
-            t, c = time.perf_counter(), time.process_time()
-            p_back = p360_round_trip()
-            t_p360.append(time.perf_counter() - t)
-            c_p360.append(time.process_time() - c)
+        for name, (ours, theirs) in sides.items():
+            t, results[name, "glenv"] = timed(ours)
+            times[name, "glenv"].append(t)
+            if py360convert:
+                t, results[name, "py360"] = timed(theirs)
+                times[name, "py360"].append(t)
+
+    def median(name, who, which):
+        return statistics.median(t[which] for t in times[name, who])
+
     print(f"machine: {platform.node()} {platform.machine()} {platform.processor() or ''}, {os.cpu_count()} cores, "
           f"load {os.getloadavg()[0]:.1f}, {time.strftime('%Y-%m-%d %H:%M')}")
-    print(f"input: lat-long {w}x{h} float32 RGB; cube faces {n}^2; bilinear both ways")
-    print(f"glenv    round trip {min(t_glenv):.3f} s wall, {min(c_glenv):.3f} s CPU "
-          f"(first-call setup {setup:.2f} s, not included)")
-    print(f"glenv    RMS cube vs exact {rms(cube.data, exact_cube):.2e}, round trip vs input {rms(back.data, latlong):.2e}")
-    if not py360convert:
-        return 0
-    err_glenv, err_p360 = rms(back.data[0], image), rms(p_back, image)
-    print(f"py360    round trip {min(t_p360):.3f} s wall, {min(c_p360):.3f} s CPU, "
-          f"RMS round trip vs input {err_p360:.2e}")
-    ratios = sorted(p / g for p, g in zip(t_p360, t_glenv))
-    print(f"speed-up {min(t_p360) / min(t_glenv):.1f}x wall (best vs best; per-round median "
-          f"{ratios[len(ratios) // 2]:.1f}x), {min(c_p360) / min(c_glenv):.1f}x CPU time "
-          f"at {'equal or lower' if err_glenv <= err_p360 else 'HIGHER'} error ({err_glenv:.2e} vs {err_p360:.2e})")
+    print(f"input: lat-long {w}x{h} float32 RGB; cube faces {n}^2; bilinear both ways; "
+          f"median of {args.repeat} alternating rounds (first-call setup {setup:.2f} s not included)")
+    back = results["c2e", "glenv"]
+    print(f"glenv    RMS cube vs exact {rms(results['e2c', 'glenv'].data, exact_cube):.2e}, "
+          f"cube -> lat-long of it vs input {rms(back.data, latlong):.2e}")
+    if py360convert:
+        p_back = py360convert.c2e(results["e2c", "py360"], h, w, mode="bilinear", cube_format="list")
+        print(f"py360    round trip vs input {rms(p_back, image):.2e}")
+    for name in sides:
+        line = (f"{name}  glenv {median(name, 'glenv', 0) * 1e3:6.0f} ms wall {median(name, 'glenv', 1) * 1e3:6.0f} ms CPU")
+        if py360convert:
+            line += (f" | py360convert {median(name, 'py360', 0) * 1e3:6.0f} ms wall {median(name, 'py360', 1) * 1e3:6.0f} ms CPU"
+                     f" | {median(name, 'py360', 0) / median(name, 'glenv', 0):5.1f}x wall, "
+                     f"{median(name, 'py360', 1) / median(name, 'glenv', 1):5.1f}x CPU")
+        print(line)
+    if args.stages:
+        mgl = gpu.get_context()
+        mgl.__enter__()  # as convert_gpu does: the standalone context current
+        print_stages(mgl, "e2c", latlong, "latlong", "cube", n)
+        print_stages(mgl, "c2e", cube.data, "cube", "latlong", h)
     return 0
 
 

@@ -57,11 +57,13 @@ class Converter:
         return conv
 
     def program(self, src, dst, filter, samples, jitter):
-        key = (src.name, dst.name, filter, samples, jitter)
+        rotated = tuple(getattr(p, "rotation", None) is not None for p in (src, dst))
+        key = (src.name, dst.name, filter, samples, jitter, rotated)
         if key not in self.programs:
             defines = {"SRC_PARAM": PARAM_IDS[src.name], "DST_PARAM": PARAM_IDS[dst.name],
                        "SRC_WRAP": WRAP_IDS[src.wrap], "FILTER": FILTER_IDS[filter],
-                       "SAMPLES": samples, "JITTER": int(jitter), "SRC_FACES": src.faces}
+                       "SAMPLES": samples, "JITTER": int(jitter), "SRC_FACES": src.faces,
+                       "SRC_ROTATED": int(rotated[0]), "DST_ROTATED": int(rotated[1])}
             self.programs[key] = self.ctx.program(
                 vertex_shader=load_source("convert.vert"),
                 fragment_shader=load_source("convert.frag", defines))

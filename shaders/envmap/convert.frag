@@ -3,7 +3,7 @@
 // Preamble defines (from gpu.py): SRC_PARAM, DST_PARAM (PARAM_* ids), SRC_WRAP (0 clamp,
 // 1 latlong, 2 octahedral, 3 repeat-u), FILTER (0 nearest, 1 bilinear, 2 supersampled, 3 area),
 // SAMPLES (k: k*k samples per output texel), JITTER (0 stratified, 1 hashed jitter),
-// SRC_FACES (faces of a 2D source).
+// SRC_FACES (faces of a 2D source), SRC_ROTATED / DST_ROTATED (the map has a rotation).
 //
 // Seams without lines: a 2D source is uploaded with a one-texel ring around each face holding
 // the texels the wrap rule says lie there (sampling.pad_faces: the other side of the lat-long
@@ -20,8 +20,18 @@ uniform sampler2DArray src_tex;
 #else
 uniform sampler2D src_tex;
 #endif
+// A map without a rotation gets a constant identity, which the compiler folds away (as the
+// CPU twin skips the multiply).
+#if SRC_ROTATED
 uniform mat3 src_rot;
+#else
+const mat3 src_rot = mat3(1.0);
+#endif
+#if DST_ROTATED
 uniform mat3 dst_rot;
+#else
+const mat3 dst_rot = mat3(1.0);
+#endif
 uniform float src_height;
 uniform float dst_height;
 uniform ivec2 src_size;     // (width, height) of one source face, level 0
