@@ -30,6 +30,11 @@ class _UsageError(Exception):
     pass
 
 
+# The help lines of commands not loaded (the same words as their modules' add_parser).
+_STAND_INS = {"render": "render a reflective object in an environment to PNG/EXR",
+              "convert": "convert environment maps between layouts"}
+
+
 def _add_convert(subparsers):
     try:
         module = importlib.import_module("glenv.envmap.cli")
@@ -145,11 +150,24 @@ def build_parser(argv=()):
 
     parser.add_argument("--version", action="version", version=f"glenv {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
-    from glenv import render, runner
+    # A command's module (and what it imports: envmap, the scene renderer...) loads only when
+    # that command runs; the others get a stand-in that only lists them. Start-up matters for
+    # `glenv run`, which graders call once per program.
+    command = argv[0] if argv else None
+    known = command in ("render", "run", "convert", "bench", "info")
+    if known and command != "render":
+        subparsers.add_parser("render", help=_STAND_INS["render"])
+    else:
+        from glenv import render
 
-    render.add_parser(subparsers)
+        render.add_parser(subparsers)
+    from glenv import runner
+
     runner.add_parser(subparsers)
-    _add_convert(subparsers)
+    if known and command != "convert":
+        subparsers.add_parser("convert", help=_STAND_INS["convert"])
+    else:
+        _add_convert(subparsers)
     _add_bench(subparsers, load="bench" in list(argv)[:1])
     _add_info(subparsers)
     return parser

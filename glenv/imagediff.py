@@ -276,6 +276,28 @@ def _atomic_write(path, write):
     return path
 
 
+def png_bytes(data):
+    """A PNG file's bytes for (H, W, C) uint8 or uint16, C = 1 to 4 (grey, grey+alpha, RGB,
+    RGBA), every row with the Up filter. zlib and struct only: writing a frame does not wait
+    for Pillow to import (glenv run's start-up)."""
+    import struct
+    import zlib
+
+    h, w, c = data.shape
+    depth = {np.dtype(np.uint8): 8, np.dtype(np.uint16): 16}[data.dtype]
+    rows = np.ascontiguousarray(data.astype(">u2") if depth == 16 else data).view(np.uint8).reshape(h, -1)
+    up = rows.copy()
+    np.subtract(rows[1:], rows[:-1], out=up[1:])  # uint8 arithmetic wraps mod 256, as PNG's
+    body = np.hstack([np.full((h, 1), 2, np.uint8), up]).tobytes()  # filter type 2 (Up) per row
+
+    def chunk(kind, payload):
+        return struct.pack(">I", len(payload)) + kind + payload + struct.pack(">I", zlib.crc32(kind + payload))
+
+    colour = {1: 0, 2: 4, 3: 2, 4: 6}[c]
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, depth, colour, 0, 0, 0))
+            + chunk(b"IDAT", zlib.compress(body, 6)) + chunk(b"IEND", b""))
+
+
 def save_png(path, array, *, nonfinite_color=None, atomic=True):
     """Write an (H, W[, C]) image as PNG atomically; returns the Path.
 
@@ -283,16 +305,16 @@ def save_png(path, array, *, nonfinite_color=None, atomic=True):
     or Inf raises ValueError unless `nonfinite_color` (an RGB tuple) says how to paint them.
     atomic=False writes `path` directly, for callers that hold a glenv.atomic temporary.
     """
-    from PIL import Image
-
     data = _to_uint8(array, nonfinite_color)
-    mode = _MODES[data.shape[2]]
-    pil = Image.fromarray(data[:, :, 0] if mode == "L" else data, mode)
     if not atomic:
         with open(path, "wb") as f:
-            pil.save(f, format="PNG")
+            _write_png(f, data)
         return Path(path)
-    return _atomic_write(path, lambda f: pil.save(f, format="PNG"))
+    return _atomic_write(path, lambda f: _write_png(f, data))
+
+
+def _write_png(f, data):
+    f.write(png_bytes(data))
 
 
 def load_png(path):

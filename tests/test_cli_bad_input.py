@@ -202,13 +202,13 @@ def test_disk_full_at_the_rename_keeps_the_existing_output(capsys, work, monkeyp
 
 @pytest.mark.parametrize("command", ["render", "run"])
 def test_disk_full_half_way_through_the_write_keeps_the_existing_output(capsys, work, monkeypatch, command):
-    from PIL import Image
+    from glenv import imagediff
 
-    def half_then_full(self, fp, *args, **kwargs):
+    def half_then_full(fp, data):
         fp.write(b"\x89PNG\r\n\x1a\n half an image")
         raise OSError(errno.ENOSPC, "No space left on device")
 
-    monkeypatch.setattr(Image.Image, "save", half_then_full)
+    monkeypatch.setattr(imagediff, "_write_png", half_then_full)
     assert_fails_cleanly(capsys, work, COMMANDS[command]("existing.png"), says=("space",))
     assert (work / "existing.png").read_bytes() == SENTINEL
 

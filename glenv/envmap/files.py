@@ -343,16 +343,8 @@ def write_image_to(tmp, ext, data, bits, tonemap_op, name):
 
 
 def write_png16(path, q):
-    """A 16-bit PNG from (H, W, C) uint16 (Up filter: good compression for smooth images)."""
-    h, w, c = q.shape
-    colour = {1: 0, 2: 4, 3: 2, 4: 6}[c]
-    rows = np.ascontiguousarray(q.astype(">u2")).view(np.uint8).reshape(h, w * c * 2).astype(np.int32)
-    up = (rows - np.vstack([np.zeros((1, rows.shape[1]), np.int32), rows[:-1]])) & 0xFF
-    body = np.hstack([np.full((h, 1), 2, np.int32), up]).astype(np.uint8).tobytes()
-
-    def chunk(kind, payload):
-        return struct.pack(">I", len(payload)) + kind + payload + struct.pack(">I", zlib.crc32(kind + payload))
+    """A 16-bit PNG from (H, W, C) uint16."""
+    from ..imagediff import png_bytes
 
     with open(path, "wb") as f:
-        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 16, colour, 0, 0, 0))
-                + chunk(b"IDAT", zlib.compress(body, 6)) + chunk(b"IEND", b""))
+        f.write(png_bytes(q.astype(np.uint16, copy=False)))
