@@ -63,7 +63,9 @@ class Converter:
             defines = {"SRC_PARAM": PARAM_IDS[src.name], "DST_PARAM": PARAM_IDS[dst.name],
                        "SRC_WRAP": WRAP_IDS[src.wrap], "FILTER": FILTER_IDS[filter],
                        "SAMPLES": samples, "JITTER": int(jitter), "SRC_FACES": src.faces,
-                       "SRC_ROTATED": int(rotated[0]), "DST_ROTATED": int(rotated[1])}
+                       "SRC_ROTATED": int(rotated[0]), "DST_ROTATED": int(rotated[1]),
+                       # locating a ray needs its length only in the sphere map's 3-term form
+                       "CUBE_DIRECTION_UNNORMALIZED": int(dst.name == "cube" and PARAM_IDS[src.name] != 1)}
             self.programs[key] = self.ctx.program(
                 vertex_shader=load_source("convert.vert"),
                 fragment_shader=load_source("convert.frag", defines))

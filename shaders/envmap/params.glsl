@@ -52,7 +52,11 @@ vec3 cube_direction(int face, vec2 uv) {
     else if (face == 3) d = vec3(c.x, -1.0, -c.y);
     else if (face == 4) d = vec3(c.x, -c.y, 1.0);
     else d = vec3(-c.x, -c.y, -1.0);
+#if CUBE_DIRECTION_UNNORMALIZED
+    return d;  // the caller only needs the ray (gpu.py: every locate but the sphere map's)
+#else
     return normalize(d);
+#endif
 }
 
 vec2 sphere_uv(vec3 r) {
