@@ -65,7 +65,7 @@ class Converter:
                        "SAMPLES": samples, "JITTER": int(jitter), "SRC_FACES": src.faces,
                        "SRC_ROTATED": int(rotated[0]), "DST_ROTATED": int(rotated[1]),
                        # locating a ray needs its length only in the sphere map's 3-term form
-                       "CUBE_DIRECTION_UNNORMALIZED": int(dst.name == "cube" and PARAM_IDS[src.name] != 1)}
+                       "DIRECTION_UNNORMALIZED": int(PARAM_IDS[src.name] != 1)}
             self.programs[key] = self.ctx.program(
                 vertex_shader=load_source("convert.vert"),
                 fragment_shader=load_source("convert.frag", defines))

@@ -16,6 +16,14 @@ const int PARAM_CYL = 6;
 bool neg(float x) { return floatBitsToInt(x) < 0; }
 float sign_not_zero(float x) { return neg(x) ? -1.0 : 1.0; }
 vec3 safe_normalize(vec3 d) { float n = length(d); return n > 0.0 ? d / n : d; }
+// What the *_direction functions return: a unit vector, or with DIRECTION_UNNORMALIZED (set by
+// gpu.py where the locate it feeds only needs the ray: every one but the sphere map's) the
+// vector as computed, which saves a length and a division per sample.
+#if DIRECTION_UNNORMALIZED
+vec3 direction_out(vec3 d) { return d; }
+#else
+vec3 direction_out(vec3 d) { return safe_normalize(d); }
+#endif
 
 // Image uv -> disc (x right, y up), clamped into the unit disc; `outside`: on or past the rim,
 // decided before clamping (which rounds).
@@ -52,11 +60,7 @@ vec3 cube_direction(int face, vec2 uv) {
     else if (face == 3) d = vec3(c.x, -1.0, -c.y);
     else if (face == 4) d = vec3(c.x, -c.y, 1.0);
     else d = vec3(-c.x, -c.y, -1.0);
-#if CUBE_DIRECTION_UNNORMALIZED
-    return d;  // the caller only needs the ray (gpu.py: every locate but the sphere map's)
-#else
-    return normalize(d);
-#endif
+    return direction_out(d);
 }
 
 vec2 sphere_uv(vec3 r) {
@@ -71,7 +75,7 @@ vec3 sphere_direction(vec2 uv) {
     bool outside;
     vec2 p = disc_xy(uv, outside);
     float z = outside ? 0.0 : sqrt(max(1.0 - p.x * p.x - p.y * p.y, 0.0));  // exact rim, as on the CPU
-    return safe_normalize(vec3(2.0 * z * p.x, 2.0 * z * p.y, 2.0 * z * z - 1.0));
+    return direction_out(vec3(2.0 * z * p.x, 2.0 * z * p.y, 2.0 * z * z - 1.0));
 }
 
 vec2 angular_uv(vec3 d) {
@@ -88,7 +92,7 @@ vec3 angular_direction(vec2 uv) {
     float rho = outside ? 1.0 : length(p);
     float theta = PI * rho;
     float k = rho > 0.0 ? sin(theta) / rho : PI;
-    return safe_normalize(vec3(p * k, -cos(theta)));
+    return direction_out(vec3(p * k, -cos(theta)));
 }
 
 float longitude_u(vec3 d) {
@@ -106,7 +110,7 @@ vec3 latlong_direction(vec2 uv) {
     float lon = (uv.x - 0.5) * (2.0 * PI);
     float lat = (0.5 - uv.y) * PI;
     float c = cos(lat);
-    return safe_normalize(vec3(c * sin(lon), sin(lat), -c * cos(lon)));
+    return direction_out(vec3(c * sin(lon), sin(lat), -c * cos(lon)));
 }
 
 void dual_locate(vec3 d, out int face, out vec2 uv) {
@@ -123,7 +127,7 @@ vec3 dual_direction(int face, vec2 uv) {
     vec2 p = disc_xy(uv, outside);
     float zz = outside ? 0.0 : (1.0 - p.x * p.x - p.y * p.y) * 0.5;
     bool back = face == 1;
-    return safe_normalize(vec3(back ? p.x : -p.x, p.y, back ? -zz : zz));
+    return direction_out(vec3(back ? p.x : -p.x, p.y, back ? -zz : zz));
 }
 
 vec2 octa_uv(vec3 d) {
@@ -138,7 +142,7 @@ vec3 octa_direction(vec2 uv) {
     vec2 p = clamp(vec2(2.0 * uv.x - 1.0, 1.0 - 2.0 * uv.y), -1.0, 1.0);
     float z = 1.0 - abs(p.x) - abs(p.y);
     if (z < 0.0) p = vec2((1.0 - abs(p.y)) * sign_not_zero(p.x), (1.0 - abs(p.x)) * sign_not_zero(p.y));
-    return safe_normalize(vec3(p, z));
+    return direction_out(vec3(p, z));
 }
 
 vec2 cyl_uv(vec3 d, float height) {
@@ -152,7 +156,7 @@ vec2 cyl_uv(vec3 d, float height) {
 vec3 cyl_direction(vec2 uv, float height) {
     float lon = (uv.x - 0.5) * (2.0 * PI);
     float h = (0.5 - clamp(uv.y, 0.0, 1.0)) * height;
-    return safe_normalize(vec3(sin(lon), h, -cos(lon)));
+    return direction_out(vec3(sin(lon), h, -cos(lon)));
 }
 
 // rot is world->local (the numpy `rotation`); identity for maps without one.
