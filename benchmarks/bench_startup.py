@@ -25,6 +25,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from pathlib import Path
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_PROGRAM = os.path.join(ROOT, "benchmarks", "programs", "pyramid_cube.py")
@@ -145,6 +146,10 @@ def main(argv=None):
         env["PYTHONPATH"] = os.pathsep.join(filter(None, [root, env.get("PYTHONPATH")]))
         return env
 
+    if args.no_bytecode:  # PYTHONDONTWRITEBYTECODE stops writing, not reading: drop what is there
+        for root in roots.values():
+            for cache in Path(root, "glenv").rglob("__pycache__"):
+                shutil.rmtree(cache)
     env = dict(os.environ)
     out = os.path.join(tempfile.mkdtemp(prefix="glenv-bench-startup-"), "frame.png")
     print(f"machine: {platform.node()} {platform.machine()}, {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f}, "

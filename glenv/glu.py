@@ -740,5 +740,23 @@ def gluSphere(quad, radius, slices, stacks):
 
 
 # ---------------------------------------------------------------------------------------
-# Mipmaps and image scaling: ported from libGLU's mipmap.c in glenv.mipmaps
-from .mipmaps import gluBuild1DMipmaps, gluBuild2DMipmaps, gluScaleImage  # noqa: E402,F401
+# Mipmaps and image scaling: ported from libGLU's mipmap.c in glenv.mipmaps, which loads on
+# the first call (a program that never builds mipmaps does not wait for it at start-up).
+def gluBuild1DMipmaps(target, internalFormat, width, format, type, data):
+    from . import mipmaps
+    return mipmaps.gluBuild1DMipmaps(target, internalFormat, width, format, type, data)
+
+
+def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data):
+    from . import mipmaps
+    return mipmaps.gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data)
+
+
+def gluScaleImage(format, widthin, heightin, typein, datain, widthout, heightout, typeout, dataout=None):
+    from . import mipmaps
+    return mipmaps.gluScaleImage(format, widthin, heightin, typein, datain, widthout, heightout, typeout, dataout)
+
+
+for _name in ("gluBuild1DMipmaps", "gluBuild2DMipmaps", "gluScaleImage"):
+    globals()[_name].__doc__ = f"libGLU's {_name} (glenv.mipmaps.{_name})."
+del _name

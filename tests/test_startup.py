@@ -8,7 +8,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 PROGRAM = ROOT / "benchmarks" / "programs" / "pyramid_cube.py"
-HEAVY = ("glenv.render", "glenv.envmap", "glenv.bench", "glenv.reference", "PIL")
+HEAVY = ("glenv.render", "glenv.envmap", "glenv.bench", "glenv.reference", "glenv.mipmaps", "PIL")
 
 
 def _among(loaded, names):
