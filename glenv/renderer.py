@@ -13,9 +13,10 @@ import moderngl
 import numpy as np
 
 from . import enums as E
-from .geometry import LINES, POINTS, TRIANGLES
+from .geometry import LINES, POINTS, TRIANGLES, Batch
 from .matrix import safe_inverse
 from .shadergen import ProgramCache, key_of
+from .state import MAX_TEXTURE_UNITS
 
 _MODES = {TRIANGLES: moderngl.TRIANGLES, LINES: moderngl.LINES, POINTS: moderngl.POINTS}
 _F32 = np.float32
@@ -91,7 +92,8 @@ class _Uniforms:
         if name not in self.present:
             return
         uniform = self.program[name]
-        data = np.asarray(values, dtype=_F32 if uniform.fmt[-1] == "f" else np.int32).ravel()
+        dtype = {"f": _F32, "I": np.uint32}.get(uniform.fmt[-1], np.int32)
+        data = np.asarray(values, dtype=dtype).ravel()
         self.program[name].write(data[:uniform.array_length * uniform.dimension].tobytes())
 
     def matrix(self, name, m):
@@ -111,6 +113,75 @@ def _lighting_fingerprint(state):
                    for i, l in enumerate(state.lights) if enables.get(E.GL_LIGHT0 + i))
     return (lights, state.light_model_ambient, _material_values(state.front_material),
             _material_values(state.back_material))
+
+
+def _stippled_lines(state, batch):
+    """The "on" runs of a stippled LINES batch as lines of their own, split as Mesa's stipple
+    stage (draw_pipe_stipple.c) splits them: the counter steps once per pixel along the major
+    axis (ceil(length) per segment), continues along a strip or loop (a segment that starts
+    where the previous one ended) and restarts at every other segment; pixel k is on when bit
+    (counter / factor) mod 16 of the pattern is set. Runs are cut in window space; attributes
+    are interpolated at the matching point of the object-space segment."""
+    factor, pattern = state.line_stipple
+    segments = batch.indices
+    # Window coordinates in float32 the way Mesa gets them (float32 matrices multiplied in
+    # float32, the vertex transform as a chain of multiply-adds, then the viewport): a length
+    # a hair over an integer steps the counter once more, shifting every later segment's phase.
+    f32 = _F32
+    mvp = state.projection.top.astype(f32) @ state.modelview.top.astype(f32)
+    p = batch.positions.astype(f32)
+    clip = p[:, 0:1] * mvp[:, 0] + p[:, 1:2] * mvp[:, 1] + p[:, 2:3] * mvp[:, 2] + p[:, 3:4] * mvp[:, 3]
+    w = clip[:, 3].astype(np.float64)
+    x, y, width, height = state.viewport
+    half = np.array([width, height], f32) * f32(0.5)
+    inverse_w = f32(1.0) / np.where(clip[:, 3] > 0.0, clip[:, 3], f32(1.0))
+    window = (clip[:, :2] * inverse_w[:, None] * half + (np.array([x, y], f32) + half)).astype(np.float64)
+    starts, ends, sources = [], [], []
+    counter = 0
+    for k, (a, b) in enumerate(segments):
+        if k == 0 or a != segments[k - 1, 1]:
+            counter = 0
+        length = float(np.abs(window[b] - window[a]).max()) if w[a] > 0.0 and w[b] > 0.0 else 0.0
+        steps = int(math.ceil(length)) if math.isfinite(length) else 0
+        on = (pattern >> (((counter + np.arange(steps)) // factor) & 15)) & 1
+        counter += steps
+        if not on.any():
+            continue
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], on, [0]])))
+        for run_start, run_end in edges.reshape(-1, 2):
+            t0, t1 = run_start / length, min(run_end / length, 1.0)
+            for t, out in ((t0, starts), (t1, ends)):
+                # the object-space parameter whose projection is window-space parameter t
+                out.append(t * w[a] / ((1.0 - t) * w[b] + t * w[a]))
+            sources.append(k)
+    if not sources:
+        return Batch(LINES, batch.positions[:0], batch.normals[:0], batch.colors[:0], batch.texcoords[:, :0],
+                     np.zeros((0, 2), np.int32), np.zeros(0, np.int32))
+    sources = np.asarray(sources)
+    a, b = segments[sources, 0], segments[sources, 1]
+    s0, s1 = np.asarray(starts)[:, None], np.asarray(ends)[:, None]
+    provoking = batch.provoking[sources]
+
+    def runs(values):  # per run: its start, its end, and the provoking vertex's value (GL_FLAT)
+        values = np.asarray(values, np.float64)
+        first = values[a] + s0 * (values[b] - values[a])
+        last = values[a] + s1 * (values[b] - values[a])
+        return np.stack([first, last, values[provoking]], axis=1).reshape(-1, values.shape[-1])
+
+    texcoords = np.stack([runs(unit) for unit in batch.texcoords]) if batch.texcoords.shape[0] else \
+        np.zeros((0, 3 * len(sources), 4))
+    triples = np.arange(3 * len(sources), dtype=np.int32).reshape(-1, 3)
+    return Batch(LINES, runs(batch.positions), runs(batch.normals), runs(batch.colors), texcoords,
+                 triples[:, :2], triples[:, 2])
+
+
+def _raster_point_size(state):
+    """The size points rasterize at without attenuation: glPointSize clamped to GL_POINT_SIZE_MIN
+    and _MAX; a smooth point is Mesa's aapoint quad of radius 1, or half the size above 2."""
+    size = min(max(state.point_size, state.point_size_min), state.point_size_max)
+    if state.enables.get(E.GL_POINT_SMOOTH) and not state.enables.get(E.GL_POINT_SPRITE):
+        size = max(size, 2.0)
+    return size
 
 
 def _bool(value):
@@ -174,7 +245,9 @@ class Renderer:
                     lambda v: ([self._enable(c, on) for c, on in zip(offset_caps, v[0])],
                                raw.glPolygonOffset(*v[1])))
         self._apply("line_width", state.line_width, raw.glLineWidth)
-        self._apply("point_size", state.point_size, raw.glPointSize)
+        self._apply("point_size", _raster_point_size(state), raw.glPointSize)
+        self._apply("sprite_origin", state.point_sprite_origin,
+                    lambda origin: raw.glPointParameteri(E.GL_POINT_SPRITE_COORD_ORIGIN, origin))
         self._apply("seamless", _bool(enabled(E.GL_TEXTURE_CUBE_MAP_SEAMLESS)),
                     lambda v: self._enable(E.GL_TEXTURE_CUBE_MAP_SEAMLESS, v))
 
@@ -183,7 +256,9 @@ class Renderer:
         if batch.empty:
             return
         if batch.kind == TRIANGLES and state.polygon_mode != (E.GL_FILL, E.GL_FILL):
-            # core GL has one polygon mode for both faces and no edge flags: decompose here
+            # core GL has one polygon mode for both faces and no edge flags: decompose here,
+            # splitting quads and polygons as Mesa's draw pipeline does in this case
+            batch = batch.split_for_pipeline()
             for part in batch.unfilled(self._polygon_modes(state, batch)):
                 self._draw(state, part)
                 part.release()
@@ -209,11 +284,17 @@ class Renderer:
         textures = self.context.textures
         key = key_of(state, textures, self.context.texgen)
         if batch.kind == POINTS:
-            key = self._point_keys.get(key) or self._point_keys.setdefault(key, replace(key, point_snap=True))
+            key = self._point_key(state, key)
+        elif batch.kind == LINES and state.enables.get(E.GL_LINE_STIPPLE):
+            batch = _stippled_lines(state, batch)
+        elif batch.kind == TRIANGLES and state.enables.get(E.GL_POLYGON_STIPPLE):
+            key = replace(key, polygon_stipple=True)
+            batch = batch.split_for_pipeline()  # stipple is a draw-pipeline stage on Mesa
         if key.units:
             key = self._affine_key(key, batch)
         program = self.programs.get(key)
         self.apply_draw_state(state)
+        self._apply_clip_planes(key.clip_planes)
         self._set_uniforms(state, key, program)
         for index, unit in enumerate(key.units):
             if unit.target:
@@ -226,6 +307,31 @@ class Renderer:
             gpu = batch.gpu[flat] = GpuBatch(self.mgl, batch, flat)
         gpu.vao(program).render(_MODES[batch.kind], vertices=gpu.count)
         self.draw_calls += 1
+        if state.enables.get(E.GL_LINE_STIPPLE) and batch.kind == LINES:  # runs cut for this transform only
+            batch.release()
+
+    def _point_key(self, state, key):
+        """`key` for a point draw: legacy snapped squares, Mesa's smooth discs or sprites, and
+        a size per vertex under distance attenuation."""
+        enabled = state.enables.get
+        sprite = bool(enabled(E.GL_POINT_SPRITE))
+        smooth = bool(enabled(E.GL_POINT_SMOOTH)) and not sprite
+        attenuated = tuple(state.point_attenuation) != (1.0, 0.0, 0.0)
+        sprite_units = sum(1 << i for i, unit in enumerate(state.units[:len(key.units)])
+                           if sprite and unit.coord_replace and key.units[i].target)
+        wanted = (key, sprite, smooth, attenuated, sprite_units)
+        cached = self._point_keys.get(wanted)
+        if cached is None:
+            cached = self._point_keys[wanted] = replace(
+                key, point_snap=not (sprite or smooth), point_smooth=smooth, point_attenuated=attenuated,
+                sprite_units=sprite_units)
+        self._apply("program_point_size", attenuated, lambda on: self._enable(E.GL_PROGRAM_POINT_SIZE, on))
+        return cached
+
+    def _apply_clip_planes(self, mask):
+        """GL_CLIP_DISTANCEi on for the planes the program writes (and off for the others)."""
+        self._apply("clip_planes", mask,
+                    lambda m: [self._enable(E.GL_CLIP_DISTANCE0 + i, m >> i & 1) for i in range(8)])
 
     def _affine_key(self, key, batch):
         """`key` with `affine` set on the units whose q is exactly 1 at every vertex of `batch`
@@ -292,9 +398,18 @@ class Renderer:
             u.set("u_fog_params", (state.fog_density, state.fog_end, scale))
         if key.alpha_func:
             u.set("u_alpha_ref", state.alpha_func[1])
+        if key.clip_planes:
+            u.set("u_clip_planes", state.clip_planes)
+        if key.polygon_stipple:
+            u.set("u_polygon_stipple", state.polygon_stipple)
         if key.point_snap:
             u.set("u_viewport", state.viewport)
-            u.set("u_point_snap", 0.5 if max(1, round(state.point_size)) % 2 else 0.0)
+            u.set("u_point_snap", 0.5 if max(1, round(_raster_point_size(state))) % 2 else 0.0)
+        if key.point_attenuated:
+            u.set("u_point_size", (state.point_size, state.point_size_min, state.point_size_max))
+            u.set("u_point_attenuation", state.point_attenuation)
+        elif key.point_smooth:
+            u.set("u_point_radius", 0.5 * _raster_point_size(state))
 
     def _set_lighting(self, state, u):
         lights = [light for i, light in enumerate(state.lights) if state.enables.get(E.GL_LIGHT0 + i)]
@@ -328,6 +443,97 @@ class Renderer:
         u.set("u_material_specular", [m.specular for m in materials])
         u.set("u_material_emission", [m.emission for m in materials])
         u.set("u_material_shininess", [m.shininess for m in materials])
+
+    # -- pixel rectangles ---------------------------------------------------------------
+    def raster_position(self, state, position):
+        """glRasterPos's point through this state's own vertex stage, as Mesa's st_RasterPos runs
+        it through the vertex program: (clip coordinates, lit front colour, per unit the texcoords
+        after texgen and the texture matrix, the raster distance)."""
+        self.context.check_usable()
+        key = key_of(state, self.context.textures, "vertex")
+        key = replace(key, flat_lit=False, fragment_lighting=False, point_snap=False,
+                      units=tuple(replace(unit, fragment=False, affine=False) for unit in key.units))
+        varyings = ["gl_Position", "v_color"] + [f"v_texcoord{i}" for i in range(len(key.units))]
+        program = self.programs.vertex_feedback(key, varyings)
+        self._set_uniforms(state, key, program)
+        inputs = {"a_position": position, "a_normal": state.normal, "a_color": state.color,
+                  **{f"a_texcoord{i}": state.texcoords[i] for i in range(len(key.units))}}
+        buffers = [(self.mgl.buffer(np.asarray(value, _F32).tobytes()), f"{len(value)}f", name)
+                   for name, value in inputs.items() if name in program.extra["uniforms"]]
+        vao = self.mgl.vertex_array(program, buffers)
+        out = self.mgl.buffer(reserve=4 * (8 + 4 * len(key.units)))
+        try:
+            vao.transform(out, moderngl.POINTS, vertices=1)
+            data = np.frombuffer(out.read(), _F32).astype(np.float64)
+        finally:
+            for item in (vao, out, *(buffer for buffer, _, _ in buffers)):
+                item.release()
+        clip, color = data[0:4], data[4:8]
+        texcoords = []
+        for unit in range(MAX_TEXTURE_UNITS):
+            if unit < len(key.units) and key.units[unit].target:
+                texcoords.append(tuple(float(c) for c in data[8 + 4 * unit:12 + 4 * unit]))
+            else:  # no texture here, so no texgen code: GL still applies the texture matrix
+                matrix = np.asarray(state.texture_matrices[unit].top, np.float64)
+                texcoords.append(tuple(float(c) for c in matrix @ np.asarray(state.texcoords[unit], np.float64)))
+        # Mesa's rastpos.c: the raster distance is the eye position's length (not fog's |z|)
+        eye = np.asarray(state.modelview.top, np.float64) @ np.asarray(position, np.float64)
+        distance = float(np.linalg.norm(eye[:3]))
+        return clip, tuple(float(c) for c in color), tuple(texcoords), distance
+
+    def draw_pixel_rect(self, state, kind, image, corner, zoom=(1.0, 1.0)):
+        """The fragments of a pixel rectangle through texturing, fog and the per-fragment
+        operations: `image` (h, w, 4) float32 (the mask or depth in channel 0 for bitmaps and
+        depth images), its lower-left corner at window `corner`, each texel zoomed."""
+        self.context.check_usable()
+        textures = self.context.textures
+        key = key_of(state, textures, self.context.texgen)
+        key = replace(key, lights=None, local_viewer=False, two_side=False, color_material=0,
+                      color_material_sides=0, normal_mode=0, flat_lit=False, fragment_lighting=False,
+                      point_snap=False, shininess_zero=False, pixels=kind, clip_planes=0,
+                      units=tuple(replace(unit, texgen=(0, 0, 0, 0), fragment=False, texture_matrix=False,
+                                          affine=False) for unit in key.units))
+        program = self.programs.get(key)
+        self.apply_draw_state(state)
+        self._apply_clip_planes(0)
+        # Pixel rectangles are neither culled nor offset, and not clipped to the viewport: the
+        # quad is placed in a viewport of the whole framebuffer (as Mesa's st_DrawPixels does).
+        raw, width, height = self.raw, self.context.width, self.context.height
+        raw.glViewport(0, 0, width, height)
+        raw.glDepthRange(0.0, 1.0)
+        self._enable(E.GL_CULL_FACE, False)
+        for cap in (E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT):
+            self._enable(cap, False)
+        for group in ("viewport", "depth_range", "cull", "polygon_offset"):
+            self.applied.pop(group, None)
+        self._set_uniforms(state, key, program)
+        u = _Uniforms(program)
+        u.set("u_pixel_rect", (corner[0], corner[1], zoom[0], zoom[1]))
+        u.set("u_pixels", MAX_TEXTURE_UNITS)
+        for index, unit in enumerate(key.units):
+            if unit.target:
+                textures.resolve(unit.target, state.units[index].bindings[unit.target]).bind(index)
+        rows, columns = image.shape[:2]
+        x0, y0 = corner
+        x1, y1 = x0 + columns * zoom[0], y0 + rows * zoom[1]
+        z = 2.0 * state.raster.window[2] - 1.0
+        quad = np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y0), (x1, y1), (x0, y1)], np.float64)
+        ndc = quad / (width, height) * 2.0 - 1.0
+        inputs = {"a_position": np.column_stack([ndc, np.full(6, z), np.ones(6)]),
+                  "a_color": np.tile(state.raster.color, (6, 1)),
+                  **{f"a_texcoord{i}": np.tile(state.raster.texcoords[i], (6, 1)) for i in range(len(key.units))}}
+        buffers = [(self.mgl.buffer(np.ascontiguousarray(value, _F32).tobytes()), "4f", name)
+                   for name, value in inputs.items() if name in program.extra["uniforms"]]
+        texture = self.mgl.texture((columns, rows), 4, np.ascontiguousarray(image, _F32).tobytes(), dtype="f4")
+        texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        vao = self.mgl.vertex_array(program, buffers)
+        try:
+            texture.use(MAX_TEXTURE_UNITS)
+            vao.render(moderngl.TRIANGLES, vertices=6)
+            self.draw_calls += 1
+        finally:
+            for item in (vao, texture, *(buffer for buffer, _, _ in buffers)):
+                item.release()
 
     # -- framebuffer --------------------------------------------------------------------
     def clear(self, state, mask):

@@ -9,7 +9,7 @@ import pathlib
 from dataclasses import dataclass
 
 from . import enums as E
-from .state import COMBINE_ORDER, GLENV_TEXGEN_HINT, MAX_TEXTURE_UNITS, combine_state
+from .state import COMBINE_ORDER, GLENV_TEXGEN_HINT, MAX_CLIP_PLANES, MAX_TEXTURE_UNITS, combine_state
 
 TEXGEN_CODES = {E.GL_OBJECT_LINEAR: 1, E.GL_EYE_LINEAR: 2, E.GL_SPHERE_MAP: 3, E.GL_REFLECTION_MAP: 4,
                 E.GL_NORMAL_MAP: 5}
@@ -19,6 +19,10 @@ _TEXGEN_CAPS = (E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL
 TARGET_PRIORITY = (E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_3D, E.GL_TEXTURE_2D, E.GL_TEXTURE_1D)
 _SAMPLERS = {E.GL_TEXTURE_1D: "sampler1D", E.GL_TEXTURE_2D: "sampler2D", E.GL_TEXTURE_3D: "sampler3D",
              E.GL_TEXTURE_CUBE_MAP: "samplerCube"}
+
+
+# ShaderKey.pixels: what a pixel rectangle's fragments take from its image
+PIXELS_IMAGE, PIXELS_BITMAP, PIXELS_DEPTH = 1, 2, 3
 
 
 @dataclass(frozen=True)
@@ -55,7 +59,13 @@ class ShaderKey:
     alpha_func: int = 0
     fog: int = 0
     point_snap: bool = False  # drawing points: centre them as legacy (non-sprite) GL points
+    point_smooth: bool = False  # GL_POINT_SMOOTH points: Mesa's aapoint discs
+    point_attenuated: bool = False  # glPointParameter distance attenuation: a size per vertex
+    sprite_units: int = 0  # GL_POINT_SPRITE: bit i when unit i's coordinates are replaced
     shininess_zero: bool = False  # Mesa's material_shininess_is_zero: the degenerate specular term
+    polygon_stipple: bool = False  # a stippled polygon draw (set by the renderer for TRIANGLES batches)
+    clip_planes: int = 0  # bit i: GL_CLIP_PLANEi is enabled (gl_ClipDistance[i] is written)
+    pixels: int = 0  # a pixel rectangle: PIXELS_IMAGE (glDrawPixels/glCopyPixels) or PIXELS_BITMAP
 
     @property
     def fragment_eval(self):
@@ -80,6 +90,16 @@ class ShaderKey:
             parts.append(f"fog={self.fog:#x}")
         if self.alpha_func:
             parts.append(f"alpha={self.alpha_func:#x}")
+        if self.polygon_stipple:
+            parts.append("polygon-stipple")
+        if self.point_smooth or self.point_attenuated or self.sprite_units:
+            parts.append("points:" + "/".join(name for name, on in (
+                ("smooth", self.point_smooth), ("attenuated", self.point_attenuated),
+                (f"sprite={self.sprite_units:#x}", self.sprite_units)) if on))
+        if self.clip_planes:
+            parts.append(f"clip-planes={self.clip_planes:#x}")
+        if self.pixels:
+            parts.append({PIXELS_IMAGE: "pixel image", PIXELS_BITMAP: "bitmap", PIXELS_DEPTH: "depth image"}[self.pixels])
         return ", ".join(parts) or "plain colour"
 
 
@@ -147,7 +167,8 @@ def key_of(state, textures, default_texgen="vertex"):
         color_material_sides=color_material_sides, normal_mode=normal_mode, flat_lit=flat_lit,
         fragment_lighting=lights is not None and per_fragment and state.shade_model != E.GL_FLAT,
         units=units, alpha_func=alpha_func, fog=state.fog_mode if state.enables.get(E.GL_FOG) else 0,
-        shininess_zero=shininess_zero)
+        shininess_zero=shininess_zero,
+        clip_planes=sum(1 << i for i in range(MAX_CLIP_PLANES) if state.enables.get(E.GL_CLIP_PLANE0 + i)))
 
 
 def _glsl_bools(values):
@@ -168,6 +189,12 @@ def preamble(key):
         "ALPHA_FUNC": key.alpha_func,
         "FOG": key.fog,
         "POINT_SNAP": int(key.point_snap),
+        "POINT_SMOOTH": int(key.point_smooth),
+        "POINT_ATTENUATED": int(key.point_attenuated),
+        "SPRITE_UNITS": key.sprite_units,
+        "PIXELS": key.pixels,
+        "CLIP_PLANES": key.clip_planes,
+        "POLYGON_STIPPLE": int(key.polygon_stipple),
         "SHININESS_ZERO": int(key.shininess_zero),
         "LIGHTING": int(key.lights is not None),
         "ANY_OBJECT_LINEAR": int(any(1 in u.texgen for u in key.units)),
@@ -233,6 +260,7 @@ class ProgramCache:
     def __init__(self, mgl):
         self.mgl = mgl
         self.programs = {}
+        self.feedback = {}  # (ShaderKey, varyings) -> vertex-only transform-feedback program
         self.compiled = 0
         self.hits = 0
         directory = shader_dir()
@@ -253,12 +281,28 @@ class ProgramCache:
         self.compiled += 1
         return program
 
+    def vertex_feedback(self, key, varyings):
+        """The vertex stage of `key` alone, capturing `varyings` by transform feedback (glRasterPos
+        runs its point through it, as Mesa's st_RasterPos runs the vertex program)."""
+        cache_key = (key, tuple(varyings))
+        program = self.feedback.get(cache_key)
+        if program is None:
+            head = self.VERSION + preamble(key)
+            program = self.mgl.program(vertex_shader=head + self._vertex, varyings=list(varyings))
+            program.extra = {"uniforms": {name for name in program}, "key": key}
+            self.feedback[cache_key] = program
+            self.compiled += 1
+        else:
+            self.hits += 1
+        return program
+
     @property
     def stats(self):
         return {"programs": len(self.programs), "compiled": self.compiled, "hits": self.hits}
 
     def release(self):
-        for program in self.programs.values():
+        for program in (*self.programs.values(), *self.feedback.values()):
             program.release()
         self.programs.clear()
+        self.feedback.clear()
 
