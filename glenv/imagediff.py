@@ -15,6 +15,8 @@ from __future__ import annotations
 import math
 import os
 import re
+import struct
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -280,9 +282,6 @@ def png_bytes(data):
     """A PNG file's bytes for (H, W, C) uint8 or uint16, C = 1 to 4 (grey, grey+alpha, RGB,
     RGBA), every row with the Up filter. zlib and struct only: writing a frame does not wait
     for Pillow to import (glenv run's start-up)."""
-    import struct
-    import zlib
-
     h, w, c = data.shape
     depth = {np.dtype(np.uint8): 8, np.dtype(np.uint16): 16}[data.dtype]
     rows = np.ascontiguousarray(data.astype(">u2") if depth == 16 else data).view(np.uint8).reshape(h, -1)

@@ -318,7 +318,7 @@ def _program_environment(path, argv, preload=()):
 
 # what a GLUT run imports (glenv's modules and the context backend), before the program's folder
 GLUT_PRELOAD = ("glenv.gl", "glenv.glu", "glenv.glut", "glenv.context", "glenv.renderer", "glenv.imagediff",
-                "glenv.atomic", "numpy", "moderngl", "glcontext.egl", "PIL.Image", "PIL.PngImagePlugin")
+                "glenv.atomic", "numpy", "moderngl", "glcontext.egl")  # frames are PNGs without Pillow
 
 
 def execute_program(path, session, modules=None, argv=(), seed=0, preload=None):
