@@ -52,8 +52,8 @@ SCENES = {
         glBindBuffer(GL_ARRAY_BUFFER, vertices)
         glBufferData(GL_ARRAY_BUFFER, data, GL_DYNAMIC_DRAW)
         glEnableClientState(GL_VERTEX_ARRAY); glEnableClientState(GL_COLOR_ARRAY)
-        glVertexPointer(3, GL_FLOAT, 24, 0)
-        glColorPointer(3, GL_FLOAT, 24, 12)
+        glVertexPointer(3, GL_FLOAT, 24, ctypes.c_void_p(0))
+        glColorPointer(3, GL_FLOAT, 24, ctypes.c_void_p(12))
         glBufferSubData(GL_ARRAY_BUFFER, 12, 12, np.array([1, 1, 1], np.float32))  # read when drawn
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, elements)
         glBufferData(GL_ELEMENT_ARRAY_BUFFER, 8 + index.nbytes, None, GL_STATIC_DRAW)
@@ -62,6 +62,16 @@ SCENES = {
         record("size", int(glGetBufferParameteriv(GL_ELEMENT_ARRAY_BUFFER, GL_BUFFER_SIZE)))
         back = glGetBufferSubData(GL_ARRAY_BUFFER, 12, 12)
         record("back", [float(v) for v in np.frombuffer(bytes(back), np.float32)])
+    ''',
+    # plain ints as byte offsets: PyOpenGL 4.0 (and glenv) take them so; 3.1 takes an int as data
+    "int-pointer-offsets": '''
+        name = glGenBuffers(1)
+        glBindBuffer(GL_ARRAY_BUFFER, name)
+        glBufferData(GL_ARRAY_BUFFER, data, GL_STATIC_DRAW)
+        glEnableClientState(GL_VERTEX_ARRAY); glEnableClientState(GL_COLOR_ARRAY)
+        glVertexPointer(3, GL_FLOAT, 24, 0)
+        glColorPointer(3, GL_FLOAT, 24, 12)
+        glDrawArrays(GL_TRIANGLE_FAN, 0, 4)
     ''',
     # PyOpenGL's VBO helper, bound as a context manager, with `vbo + offset`
     "vbo-helper": '''
@@ -105,6 +115,9 @@ SCENES = {
 
 @pytest.mark.parametrize("scene", sorted(SCENES))
 def test_buffer_scene_matches_mesa(scene, oracle, tmp_path):
+    if scene == "int-pointer-offsets" and oracle.info["pyopengl_version"].startswith("3."):
+        pytest.skip("PyOpenGL 3.1 passes a plain int pointer as data, not as a buffer offset "
+                    "(4.0 and glenv take it as the offset; README: PyOpenGL 3.1 and 4.0)")
     comparison = oracle.compare_programs(program(SCENES[scene]), W, H)
     assert comparison.oracle.error is None, comparison.oracle.error
     assert comparison.glenv.error is None, comparison.glenv.error

@@ -89,8 +89,13 @@ SCENES = {
 
 
 @pytest.mark.parametrize("name", list(SCENES))
-def test_stipple(name):
-    check(textwrap.dedent(SCENES[name]), f"stipple-{name}")
+def test_stipple(name, oracle):
+    source = textwrap.dedent(SCENES[name])
+    if oracle.info["pyopengl_version"].startswith("3."):
+        # PyOpenGL 3.1's glGetPolygonStipple() raises inside its own converters (4.0 returns
+        # the pattern, as glenv does): under 3.1 the frames are compared without that query.
+        source = "\n".join(line for line in source.splitlines() if "glGetPolygonStipple" not in line)
+    check(source, f"stipple-{name}")
 
 
 STRIP = """
