@@ -182,14 +182,46 @@ def script_events(pairs):
     return events
 
 
-def seed_generators(seed):
-    """random.seed(seed) and numpy.random.seed(seed), as the reference runs do."""
+@contextlib.contextmanager
+def seeded_generators(seed):
+    """random.seed(seed) and numpy.random.seed(seed), as the reference runs do. numpy loads
+    numpy.random only when a program first touches it (~20 ms of start-up): where it is not
+    loaded yet it is seeded the moment it is, which leaves the program the same state."""
     random.seed(seed)
-    try:
-        import numpy
-    except ImportError:
+    if "numpy.random" in sys.modules:
+        sys.modules["numpy.random"].seed(seed)
+        yield
         return
-    numpy.random.seed(seed)
+    finder = _SeedOnImport(seed)
+    sys.meta_path.insert(0, finder)
+    try:
+        yield
+    finally:
+        if finder in sys.meta_path:
+            sys.meta_path.remove(finder)
+
+
+class _SeedOnImport:
+    """A meta-path finder that finds nothing but makes numpy.random seed itself when loaded."""
+
+    def __init__(self, seed):
+        self.seed = seed
+
+    def find_spec(self, name, path=None, target=None):
+        if name != "numpy.random":
+            return None
+        sys.meta_path.remove(self)  # once: the real finders find the module
+        spec = importlib.machinery.PathFinder.find_spec(name, path)
+        if spec is None or spec.loader is None:
+            return spec
+        load, seed = spec.loader.exec_module, self.seed
+
+        def exec_module(module):
+            load(module)
+            module.seed(seed)
+
+        spec.loader.exec_module = exec_module
+        return spec
 
 
 class RunTimeout(BaseException):
@@ -347,9 +379,8 @@ def execute_program(path, session, modules=None, argv=(), seed=0, preload=None):
         preload = GLUT_PRELOAD if modules is None else ("glenv.glut", "numpy")
     try:
         with _program_environment(path, argv, preload), mapping:
-            if seed is not None:
-                seed_generators(seed)
-            exec(code, namespace)
+            with seeded_generators(seed) if seed is not None else contextlib.nullcontext():
+                exec(code, namespace)
     finally:
         glut.session = previous
     return session

@@ -28,11 +28,23 @@ def test_glenv_run_loads_neither_other_commands_nor_pillow(tmp_path):
                            "'--size', '32x24', '-o', sys.argv[2]]); print(*sys.modules) if status == 0 else sys.exit(status)",
                            PROGRAM, out)
     assert "glenv.gl" in loaded and "glenv.runner" in loaded
-    assert not _among(loaded, HEAVY)
+    assert not _among(loaded, HEAVY + ("numpy.random",))  # seeded when a program loads it
     from glenv.imagediff import load_png
 
     frame = load_png(out)  # the built-in PNG writer's file, read back by Pillow
     assert frame.shape == (24, 32, 4) and frame[..., :3].any()
+
+
+def test_numpy_random_is_seeded_when_the_program_first_loads_it(tmp_path):
+    program = tmp_path / "draws_random.py"
+    program.write_text("import sys\nfrom numpy.random import rand\nprint(repr(rand()))\n"
+                       "from OpenGL.GLUT import *\nglutInit(sys.argv); glutCreateWindow(b'r')\n"
+                       "glutDisplayFunc(lambda: None); glutMainLoop()\n")
+    out = subprocess.run([sys.executable, "-m", "glenv.cli", "run", str(program), "--seed", "7", "-o",
+                          str(tmp_path / "r.png")], capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert out.returncode == 0, out.stderr
+    np.random.seed(7)
+    assert float(out.stdout.split()[0]) == np.random.rand()
 
 
 def test_import_glenv_gl_loads_no_gl_library_or_renderer():
