@@ -88,8 +88,8 @@ def decompose(mode, n, indexed=False):
 def pipeline_decomposition(mode, n, indexed=False):
     """(triangles, edge flags) as Mesa's draw pipeline splits the primitive, or None where that is
     the decomposition `decompose` already gives. Mesa hands QUADS, QUAD_STRIP and POLYGON to its
-    draw module whole when a pipeline stage is needed (a polygon mode other than GL_FILL, polygon
-    stipple), which splits them as draw_decompose_tmp.h does with the last vertex provoking; the
+    draw module whole when a pipeline stage is needed (renderer._needs_draw_pipeline: unfilled
+    modes, polygon stipple and offset, two-sided lighting), which splits them as draw_decompose_tmp.h does with the last vertex provoking; the
     provoking vertices stay those of `decompose`."""
     if mode == E.GL_QUADS and not indexed:
         tris, _ = _indexed_quad_triangles(n)
@@ -138,10 +138,10 @@ class Batch:
     """
 
     __slots__ = ("kind", "positions", "normals", "colors", "texcoords", "indices", "provoking", "gpu",
-                 "edges", "pipeline_split", "_pipeline_batch", "__weakref__")
+                 "edges", "pipeline_split", "_pipeline_batch", "attribs", "__weakref__")
 
     def __init__(self, kind, positions, normals, colors, texcoords, indices, provoking, edges=None,
-                 pipeline_split=None):
+                 pipeline_split=None, attribs=None):
         self.kind = kind
         self.positions = np.ascontiguousarray(positions, dtype=np.float32)
         self.normals = np.ascontiguousarray(normals, dtype=np.float32)
@@ -154,6 +154,8 @@ class Batch:
         # (triangles, edges) where Mesa's draw pipeline splits otherwise (pipeline_decomposition)
         self.pipeline_split = pipeline_split
         self._pipeline_batch = None
+        # GLSL generic vertex attributes with per-vertex values: index -> (n, 4) float32
+        self.attribs = {i: np.ascontiguousarray(a, dtype=np.float32) for i, a in (attribs or {}).items()}
         self.gpu = {}
 
     @classmethod
@@ -170,7 +172,7 @@ class Batch:
         if self._pipeline_batch is None:
             indices, edges = self.pipeline_split
             self._pipeline_batch = Batch(self.kind, self.positions, self.normals, self.colors, self.texcoords,
-                                         indices, self.provoking, edges)
+                                         indices, self.provoking, edges, attribs=self.attribs)
         return self._pipeline_batch
 
     def _pipeline_parts(self):
@@ -181,7 +183,8 @@ class Batch:
         return len(self.indices) == 0
 
     def can_merge(self, other):
-        return self.kind == other.kind and self.texcoords.shape[0] == other.texcoords.shape[0]
+        return (self.kind == other.kind and self.texcoords.shape[0] == other.texcoords.shape[0]
+                and self.attribs.keys() == other.attribs.keys())
 
     def merged(self, other):
         """One batch drawing self then other (display lists merge consecutive draws)."""
@@ -195,7 +198,8 @@ class Batch:
                      np.concatenate([self.provoking, other.provoking + offset]),
                      None if self.edges is None and other.edges is None else
                      np.concatenate([self.edge_mask(), other.edge_mask()]),
-                     _joined_splits([self, other], [0, offset]))
+                     _joined_splits([self, other], [0, offset]),
+                     {i: np.concatenate([a, other.attribs[i]]) for i, a in self.attribs.items()})
 
     @classmethod
     def concatenate(cls, batches):
@@ -213,13 +217,14 @@ class Batch:
                    np.concatenate([b.texcoords for b in batches], axis=1),
                    np.concatenate([b.indices + o for b, o in zip(batches, offsets)]),
                    np.concatenate([b.provoking + o for b, o in zip(batches, offsets)]),
-                   edges, _joined_splits(batches, offsets))
+                   edges, _joined_splits(batches, offsets),
+                   {i: np.concatenate([b.attribs[i] for b in batches]) for i in batches[0].attribs})
 
     def welded(self):
         """The same primitives with identical vertices stored once (a display list's meshes
         arrive de-indexed; welding them saves the vertex stage up to 6x on a grid mesh)."""
         n = len(self.positions)
-        if n == 0:
+        if n == 0 or self.attribs:
             return self
         rows = np.concatenate([self.positions, self.normals, self.colors,
                                self.texcoords.transpose(1, 0, 2).reshape(n, -1)], axis=1)
@@ -261,7 +266,8 @@ class Batch:
                 keep = edges[chosen]
                 kind, indices = POINTS, tris[keep][:, None]
                 prov = np.broadcast_to(provoking[:, None], keep.shape)[keep]
-            out.append(Batch(kind, self.positions, self.normals, self.colors, self.texcoords, indices, prov))
+            out.append(Batch(kind, self.positions, self.normals, self.colors, self.texcoords, indices, prov,
+                             attribs=self.attribs))
         return out
 
     def release(self):
@@ -286,7 +292,8 @@ class Immediate:
     (first vertex, value) started whenever the current value object changes.
     """
 
-    __slots__ = ("mode", "vertices", "normals", "color_runs", "texcoord_runs", "color", "texcoords")
+    __slots__ = ("mode", "vertices", "normals", "color_runs", "texcoord_runs", "color", "texcoords",
+                 "material_runs", "attrib_runs")
 
     def __init__(self, mode):
         self.mode = mode
@@ -295,6 +302,15 @@ class Immediate:
         self.color_runs = []
         self.texcoord_runs = []
         self.color = self.texcoords = None  # the value objects of the current runs
+        self.material_runs = None  # glMaterial inside: [(first vertex, (front, back))], see gl/immediate.py
+        self.attrib_runs = None  # glVertexAttrib inside glBegin/glEnd: index -> runs
+
+    def set_attrib(self, index, previous, value):
+        """glVertexAttrib(index ≥ 1) between glBegin and glEnd: `value` from the next vertex on,
+        `previous` (the current value at glBegin) before it."""
+        runs = self.attrib_runs = self.attrib_runs or {}
+        first = len(self.vertices) // 4
+        runs.setdefault(index, [(0, previous)]).append((first, value))
 
     def add(self, state, x, y, z, w):
         """One vertex with the current attributes (glVertex's slow path; gl/immediate.py inlines this)."""
@@ -316,7 +332,11 @@ class Immediate:
             raise TypeError(f"glVertex/glNormal: coordinates must be numbers ({exc})") from None
         colors = _expand_runs(self.color_runs, n, lambda value: value)
         texcoords = _expand_runs(self.texcoord_runs, n, lambda value: value[:units])
-        return Batch.from_primitive(self.mode, positions, normals, colors, texcoords.transpose(1, 0, 2))
+        batch = Batch.from_primitive(self.mode, positions, normals, colors, texcoords.transpose(1, 0, 2))
+        if self.attrib_runs:
+            batch.attribs = {i: np.ascontiguousarray(_expand_runs(runs, n, lambda value: value), dtype=np.float32)
+                             for i, runs in self.attrib_runs.items()}
+        return batch
 
 
 def _expand_runs(runs, n, pick):

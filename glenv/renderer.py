@@ -14,6 +14,7 @@ import numpy as np
 
 from . import enums as E
 from .geometry import LINES, POINTS, TRIANGLES, Batch
+from .glsl.draw import draw as glsl_draw, raster_position as glsl_raster_position
 from .matrix import safe_inverse
 from .shadergen import ProgramCache, key_of
 from .state import MAX_TEXTURE_UNITS
@@ -50,6 +51,8 @@ class GpuBatch:
             self.index = None if identity else mgl.buffer(indices.astype(np.int32).tobytes())
         for unit in range(batch.texcoords.shape[0]):
             self.sources[f"a_texcoord{unit}"] = functools.partial(texcoord, unit)
+        for index, values in batch.attribs.items():  # GLSL generic attributes, fed by glenv.glsl.draw
+            self.sources[f"g{index}"] = (lambda v: (lambda: v[order]))(values) if flat else (lambda v: lambda: v)(values)
         self.buffers = {}
         self.count = batch.indices.size
         self.vaos = {}
@@ -62,14 +65,18 @@ class GpuBatch:
             entry = self.buffers[name] = (self.mgl.buffer(array.tobytes()), array.shape[1])
         return entry
 
-    def vao(self, program):
-        vao = self.vaos.get(program.glo)
+    def vao(self, program, feeds=None):
+        """`feeds`: attribute name -> source name where they differ (a GLSL program's generic attributes)."""
+        key = program.glo if feeds is None else (program.glo, tuple(feeds.items()))
+        vao = self.vaos.get(key)
         if vao is None:
             used = program.extra["uniforms"]
-            content = [(*self._buffer(name), name) for name in self.sources if name in used]
+            if feeds is None:
+                feeds = {name: name for name in self.sources if name in used}
+            content = [(*self._buffer(source), name) for name, source in feeds.items()]
             content = [(buffer, f"{size}f", name) for buffer, size, name in content]
             vao = self.mgl.vertex_array(program, content, index_buffer=self.index, index_element_size=4)
-            self.vaos[program.glo] = vao
+            self.vaos[key] = vao
         return vao
 
     def release(self):
@@ -172,7 +179,85 @@ def _stippled_lines(state, batch):
         np.zeros((0, 3 * len(sources), 4))
     triples = np.arange(3 * len(sources), dtype=np.int32).reshape(-1, 3)
     return Batch(LINES, runs(batch.positions), runs(batch.normals), runs(batch.colors), texcoords,
-                 triples[:, :2], triples[:, 2])
+                 triples[:, :2], triples[:, 2], attribs={i: runs(v) for i, v in batch.attribs.items()})
+
+
+def _smooth_line_quads(state, batch):
+    """Per line of a LINES batch, Mesa's aaline quad (draw_pipe_aaline.c) as two triangles,
+    de-indexed: the endpoints' attributes (the provoking vertex's under GL_FLAT, as its
+    flatshade stage copies them), the corners in clip coordinates, and the coverage attribute.
+    The quad reaches 0.5 pixel past each end and half_width to each side (1 for lines up to 1
+    wide, else width / 2 + 0.5)."""
+    segments = batch.indices
+    clip = batch.positions.astype(np.float64) @ (state.projection.top @ state.modelview.top).T
+    a, b = segments[:, 0], segments[:, 1]
+    keep = (clip[a, 3] > 0.0) & (clip[b, 3] > 0.0)  # (a line through the eye plane is dropped)
+    a, b, provoking = a[keep], b[keep], batch.provoking[keep]
+    if not len(a):
+        return None
+    x, y, width, height = state.viewport
+    scale, offset = 0.5 * np.array([width, height], np.float64), np.array([x, y], np.float64)
+    window = clip[:, :2] / clip[:, 3:4] * scale + offset + scale
+    delta = window[b] - window[a]
+    length = np.hypot(delta[:, 0], delta[:, 1])
+    safe = np.where(length > 0.0, length, 1.0)
+    c, s = delta[:, 0] / safe, delta[:, 1] / safe
+    half_width = 1.0 if state.line_width <= 1.0 else 0.5 * state.line_width + 0.5
+    half_length = 0.5 * length + 0.5
+    ends = (a, a, b, b)
+    along = (-0.5, -0.5, 0.5, 0.5)
+    across = (half_width, -half_width, half_width, -half_width)
+    corners, coverage = [], []
+    for end, t_l, t_w in zip(ends, along, across):
+        corner = window[end] + np.stack([t_l * c - t_w * s, t_l * s + t_w * c], axis=1)
+        ndc = (corner - offset - scale) / scale
+        w = clip[end, 3:4]
+        corners.append(np.column_stack([ndc * w, clip[end, 2], w[:, 0]]))
+        coverage.append(np.column_stack([np.full(len(a), -t_w), np.full(len(a), half_width),
+                                         np.sign(t_l) * half_length, half_length]))
+    order = (2, 1, 0, 3, 1, 2)  # the stage's triangles (v2, v1, v0), (v3, v1, v2)
+    flat = state.shade_model == E.GL_FLAT
+    source = [provoking if flat else ends[k] for k in order]
+
+    def per_corner(values):
+        return np.stack([values[index] for index in source], axis=1).reshape(-1, values.shape[-1])
+
+    inputs = {
+        "a_position": np.stack([batch.positions[ends[k]] for k in order], axis=1).reshape(-1, 4),
+        "a_normal": per_corner(batch.normals), "a_color": per_corner(batch.colors),
+        "a_lit_position": per_corner(batch.positions), "a_lit_normal": per_corner(batch.normals),
+        "a_clip_position": np.stack([corners[k] for k in order], axis=1).reshape(-1, 4),
+        "a_aaline": np.stack([coverage[k] for k in order], axis=1).reshape(-1, 4),
+    }
+    for unit in range(batch.texcoords.shape[0]):
+        inputs[f"a_texcoord{unit}"] = per_corner(batch.texcoords[unit])
+    return inputs
+
+
+def _needs_draw_pipeline(state):
+    """Whether Mesa sends this state's triangles through its draw module's pipeline stages
+    (draw_need_pipeline: polygon stipple, unfilled modes, polygon offset, two-sided lighting),
+    which splits quads, quad strips and polygons along other diagonals (geometry.pipeline_decomposition)."""
+    enabled = state.enables.get
+    return bool(enabled(E.GL_POLYGON_STIPPLE) or state.polygon_mode != (E.GL_FILL, E.GL_FILL)
+                or enabled(E.GL_POLYGON_OFFSET_FILL) or enabled(E.GL_POLYGON_OFFSET_LINE)
+                or enabled(E.GL_POLYGON_OFFSET_POINT)
+                or (enabled(E.GL_LIGHTING) and state.light_model_two_side))
+
+
+def _clips(state, batch):
+    """Whether a vertex of `batch` lies outside the view volume or an enabled user clip plane:
+    Mesa's draw module then runs the whole primitive through its clipping pipeline, which
+    splits quads and polygons as the pipeline stages do (seen on llvmpipe: one vertex past
+    x = w is enough; there is no guard band). A vertex on a boundary within float32 rounding
+    (a full-window quad) counts as inside, as it does there in the scenes tested."""
+    positions = batch.positions.astype(np.float64)
+    eye = positions @ np.asarray(state.modelview.top, np.float64).T
+    clip = eye @ np.asarray(state.projection.top, np.float64).T
+    if (np.abs(clip[:, :3]) > clip[:, 3:4] * (1.0 + 1e-6)).any():
+        return True
+    return any(state.enables.get(E.GL_CLIP_PLANE0 + i) and bool((eye @ np.asarray(plane) < 0.0).any())
+               for i, plane in enumerate(state.clip_planes))
 
 
 def _raster_point_size(state):
@@ -255,10 +340,10 @@ class Renderer:
     def draw(self, state, batch):
         if batch.empty:
             return
-        if batch.kind == TRIANGLES and state.polygon_mode != (E.GL_FILL, E.GL_FILL):
-            # core GL has one polygon mode for both faces and no edge flags: decompose here,
-            # splitting quads and polygons as Mesa's draw pipeline does in this case
+        if batch.pipeline_split is not None and (_needs_draw_pipeline(state) or _clips(state, batch)):
             batch = batch.split_for_pipeline()
+        if batch.kind == TRIANGLES and state.polygon_mode != (E.GL_FILL, E.GL_FILL):
+            # core GL has one polygon mode for both faces and no edge flags: decompose here
             for part in batch.unfilled(self._polygon_modes(state, batch)):
                 self._draw(state, part)
                 part.release()
@@ -281,34 +366,58 @@ class Renderer:
 
     def _draw(self, state, batch):
         self.context.check_usable()
+        if batch.kind == LINES and state.enables.get(E.GL_LINE_STIPPLE):
+            batch = _stippled_lines(state, batch)
+        if state.program:
+            program = self.context.glsl_objects.objects.get(state.program)
+            if program is not None and program.sources:  # an empty linked program is fixed function
+                glsl_draw(self, state, batch, program)
+                self._release_stippled(state, batch)
+                return
         textures = self.context.textures
         key = key_of(state, textures, self.context.texgen)
         if batch.kind == POINTS:
             key = self._point_key(state, key)
-        elif batch.kind == LINES and state.enables.get(E.GL_LINE_STIPPLE):
-            batch = _stippled_lines(state, batch)
+        elif batch.kind == LINES and state.enables.get(E.GL_LINE_SMOOTH):
+            self._draw_smooth_lines(state, replace(key, line_smooth=True), batch)
+            self._release_stippled(state, batch)
+            return
         elif batch.kind == TRIANGLES and state.enables.get(E.GL_POLYGON_STIPPLE):
             key = replace(key, polygon_stipple=True)
-            batch = batch.split_for_pipeline()  # stipple is a draw-pipeline stage on Mesa
         if key.units:
             key = self._affine_key(key, batch)
         program = self.programs.get(key)
         self.apply_draw_state(state)
         self._apply_clip_planes(key.clip_planes)
         self._set_uniforms(state, key, program)
+        self._bind_units(state, key)
+        # GL_POINTS are their own provoking vertices; points from glPolygonMode(GL_POINT) take
+        # their polygon's (Mesa's unfilled stage runs after flat shading)
+        gpu = self._gpu(batch, state.shade_model == E.GL_FLAT)
+        gpu.vao(program).render(_MODES[batch.kind], vertices=gpu.count)
+        self.draw_calls += 1
+        self._release_stippled(state, batch)
+
+    @staticmethod
+    def _release_stippled(state, batch):
+        if state.enables.get(E.GL_LINE_STIPPLE) and batch.kind == LINES:  # runs cut for this transform only
+            batch.release()
+
+    def _bind_units(self, state, key):
+        textures = self.context.textures
         for index, unit in enumerate(key.units):
             if unit.target:
                 textures.resolve(unit.target, state.units[index].bindings[unit.target]).bind(index)
-        # GL_POINTS are their own provoking vertices; points from glPolygonMode(GL_POINT) take
-        # their polygon's (Mesa's unfilled stage runs after flat shading)
-        flat = state.shade_model == E.GL_FLAT
+
+    @staticmethod
+    def mode_of(batch):
+        return _MODES[batch.kind]
+
+    def _gpu(self, batch, flat):
         gpu = batch.gpu.get(flat)
         if gpu is None:
             gpu = batch.gpu[flat] = GpuBatch(self.mgl, batch, flat)
-        gpu.vao(program).render(_MODES[batch.kind], vertices=gpu.count)
-        self.draw_calls += 1
-        if state.enables.get(E.GL_LINE_STIPPLE) and batch.kind == LINES:  # runs cut for this transform only
-            batch.release()
+        return gpu
 
     def _point_key(self, state, key):
         """`key` for a point draw: legacy snapped squares, Mesa's smooth discs or sprites, and
@@ -332,6 +441,33 @@ class Renderer:
         """GL_CLIP_DISTANCEi on for the planes the program writes (and off for the others)."""
         self._apply("clip_planes", mask,
                     lambda m: [self._enable(E.GL_CLIP_DISTANCE0 + i, m >> i & 1) for i in range(8)])
+
+    def _draw_smooth_lines(self, state, key, batch):
+        """GL_LINE_SMOOTH as Mesa's aaline stage draws it: each line a quad of triangles with a
+        coverage attribute, culling off (draw_get_rasterizer_no_cull)."""
+        program = self.programs.get(key)
+        self.apply_draw_state(state)
+        self._apply_clip_planes(key.clip_planes)
+        self._enable(E.GL_CULL_FACE, False)
+        self.applied.pop("cull", None)
+        self._set_uniforms(state, key, program)
+        textures = self.context.textures
+        for index, unit in enumerate(key.units):
+            if unit.target:
+                textures.resolve(unit.target, state.units[index].bindings[unit.target]).bind(index)
+        inputs = _smooth_line_quads(state, batch)
+        if inputs is None:
+            return
+        used = program.extra["uniforms"]
+        buffers = [(self.mgl.buffer(np.ascontiguousarray(value, _F32).tobytes()), f"{value.shape[1]}f", name)
+                   for name, value in inputs.items() if name in used]
+        vao = self.mgl.vertex_array(program, buffers)
+        try:
+            vao.render(moderngl.TRIANGLES, vertices=len(inputs["a_position"]))
+            self.draw_calls += 1
+        finally:
+            for item in (vao, *(buffer for buffer, _, _ in buffers)):
+                item.release()
 
     def _affine_key(self, key, batch):
         """`key` with `affine` set on the units whose q is exactly 1 at every vertex of `batch`
@@ -450,6 +586,11 @@ class Renderer:
         it through the vertex program: (clip coordinates, lit front colour, per unit the texcoords
         after texgen and the texture matrix, the raster distance)."""
         self.context.check_usable()
+        program = self.context.glsl_objects.objects.get(state.program) if state.program else None
+        if program is not None and "vertex" in program.sources:
+            clip, color, texcoords = glsl_raster_position(self, state, position, program)
+            eye = np.asarray(state.modelview.top, np.float64) @ np.asarray(position, np.float64)
+            return clip, color, texcoords, float(np.linalg.norm(eye[:3]))
         key = key_of(state, self.context.textures, "vertex")
         key = replace(key, flat_lit=False, fragment_lighting=False, point_snap=False,
                       units=tuple(replace(unit, fragment=False, affine=False) for unit in key.units))
@@ -490,7 +631,7 @@ class Renderer:
         key = key_of(state, textures, self.context.texgen)
         key = replace(key, lights=None, local_viewer=False, two_side=False, color_material=0,
                       color_material_sides=0, normal_mode=0, flat_lit=False, fragment_lighting=False,
-                      point_snap=False, shininess_zero=False, pixels=kind, clip_planes=0,
+                      point_snap=False, shininess_zero=False, pixels=kind, clip_planes=0, fog_coord=False,
                       units=tuple(replace(unit, texgen=(0, 0, 0, 0), fragment=False, texture_matrix=False,
                                           affine=False) for unit in key.units))
         program = self.programs.get(key)

@@ -9,7 +9,7 @@ import pathlib
 from dataclasses import dataclass
 
 from . import enums as E
-from .state import COMBINE_ORDER, GLENV_TEXGEN_HINT, MAX_CLIP_PLANES, MAX_TEXTURE_UNITS, combine_state
+from .state import COMBINE_ORDER, FOG_COORD_SLOT, GLENV_TEXGEN_HINT, MAX_CLIP_PLANES, MAX_TEXTURE_UNITS, combine_state
 
 TEXGEN_CODES = {E.GL_OBJECT_LINEAR: 1, E.GL_EYE_LINEAR: 2, E.GL_SPHERE_MAP: 3, E.GL_REFLECTION_MAP: 4,
                 E.GL_NORMAL_MAP: 5}
@@ -60,11 +60,13 @@ class ShaderKey:
     fog: int = 0
     point_snap: bool = False  # drawing points: centre them as legacy (non-sprite) GL points
     point_smooth: bool = False  # GL_POINT_SMOOTH points: Mesa's aapoint discs
+    line_smooth: bool = False  # GL_LINE_SMOOTH lines: Mesa's aaline quads (made by the renderer)
     point_attenuated: bool = False  # glPointParameter distance attenuation: a size per vertex
     sprite_units: int = 0  # GL_POINT_SPRITE: bit i when unit i's coordinates are replaced
     shininess_zero: bool = False  # Mesa's material_shininess_is_zero: the degenerate specular term
     polygon_stipple: bool = False  # a stippled polygon draw (set by the renderer for TRIANGLES batches)
     clip_planes: int = 0  # bit i: GL_CLIP_PLANEi is enabled (gl_ClipDistance[i] is written)
+    fog_coord: bool = False  # fog from the vertices' glFogCoord (GL_FOG_COORD_SRC = GL_FOG_COORD)
     pixels: int = 0  # a pixel rectangle: PIXELS_IMAGE (glDrawPixels/glCopyPixels) or PIXELS_BITMAP
 
     @property
@@ -87,11 +89,13 @@ class ShaderKey:
                 parts.append(f"unit{index}:{_SAMPLERS[unit.target]}/{unit.env_mode:#x}/texgen={gen}"
                              + ("/fragment" if unit.fragment else ""))
         if self.fog:
-            parts.append(f"fog={self.fog:#x}")
+            parts.append(f"fog={self.fog:#x}" + ("/coord" if self.fog_coord else ""))
         if self.alpha_func:
             parts.append(f"alpha={self.alpha_func:#x}")
         if self.polygon_stipple:
             parts.append("polygon-stipple")
+        if self.line_smooth:
+            parts.append("smooth-lines")
         if self.point_smooth or self.point_attenuated or self.sprite_units:
             parts.append("points:" + "/".join(name for name, on in (
                 ("smooth", self.point_smooth), ("attenuated", self.point_attenuated),
@@ -168,7 +172,11 @@ def key_of(state, textures, default_texgen="vertex"):
         fragment_lighting=lights is not None and per_fragment and state.shade_model != E.GL_FLAT,
         units=units, alpha_func=alpha_func, fog=state.fog_mode if state.enables.get(E.GL_FOG) else 0,
         shininess_zero=shininess_zero,
+        fog_coord=bool(state.enables.get(E.GL_FOG)) and state.fog_coord_source == E.GL_FOG_COORD,
         clip_planes=sum(1 << i for i in range(MAX_CLIP_PLANES) if state.enables.get(E.GL_CLIP_PLANE0 + i)))
+
+
+assert FOG_COORD_SLOT == 8, "ff.vert reads the fog coordinate as a_texcoord8"
 
 
 def _glsl_bools(values):
@@ -190,9 +198,11 @@ def preamble(key):
         "FOG": key.fog,
         "POINT_SNAP": int(key.point_snap),
         "POINT_SMOOTH": int(key.point_smooth),
+        "LINE_SMOOTH": int(key.line_smooth),
         "POINT_ATTENUATED": int(key.point_attenuated),
         "SPRITE_UNITS": key.sprite_units,
         "PIXELS": key.pixels,
+        "FOG_COORD": int(key.fog_coord),
         "CLIP_PLANES": key.clip_planes,
         "POLYGON_STIPPLE": int(key.polygon_stipple),
         "SHININESS_ZERO": int(key.shininess_zero),
@@ -261,6 +271,7 @@ class ProgramCache:
         self.mgl = mgl
         self.programs = {}
         self.feedback = {}  # (ShaderKey, varyings) -> vertex-only transform-feedback program
+        self.glsl = {}  # glenv.glsl: (user sources, StageKey, fixed ShaderKey) -> moderngl.Program
         self.compiled = 0
         self.hits = 0
         directory = shader_dir()
@@ -301,8 +312,9 @@ class ProgramCache:
         return {"programs": len(self.programs), "compiled": self.compiled, "hits": self.hits}
 
     def release(self):
-        for program in (*self.programs.values(), *self.feedback.values()):
+        for program in (*self.programs.values(), *self.feedback.values(), *self.glsl.values()):
             program.release()
         self.programs.clear()
         self.feedback.clear()
+        self.glsl.clear()
 

@@ -4,7 +4,7 @@ import numpy as np
 from .. import enums as E
 from .. import matrix as M
 from ..context import current
-from ..state import (PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS, CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_CLIENT_ATTRIB_DEPTH, MAX_LIGHTS,
+from ..state import (FOG_COORD_SLOT, PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS, CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_CLIENT_ATTRIB_DEPTH, MAX_LIGHTS,
                      MAX_LIST_NESTING, MAX_TEXTURE_UNITS, UNIT_CAPS)
 from ._entry import _entry, _entry_zero, _enum, _fail, _output, _outside_begin
 from .arrays import _TYPES
@@ -39,7 +39,7 @@ def glGetError():
 
 _STRINGS = {E.GL_VENDOR: b"glenv", E.GL_RENDERER: None, E.GL_VERSION: b"%d.%d glenv" % VERSION,
             E.GL_EXTENSIONS: extension_string(),  # exactly what OpenGL.GL.ARB/EXT/SGIS emulate
-            E.GL_SHADING_LANGUAGE_VERSION: b"1.10"}
+            E.GL_SHADING_LANGUAGE_VERSION: b"1.30"}  # glenv.glsl translates 1.10, 1.20 and 1.30
 
 
 @_entry
@@ -71,6 +71,8 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_CURRENT_COLOR: lambda ctx, state: state.color,
     E.GL_CURRENT_NORMAL: lambda ctx, state: state.normal,
     E.GL_CURRENT_TEXTURE_COORDS: lambda ctx, state: state.texcoords[state.active_texture],
+    E.GL_CURRENT_FOG_COORD: lambda ctx, state: state.texcoords[FOG_COORD_SLOT][:1],
+    E.GL_FOG_COORD_SRC: lambda ctx, state: (state.fog_coord_source,),
     E.GL_COLOR_CLEAR_VALUE: lambda ctx, state: state.clear_color,
     E.GL_DEPTH_CLEAR_VALUE: lambda ctx, state: (state.clear_depth,),
     E.GL_STENCIL_CLEAR_VALUE: lambda ctx, state: (state.clear_stencil,),
@@ -131,6 +133,10 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_MAX_ELEMENTS_VERTICES: lambda ctx, state: (3000,),
     E.GL_MAX_ELEMENTS_INDICES: lambda ctx, state: (3000,),
     E.GL_MAX_EVAL_ORDER: lambda ctx, state: (30,),
+    E.GL_MAP1_GRID_DOMAIN: lambda ctx, state: state.map_grid1[1:],
+    E.GL_MAP1_GRID_SEGMENTS: lambda ctx, state: state.map_grid1[:1],
+    E.GL_MAP2_GRID_DOMAIN: lambda ctx, state: state.map_grid2[1:3] + state.map_grid2[4:],
+    E.GL_MAP2_GRID_SEGMENTS: lambda ctx, state: (state.map_grid2[0], state.map_grid2[3]),
     E.GL_MAX_PIXEL_MAP_TABLE: lambda ctx, state: (256,),
     E.GL_LINE_STIPPLE_REPEAT: lambda ctx, state: state.line_stipple[:1],
     E.GL_POINT_SIZE_MIN: lambda ctx, state: (state.point_size_min,),
@@ -148,14 +154,17 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_ALIASED_POINT_SIZE_RANGE: lambda ctx, state: (1.0, 255.0),
     E.GL_ALIASED_LINE_WIDTH_RANGE: lambda ctx, state: (1.0, 255.0),
     E.GL_RED_BITS: lambda ctx, state: (8,), E.GL_GREEN_BITS: lambda ctx, state: (8,), E.GL_BLUE_BITS: lambda ctx, state: (8,),
-    E.GL_ALPHA_BITS: lambda ctx, state: (8,), E.GL_DEPTH_BITS: lambda ctx, state: (24,), E.GL_STENCIL_BITS: lambda ctx, state: (8,),
+    E.GL_ALPHA_BITS: lambda ctx, state: (ctx.alpha_bits,), E.GL_DEPTH_BITS: lambda ctx, state: (ctx.depth_bits,),
+    E.GL_STENCIL_BITS: lambda ctx, state: (ctx.stencil_bits,),  # the window's buffers (Context options)
     # found answering INVALID_ENUM where Mesa answers (tests/test_fuzz_errors.py's state read-back)
     E.GL_POLYGON_OFFSET_FACTOR: lambda ctx, state: (state.polygon_offset[0],),
     E.GL_POLYGON_OFFSET_UNITS: lambda ctx, state: (state.polygon_offset[1],),
     E.GL_MAX_TEXTURE_COORDS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
+    E.GL_CURRENT_PROGRAM: lambda ctx, state: (state.program,),
+    E.GL_MAX_VERTEX_ATTRIBS: lambda ctx, state: (16,),
     E.GL_MAX_TEXTURE_IMAGE_UNITS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
     E.GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: lambda ctx, state: (MAX_TEXTURE_UNITS,),
-    E.GL_RGBA_MODE: lambda ctx, state: (1,), E.GL_INDEX_MODE: lambda ctx, state: (0,), E.GL_DOUBLEBUFFER: lambda ctx, state: (0,),
+    E.GL_RGBA_MODE: lambda ctx, state: (1,), E.GL_INDEX_MODE: lambda ctx, state: (0,), E.GL_DOUBLEBUFFER: lambda ctx, state: (int(ctx.double_buffer),),
     E.GL_CURRENT_RASTER_POSITION: lambda ctx, state: state.raster.window + (state.raster.clip_w,),
     E.GL_CURRENT_RASTER_POSITION_VALID: lambda ctx, state: (int(state.raster.valid),),
     E.GL_CURRENT_RASTER_COLOR: lambda ctx, state: state.raster.color,

@@ -1,4 +1,5 @@
-"""GLU in PyOpenGL's spelling: projection helpers and quadrics.
+"""GLU in PyOpenGL's spelling: projection helpers, quadrics, the tessellator (glenv.glu.tess), NURBS
+(glenv.glu.nurbs).
 
 `from glenv.glu import *` works like `from OpenGL.GLU import *`.
 
@@ -21,8 +22,8 @@ import math as _math
 
 import numpy as _np
 
-from . import enums as _enums
-from .enums import (GLU_ERROR, GLU_FILL, GLU_FLAT, GLU_INSIDE, GLU_INVALID_ENUM, GLU_INVALID_VALUE,
+from .. import enums as _enums
+from ..enums import (GLU_ERROR, GLU_FILL, GLU_FLAT, GLU_INSIDE, GLU_INVALID_ENUM, GLU_INVALID_VALUE,
                     GLU_LINE, GLU_NONE, GLU_OUTSIDE, GLU_POINT, GLU_SILHOUETTE, GLU_SMOOTH)
 
 # All the GLU_ constants, as OpenGL.GLU exports them (and no GL_ ones, as there).
@@ -35,7 +36,7 @@ _gl = None
 def _GL():
     global _gl
     if _gl is None:
-        from . import gl as _glmod
+        from .. import gl as _glmod
 
         _gl = _glmod
     return _gl
@@ -743,20 +744,31 @@ def gluSphere(quad, radius, slices, stacks):
 # Mipmaps and image scaling: ported from libGLU's mipmap.c in glenv.mipmaps, which loads on
 # the first call (a program that never builds mipmaps does not wait for it at start-up).
 def gluBuild1DMipmaps(target, internalFormat, width, format, type, data):
-    from . import mipmaps
+    from .. import mipmaps
     return mipmaps.gluBuild1DMipmaps(target, internalFormat, width, format, type, data)
 
 
 def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data):
-    from . import mipmaps
+    from .. import mipmaps
     return mipmaps.gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data)
 
 
 def gluScaleImage(format, widthin, heightin, typein, datain, widthout, heightout, typeout, dataout=None):
-    from . import mipmaps
+    from .. import mipmaps
     return mipmaps.gluScaleImage(format, widthin, heightin, typein, datain, widthout, heightout, typeout, dataout)
 
 
 for _name in ("gluBuild1DMipmaps", "gluBuild2DMipmaps", "gluScaleImage"):
     globals()[_name].__doc__ = f"libGLU's {_name} (glenv.mipmaps.{_name})."
 del _name
+
+# ---------------------------------------------------------------------------------------
+# The polygon tessellator: ported from libGLU's libtess in glenv.glu.tess
+from .tess import *  # noqa: E402,F401,F403
+
+# ---------------------------------------------------------------------------------------
+# NURBS (glenv.glu.nurbs), drawn through the same GL module as the quadrics
+from . import nurbs as _nurbs  # noqa: E402
+from .nurbs import *  # noqa: E402,F401,F403
+
+_nurbs._gl_getter = _GL
