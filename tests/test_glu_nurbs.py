@@ -253,7 +253,9 @@ def draw():
         gluNurbsProperty(nurb, prop, value)
     for prop in (GLU_SAMPLING_TOLERANCE, GLU_DISPLAY_MODE, GLU_SAMPLING_METHOD, GLU_U_STEP, GLU_V_STEP, GLU_CULLING,
                  GLU_PARAMETRIC_TOLERANCE, GLU_AUTO_LOAD_MATRIX, GLU_NURBS_MODE):
-        props.append((prop, float(gluGetNurbsProperty(nurb, prop))))
+        value = np.zeros(1, np.float32)  # PyOpenGL 3.1 needs the output argument; 4.0 also returns it
+        gluGetNurbsProperty(nurb, prop, value)
+        props.append((prop, float(value[0])))
     gluEndCurve(nurb)        # without gluBeginCurve
     gluEndSurface(nurb)      # without gluBeginSurface
     record("properties and errors", [list(p) for p in props])
