@@ -125,11 +125,13 @@ def _lighting_fingerprint(state):
 def _stippled_lines(state, batch):
     """The "on" runs of a stippled LINES batch as lines of their own, split as Mesa's stipple
     stage (draw_pipe_stipple.c) splits them: the counter steps once per pixel along the major
-    axis (ceil(length) per segment), continues along a strip or loop (a segment that starts
-    where the previous one ended) and restarts at every other segment; pixel k is on when bit
+    axis, or along the line itself for GL_LINE_SMOOTH (ceil(length) per segment), continues
+    along a strip or loop (a segment that starts where the previous one ended) and restarts at
+    every other segment; pixel k is on when bit
     (counter / factor) mod 16 of the pattern is set. Runs are cut in window space; attributes
     are interpolated at the matching point of the object-space segment."""
     factor, pattern = state.line_stipple
+    smooth = bool(state.enables.get(E.GL_LINE_SMOOTH))
     segments = batch.indices
     # Window coordinates in float32 the way Mesa gets them (float32 matrices multiplied in
     # float32, the vertex transform as a chain of multiply-adds, then the viewport): a length
@@ -148,7 +150,12 @@ def _stippled_lines(state, batch):
     for k, (a, b) in enumerate(segments):
         if k == 0 or a != segments[k - 1, 1]:
             counter = 0
-        length = float(np.abs(window[b] - window[a]).max()) if w[a] > 0.0 and w[b] > 0.0 else 0.0
+        if not (w[a] > 0.0 and w[b] > 0.0):
+            length = 0.0
+        elif smooth:  # the stage measures smooth lines' length as Euclidean, others' by the major axis
+            length = float(np.hypot(*(window[b] - window[a])))
+        else:
+            length = float(np.abs(window[b] - window[a]).max())
         steps = int(math.ceil(length)) if math.isfinite(length) else 0
         on = (pattern >> (((counter + np.arange(steps)) // factor) & 15)) & 1
         counter += steps
@@ -245,7 +252,7 @@ def _needs_draw_pipeline(state):
                 or (enabled(E.GL_LIGHTING) and state.light_model_two_side))
 
 
-def _clips(state, batch):
+def _clips(state, batch):  # Renderer._clips caches it per batch and transform
     """Whether a vertex of `batch` lies outside the view volume or an enabled user clip plane:
     Mesa's draw module then runs the whole primitive through its clipping pipeline, which
     splits quads and polygons as the pipeline stages do (seen on llvmpipe: one vertex past
@@ -281,9 +288,10 @@ class Renderer:
         self.programs = ProgramCache(self.mgl)
         self.applied = {}
         self.draw_calls = 0
-        self._point_keys = {}  # ShaderKey -> the same key with point_snap
+        self._point_keys = {}  # (ShaderKey, sprite, smooth, attenuated, sprite units) -> the point key
         self._affine_keys = {}  # (ShaderKey, the batch's q-is-1 per unit) -> the key with `affine` set
         self._q_ones = weakref.WeakKeyDictionary()  # Batch -> per unit: is q 1 at every vertex
+        self._clip_tests = weakref.WeakKeyDictionary()  # Batch -> (modelview, projection, planes, clips)
         # moderngl turns these on at start; GL starts with them off
         self.raw.glDisable(E.GL_PROGRAM_POINT_SIZE)
         self.raw.glDisable(E.GL_TEXTURE_CUBE_MAP_SEAMLESS)
@@ -340,7 +348,11 @@ class Renderer:
     def draw(self, state, batch):
         if batch.empty:
             return
-        if batch.pipeline_split is not None and (_needs_draw_pipeline(state) or _clips(state, batch)):
+        sink = self.context.render_sink
+        if sink is not None:  # GL_SELECT / GL_FEEDBACK (glRenderMode): primitives become hits or tokens
+            sink.draw(state, batch)
+            return
+        if batch.pipeline_split is not None and (_needs_draw_pipeline(state) or self._clips(state, batch)):
             batch = batch.split_for_pipeline()
         if batch.kind == TRIANGLES and state.polygon_mode != (E.GL_FILL, E.GL_FILL):
             # core GL has one polygon mode for both faces and no edge flags: decompose here
@@ -418,6 +430,17 @@ class Renderer:
         if gpu is None:
             gpu = batch.gpu[flat] = GpuBatch(self.mgl, batch, flat)
         return gpu
+
+    def _clips(self, state, batch):
+        """_clips, remembered per batch for the matrices (replaced, never changed in place) and
+        clip planes it was computed under: a display list replayed unchanged pays once."""
+        planes = tuple(plane for i, plane in enumerate(state.clip_planes) if state.enables.get(E.GL_CLIP_PLANE0 + i))
+        seen = self._clip_tests.get(batch)
+        if seen is not None and seen[0] is state.modelview.top and seen[1] is state.projection.top and seen[2] == planes:
+            return seen[3]
+        result = _clips(state, batch)
+        self._clip_tests[batch] = (state.modelview.top, state.projection.top, planes, result)
+        return result
 
     def _point_key(self, state, key):
         """`key` for a point draw: legacy snapped squares, Mesa's smooth discs or sprites, and
@@ -581,46 +604,68 @@ class Renderer:
         u.set("u_material_shininess", [m.shininess for m in materials])
 
     # -- pixel rectangles ---------------------------------------------------------------
+    def vertex_outputs(self, state, positions, normals, colors, texcoords, untextured_matrix=True):
+        """Vertices through this state's own vertex stage by transform feedback of ff.vert, as
+        Mesa's st_RasterPos and its select/feedback draw module run the vertex program: per vertex
+        (n rows) the clip coordinates, the lit front colour, the back colour (two-sided lighting,
+        else None) and per unit the texcoords after texgen and the texture matrix. A unit without
+        a texture has no texgen; `untextured_matrix` says whether its texture matrix still applies
+        (glRasterPos: yes, rastpos.c; the vertex program of select/feedback: no, texcoords as given)."""
+        self.context.check_usable()
+        key = key_of(state, self.context.textures, "vertex")
+        key = replace(key, flat_lit=False, fragment_lighting=False, point_snap=False,
+                      units=tuple(replace(unit, fragment=False, affine=False) for unit in key.units))
+        varyings = ["gl_Position", "v_color"] + (["v_back_color"] if key.two_side else []) + \
+            [f"v_texcoord{i}" for i in range(len(key.units))]
+        program = self.programs.vertex_feedback(key, varyings)
+        self._set_uniforms(state, key, program)
+        n = len(positions)
+        inputs = {"a_position": positions, "a_normal": normals, "a_color": colors,
+                  **{f"a_texcoord{i}": texcoords[i] for i in range(len(key.units))}}
+        buffers = []
+        for name, value in inputs.items():
+            if name in program.extra["uniforms"]:
+                value = np.ascontiguousarray(np.broadcast_to(np.asarray(value, _F32), (n, np.shape(value)[-1])))
+                buffers.append((self.mgl.buffer(value.tobytes()), f"{value.shape[1]}f", name))
+        vao = self.mgl.vertex_array(program, buffers)
+        width = 4 * (len(varyings))
+        out = self.mgl.buffer(reserve=4 * width * n)
+        try:
+            vao.transform(out, moderngl.POINTS, vertices=n)
+            data = np.frombuffer(out.read(), _F32).astype(np.float64).reshape(n, width)
+        finally:
+            for item in (vao, out, *(buffer for buffer, _, _ in buffers)):
+                item.release()
+        clip, color = data[:, 0:4], data[:, 4:8]
+        back = data[:, 8:12] if key.two_side else None
+        first = 12 if key.two_side else 8
+        units = []
+        for unit in range(MAX_TEXTURE_UNITS):
+            if unit < len(key.units) and key.units[unit].target:
+                units.append(data[:, first + 4 * unit:first + 4 * unit + 4])
+            else:  # no texture here, so no texgen code
+                matrix = np.asarray(state.texture_matrices[unit].top, np.float64) if untextured_matrix else np.eye(4)
+                given = texcoords[unit] if unit < len(texcoords) else (0.0, 0.0, 0.0, 1.0)
+                units.append(np.broadcast_to(np.asarray(given, np.float64), (n, 4)) @ matrix.T)
+        return clip, color, back, units
+
     def raster_position(self, state, position):
-        """glRasterPos's point through this state's own vertex stage, as Mesa's st_RasterPos runs
-        it through the vertex program: (clip coordinates, lit front colour, per unit the texcoords
-        after texgen and the texture matrix, the raster distance)."""
+        """glRasterPos's point through the vertex stage (vertex_outputs): (clip coordinates, lit
+        front colour, per unit the texcoords after texgen and the texture matrix, the raster
+        distance)."""
         self.context.check_usable()
         program = self.context.glsl_objects.objects.get(state.program) if state.program else None
         if program is not None and "vertex" in program.sources:
             clip, color, texcoords = glsl_raster_position(self, state, position, program)
             eye = np.asarray(state.modelview.top, np.float64) @ np.asarray(position, np.float64)
             return clip, color, texcoords, float(np.linalg.norm(eye[:3]))
-        key = key_of(state, self.context.textures, "vertex")
-        key = replace(key, flat_lit=False, fragment_lighting=False, point_snap=False,
-                      units=tuple(replace(unit, fragment=False, affine=False) for unit in key.units))
-        varyings = ["gl_Position", "v_color"] + [f"v_texcoord{i}" for i in range(len(key.units))]
-        program = self.programs.vertex_feedback(key, varyings)
-        self._set_uniforms(state, key, program)
-        inputs = {"a_position": position, "a_normal": state.normal, "a_color": state.color,
-                  **{f"a_texcoord{i}": state.texcoords[i] for i in range(len(key.units))}}
-        buffers = [(self.mgl.buffer(np.asarray(value, _F32).tobytes()), f"{len(value)}f", name)
-                   for name, value in inputs.items() if name in program.extra["uniforms"]]
-        vao = self.mgl.vertex_array(program, buffers)
-        out = self.mgl.buffer(reserve=4 * (8 + 4 * len(key.units)))
-        try:
-            vao.transform(out, moderngl.POINTS, vertices=1)
-            data = np.frombuffer(out.read(), _F32).astype(np.float64)
-        finally:
-            for item in (vao, out, *(buffer for buffer, _, _ in buffers)):
-                item.release()
-        clip, color = data[0:4], data[4:8]
-        texcoords = []
-        for unit in range(MAX_TEXTURE_UNITS):
-            if unit < len(key.units) and key.units[unit].target:
-                texcoords.append(tuple(float(c) for c in data[8 + 4 * unit:12 + 4 * unit]))
-            else:  # no texture here, so no texgen code: GL still applies the texture matrix
-                matrix = np.asarray(state.texture_matrices[unit].top, np.float64)
-                texcoords.append(tuple(float(c) for c in matrix @ np.asarray(state.texcoords[unit], np.float64)))
+        clip, color, _, units = self.vertex_outputs(state, [position], [state.normal], [state.color],
+                                                    [[t] for t in state.texcoords])
+        texcoords = tuple(tuple(float(c) for c in unit[0]) for unit in units)
         # Mesa's rastpos.c: the raster distance is the eye position's length (not fog's |z|)
         eye = np.asarray(state.modelview.top, np.float64) @ np.asarray(position, np.float64)
         distance = float(np.linalg.norm(eye[:3]))
-        return clip, tuple(float(c) for c in color), tuple(texcoords), distance
+        return clip[0], tuple(float(c) for c in color[0]), texcoords, distance
 
     def draw_pixel_rect(self, state, kind, image, corner, zoom=(1.0, 1.0)):
         """The fragments of a pixel rectangle through texturing, fog and the per-fragment
