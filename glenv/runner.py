@@ -185,14 +185,46 @@ def script_events(pairs):
     return events
 
 
-def seed_generators(seed):
-    """random.seed(seed) and numpy.random.seed(seed), as the reference runs do."""
+@contextlib.contextmanager
+def seeded_generators(seed):
+    """random.seed(seed) and numpy.random.seed(seed), as the reference runs do. numpy loads
+    numpy.random only when a program first touches it (~20 ms of start-up): where it is not
+    loaded yet it is seeded the moment it is, which leaves the program the same state."""
     random.seed(seed)
-    try:
-        import numpy
-    except ImportError:
+    if "numpy.random" in sys.modules:
+        sys.modules["numpy.random"].seed(seed)
+        yield
         return
-    numpy.random.seed(seed)
+    finder = _SeedOnImport(seed)
+    sys.meta_path.insert(0, finder)
+    try:
+        yield
+    finally:
+        if finder in sys.meta_path:
+            sys.meta_path.remove(finder)
+
+
+class _SeedOnImport:
+    """A meta-path finder that finds nothing but makes numpy.random seed itself when loaded."""
+
+    def __init__(self, seed):
+        self.seed = seed
+
+    def find_spec(self, name, path=None, target=None):
+        if name != "numpy.random":
+            return None
+        sys.meta_path.remove(self)  # once: the real finders find the module
+        spec = importlib.machinery.PathFinder.find_spec(name, path)
+        if spec is None or spec.loader is None:
+            return spec
+        load, seed = spec.loader.exec_module, self.seed
+
+        def exec_module(module):
+            load(module)
+            module.seed(seed)
+
+        spec.loader.exec_module = exec_module
+        return spec
 
 
 class RunTimeout(BaseException):
@@ -332,7 +364,7 @@ def _program_environment(path, argv, preload=()):
 
 # what a GLUT run imports (glenv's modules and the context backend), before the program's folder
 GLUT_PRELOAD = ("glenv.gl", "glenv.glu", "glenv.glut", "glenv.context", "glenv.renderer", "glenv.imagediff",
-                "glenv.atomic", "numpy", "moderngl", "glcontext.egl", "PIL.Image", "PIL.PngImagePlugin")
+                "glenv.atomic", "numpy", "moderngl", "glcontext.egl")  # frames are PNGs without Pillow
 
 
 def execute_program(path, session, modules=None, argv=(), seed=0, preload=None, timeout=None, on_stuck=None):
@@ -363,9 +395,8 @@ def execute_program(path, session, modules=None, argv=(), seed=0, preload=None, 
         preload = GLUT_PRELOAD if modules is None else ("glenv.glut", "numpy")
     try:
         with _program_environment(path, argv, preload), mapping:
-            if seed is not None:
-                seed_generators(seed)
-            with watchdog(timeout, on_stuck):
+            seeding = seeded_generators(seed) if seed is not None else contextlib.nullcontext()
+            with seeding, watchdog(timeout, on_stuck):
                 exec(code, namespace)
     finally:
         glut.session = previous
