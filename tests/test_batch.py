@@ -253,13 +253,13 @@ def test_run_cli_many_programs(tmp_path, capsys):
 def test_resume_after_kill(tmp_path):
     """Kill a batch once some outputs exist; a rerun with --skip-existing completes it, and
     every file is whole and equal to an uninterrupted render."""
-    path = scene_list(tmp_path, frames=12, size=48)
+    path = scene_list(tmp_path, frames=24, size=48)  # long enough to be killed mid-way on a fast machine
     out, ref = tmp_path / "out", tmp_path / "ref"
     pattern = f"{out}/{{scene}}/{{frame:04d}}.png"
     env = {**os.environ, "PYTHONPATH": f"{ROOT}{os.pathsep}{os.environ.get('PYTHONPATH', '')}"}
     process = subprocess.Popen([sys.executable, "-m", "glenv.cli", "render", str(path), "-o", pattern, "--jobs", "1"],
                                env=env, stderr=subprocess.DEVNULL, start_new_session=True)
-    total = 12 * 4 + 3
+    total = 24 * 4 + 3
     deadline = time.monotonic() + 60
     existing = []
     while time.monotonic() < deadline and process.poll() is None:
@@ -267,6 +267,7 @@ def test_resume_after_kill(tmp_path):
         if existing:
             break
         time.sleep(0.02)
+    assert process.poll() is None, "the batch finished before it could be killed"
     os.killpg(process.pid, signal.SIGKILL)  # the command and its worker, mid-batch
     process.wait()
     existing = list(out.glob("*/[!.]*.png"))  # not the temporary files a kill mid-write leaves
