@@ -120,6 +120,10 @@ SCENES = {
         glDrawPixels(13, 9, GL_RGBA, GL_UNSIGNED_BYTE, image)
         record('red-scale', glGetFloatv(GL_RED_SCALE))
         record('zoom', [glGetFloatv(GL_ZOOM_X), glGetFloatv(GL_ZOOM_Y)])
+        glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 2, (0.25, 1.0))
+        record('map-f', glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R))
+        record('map-ui', glGetPixelMapuiv(GL_PIXEL_MAP_R_TO_R))
+        record('map-us', glGetPixelMapusv(GL_PIXEL_MAP_R_TO_R))
     """,
     "drawpixels-depth-texture-fog": """
         window2d()

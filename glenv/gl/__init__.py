@@ -36,6 +36,7 @@ from .feedback import *  # noqa: F401,F403
 from .select import *  # noqa: F401,F403
 from .accum import *  # noqa: F401,F403
 from .points import *  # noqa: F401,F403
+from .clientattrib import *  # noqa: F401,F403
 from .texture import *  # noqa: F401,F403
 from .texenv import *  # noqa: F401,F403
 from .texgen import *  # noqa: F401,F403

@@ -420,10 +420,10 @@ glTexCoord1d = glTexCoord1i = glTexCoord1s = glTexCoord1f
 glTexCoord2d = glTexCoord2i = glTexCoord2s = glTexCoord2f
 glTexCoord3d = glTexCoord3i = glTexCoord3s = glTexCoord3f
 glTexCoord4d = glTexCoord4i = glTexCoord4s = glTexCoord4f
-glTexCoord1dv = glTexCoord1fv
-glTexCoord2dv = glTexCoord2iv = glTexCoord2fv
-glTexCoord3dv = glTexCoord3iv = glTexCoord3fv
-glTexCoord4dv = glTexCoord4iv = glTexCoord4fv
+glTexCoord1dv = glTexCoord1iv = glTexCoord1sv = glTexCoord1fv
+glTexCoord2dv = glTexCoord2iv = glTexCoord2sv = glTexCoord2fv
+glTexCoord3dv = glTexCoord3iv = glTexCoord3sv = glTexCoord3fv
+glTexCoord4dv = glTexCoord4iv = glTexCoord4sv = glTexCoord4fv
 
 
 @_entry

@@ -295,13 +295,21 @@ def glGetPixelMapfv(map):
 
 @_output
 @_entry
-def glGetPixelMapuiv(map):
+def _integer_map(map, dtype, one):
     values = glGetPixelMapfv(map)
     if values is None:
         return None
     if int(map) in (E.GL_PIXEL_MAP_I_TO_I, E.GL_PIXEL_MAP_S_TO_S):
-        return values.astype(np.uint32)
-    return np.rint(np.clip(values, 0.0, 1.0) * 4294967295.0).astype(np.uint32)
+        return values.astype(dtype)
+    return np.rint(np.clip(values.astype(np.float64), 0.0, 1.0) * one).astype(dtype)  # fractions of the range
+
+
+def glGetPixelMapuiv(map):
+    return _integer_map(map, np.uint32, 4294967295.0)
+
+
+def glGetPixelMapusv(map):
+    return _integer_map(map, np.uint16, 65535.0)
 
 
 def pixel_transfer(state, rgba):

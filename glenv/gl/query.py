@@ -136,6 +136,7 @@ _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 mat
     E.GL_MAX_VIEWPORT_DIMS: lambda ctx, state: (16384, 16384),
     # the rest as Mesa's llvmpipe reports them (glGet round-trips compare against it)
     E.GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: lambda ctx, state: (MAX_CLIENT_ATTRIB_DEPTH,),
+    E.GL_CLIENT_ATTRIB_STACK_DEPTH: lambda ctx, state: (len(ctx.client_attrib_stack),),
     E.GL_MAX_3D_TEXTURE_SIZE: lambda ctx, state: (2048,),
     E.GL_MAX_CLIP_PLANES: lambda ctx, state: (8,),
     E.GL_MAX_ELEMENTS_VERTICES: lambda ctx, state: (3000,),
