@@ -57,7 +57,7 @@ def test_every_import_form_of_real_programs_resolves():
     assert ns["GLfloat_3"] is gl.GLfloat_3 and ns["glBindTexture"] is gl.glBindTexture
     assert ns["hasGLExtension"](b"GL_ARB_multitexture") and ns["hasGLExtension"]("GL_ARB_shader_objects")
     assert not ns["hasGLExtension"]("GL_ARB_geometry_shader4")
-    assert ns["hasGLExtension"]("GL_VERSION_1_5") and not ns["hasGLExtension"]("GL_VERSION_2_0")
+    assert ns["hasGLExtension"]("GL_VERSION_2_0") and not ns["hasGLExtension"]("GL_VERSION_2_1")
     assert ns["version"].startswith("3.1")
     # what glenv does not emulate imports, tests false and says what is missing when called
     assert ns["glInitFogCoordEXT"]() is True and ns["glFogCoordfEXT"] is gl.glFogCoordf

@@ -392,7 +392,7 @@ VERSIONS = {
         glVertexAttribPointer
     """,
 }
-VERSION = (1, 5)  # the GL version glenv reports (glGetString(GL_VERSION))
+VERSION = (2, 0)  # the GL version glenv reports (glGetString(GL_VERSION)): every 2.0 entry point exists
 
 _SUFFIX = re.compile(r"_?(ARB|EXT|SGIS)$")
 
