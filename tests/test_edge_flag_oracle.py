@@ -65,7 +65,7 @@ SCENES = {
                              [0.1, -0.9], [1.0, -0.9], [1.0, -0.1], [0.1, -0.1]], np.float32)
         flags = np.array([1, 0, 1, 1, 0, 1, 1, 0], np.uint8)
         glEnableClientState(GL_VERTEX_ARRAY); glVertexPointer(2, GL_FLOAT, 0, vertices)
-        glEnableClientState(GL_EDGE_FLAG_ARRAY); glEdgeFlagPointer(0, flags)
+        glEnableClientState(GL_EDGE_FLAG_ARRAY); glEdgeFlagPointer(0, flags.tobytes())  # bytes: both PyOpenGLs pass them as is
         record('array', (glIsEnabled(GL_EDGE_FLAG_ARRAY), glGetIntegerv(GL_EDGE_FLAG_ARRAY_STRIDE)))
         glColor3f(1, 0.8, 0.2)
         glDrawArrays(GL_QUADS, 0, 4)

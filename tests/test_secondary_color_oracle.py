@@ -10,6 +10,15 @@ from test_core_oracle import check
 
 pytestmark = pytest.mark.usefixtures("needs_oracle")
 
+# glGetFloatv(GL_CURRENT_SECONDARY_COLOR) returns one value under PyOpenGL 3.1 (its size table
+# lacks the pname) and four under 4.0; the output-array form gives all four under both
+HELPERS = """
+    def secondary_color():
+        out = (GLfloat * 4)()
+        glGetFloatv(GL_CURRENT_SECONDARY_COLOR, out)
+        return list(out)
+"""
+
 TEXTURE = """
     texture = glGenTextures(1)
     glBindTexture(GL_TEXTURE_2D, texture)
@@ -39,13 +48,13 @@ SCENES = {
         glSecondaryColor3s(0, 32767, 0); glTexCoord2f(1, 0); glVertex2f(1.1, -0.9)
         glSecondaryColor3f(0.0, 0.2, 0.9); glTexCoord2f(0.5, 1); glVertex2f(0.6, 0.9)
         glEnd()
-        record('current', glGetFloatv(GL_CURRENT_SECONDARY_COLOR))
+        record('current', secondary_color())
         record('enabled', glIsEnabled(GL_COLOR_SUM))
         glPushAttrib(GL_CURRENT_BIT | GL_FOG_BIT)  # (GL_COLOR_SUM is not in Mesa's fog group)
         glSecondaryColor3f(1, 1, 1)
         glDisable(GL_COLOR_SUM)
         glPopAttrib()
-        record('after-pop', glGetFloatv(GL_CURRENT_SECONDARY_COLOR))
+        record('after-pop', secondary_color())
         record('after-pop-enabled', glIsEnabled(GL_COLOR_SUM))
         glDisable(GL_COLOR_SUM)
         glShadeModel(GL_SMOOTH)
@@ -75,9 +84,9 @@ SCENES = {
         glSecondaryColor3f(0.8, 0.8, 0.0); glVertex3f(0.6, 0.9, -2.0)
         glEnd()
         glEndList()
-        record('compiled-only', glGetFloatv(GL_CURRENT_SECONDARY_COLOR))
+        record('compiled-only', secondary_color())
         glCallList(lst)
-        record('after-list', glGetFloatv(GL_CURRENT_SECONDARY_COLOR))
+        record('after-list', secondary_color())
     """,
 }
 
@@ -112,7 +121,7 @@ LIT = """
 
 @pytest.mark.parametrize("name", list(SCENES))
 def test_color_sum(name):
-    check(textwrap.dedent(TEXTURE) + textwrap.dedent(SCENES[name]), f"secondary-{name}")
+    check(textwrap.dedent(HELPERS) + textwrap.dedent(TEXTURE) + textwrap.dedent(SCENES[name]), f"secondary-{name}")
 
 
 @pytest.mark.parametrize("shade", ["GL_SMOOTH", "GL_FLAT"])
@@ -123,8 +132,7 @@ def test_separate_specular(control, shade):
 
 
 def test_separate_specular_two_sided():
-    # (front faces: this quad's back face lit two-sided differs from Mesa by up to 17 levels in
-    # GL_SINGLE_COLOR already, a difference of the two-sided path and not of the colour sum)
+    # (front faces; back faces lit two-sided are pinned in test_polygon_mode_oracle.py)
     body = LIT.format(control="GL_SEPARATE_SPECULAR_COLOR", shade="GL_SMOOTH").replace(
         "light_on(0)", "light_on(0); glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE)")
     check(textwrap.dedent(TEXTURE) + textwrap.dedent(body), "specular-two-sided")

@@ -103,7 +103,7 @@ def display():
     glEnableClientState(GL_VERTEX_ARRAY)
     glEnableClientState(GL_EDGE_FLAG_ARRAY)
     glVertexPointer(3, GL_FLOAT, 0, vertices)
-    glEdgeFlagPointer(0, flags)
+    glEdgeFlagPointer(0, flags.tobytes())  # bytes: PyOpenGL 3.1 and 4.0 pass them alike
     glColor3f(1.0, 0.6, 0.2)
     glDrawArrays(GL_QUADS, 0, 8)
     glDisableClientState(GL_EDGE_FLAG_ARRAY)
