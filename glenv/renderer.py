@@ -488,16 +488,21 @@ class Renderer:
         inputs = _smooth_line_quads(state, batch)
         if inputs is None:
             return
-        used = program.extra["uniforms"]
-        buffers = [(self.mgl.buffer(np.ascontiguousarray(value, _F32).tobytes()), f"{value.shape[1]}f", name)
-                   for name, value in inputs.items() if name in used]
-        vao = self.mgl.vertex_array(program, buffers)
+        vao, buffers = self._vertex_array(program, inputs)
         try:
             vao.render(moderngl.TRIANGLES, vertices=len(inputs["a_position"]))
             self.draw_calls += 1
         finally:
-            for item in (vao, *(buffer for buffer, _, _ in buffers)):
+            for item in (vao, *buffers):
                 item.release()
+
+    def _vertex_array(self, program, inputs):
+        """A one-off vertex array of `inputs` (attribute name -> (n, k) array) for the attributes
+        `program` reads, and its buffers, to release after the draw."""
+        used = program.extra["uniforms"]
+        content = [(self.mgl.buffer(np.ascontiguousarray(value, _F32).tobytes()), f"{np.shape(value)[1]}f", name)
+                   for name, value in inputs.items() if name in used]
+        return self.mgl.vertex_array(program, content), [buffer for buffer, _, _ in content]
 
     def _affine_key(self, key, batch):
         """`key` with `affine` set on the units whose q is exactly 1 at every vertex of `batch`
@@ -629,19 +634,15 @@ class Renderer:
         n = len(positions)
         inputs = {"a_position": positions, "a_normal": normals, "a_color": colors,
                   **{f"a_texcoord{i}": texcoords[i] for i in range(len(key.units))}}
-        buffers = []
-        for name, value in inputs.items():
-            if name in program.extra["uniforms"]:
-                value = np.ascontiguousarray(np.broadcast_to(np.asarray(value, _F32), (n, np.shape(value)[-1])))
-                buffers.append((self.mgl.buffer(value.tobytes()), f"{value.shape[1]}f", name))
-        vao = self.mgl.vertex_array(program, buffers)
+        inputs = {name: np.broadcast_to(np.asarray(value, _F32), (n, np.shape(value)[-1])) for name, value in inputs.items()}
+        vao, buffers = self._vertex_array(program, inputs)
         width = 4 * (len(varyings))
         out = self.mgl.buffer(reserve=4 * width * n)
         try:
             vao.transform(out, moderngl.POINTS, vertices=n)
             data = np.frombuffer(out.read(), _F32).astype(np.float64).reshape(n, width)
         finally:
-            for item in (vao, out, *(buffer for buffer, _, _ in buffers)):
+            for item in (vao, out, *buffers):
                 item.release()
         clip, color = data[:, 0:4], data[:, 4:8]
         back = data[:, 8:12] if key.two_side else None
@@ -715,17 +716,15 @@ class Renderer:
         inputs = {"a_position": np.column_stack([ndc, np.full(6, z), np.ones(6)]),
                   "a_color": np.tile(state.raster.color, (6, 1)),
                   **{f"a_texcoord{i}": np.tile(state.raster.texcoords[i], (6, 1)) for i in range(len(key.units))}}
-        buffers = [(self.mgl.buffer(np.ascontiguousarray(value, _F32).tobytes()), "4f", name)
-                   for name, value in inputs.items() if name in program.extra["uniforms"]]
         texture = self.mgl.texture((columns, rows), 4, np.ascontiguousarray(image, _F32).tobytes(), dtype="f4")
         texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
-        vao = self.mgl.vertex_array(program, buffers)
+        vao, buffers = self._vertex_array(program, inputs)
         try:
             texture.use(MAX_TEXTURE_UNITS)
             vao.render(moderngl.TRIANGLES, vertices=6)
             self.draw_calls += 1
         finally:
-            for item in (vao, texture, *(buffer for buffer, _, _ in buffers)):
+            for item in (vao, texture, *buffers):
                 item.release()
 
     # -- framebuffer --------------------------------------------------------------------
