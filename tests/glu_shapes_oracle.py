@@ -397,7 +397,27 @@ def glu_project(GLU, port):
     got = port.gluProject(0.3, -0.2, 0.7, model, proj, view)
     uref = GLU.gluUnProject(200.0, 150.0, 0.4, model, proj, view)
     ugot = port.gluUnProject(200.0, 150.0, 0.4, model, proj, view)
-    return {"project": [list(ref), list(got)], "unproject": [list(uref), list(ugot)]}
+    u4ref = _libglu_unproject4((200.0, 150.0, 0.4, 0.7), model, proj, view, 0.1, 0.9)
+    u4got = port.gluUnProject4(200.0, 150.0, 0.4, 0.7, model, proj, view, 0.1, 0.9)
+    strings = [[GLU.gluGetString(name).decode(), port.gluGetString(name).decode()]
+               for name in (GLU.GLU_VERSION, GLU.GLU_EXTENSIONS)]
+    checks = [[int(GLU.gluCheckExtension(name, b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess ")),
+               int(port.gluCheckExtension(name, b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess "))]
+              for name in (b"GLU_EXT_object_space_tess", b"GLU_EXT_nurbs", b"")]
+    return {"project": [list(ref), list(got)], "unproject": [list(uref), list(ugot)],
+            "unproject4": [list(u4ref), list(u4got)], "strings": strings, "checks": checks}
+
+
+def _libglu_unproject4(window, model, proj, view, near, far):
+    """libGLU's gluUnProject4 itself (PyOpenGL 3.1.10's wrapper of it passes too few arguments)."""
+    lib = ctypes.CDLL("libGLU.so.1")
+    d, d16 = ctypes.c_double, ctypes.c_double * 16
+    out = [d() for _ in range(4)]
+    ok = lib.gluUnProject4(*(d(v) for v in window), d16(*np.asarray(model, float).ravel()),
+                           d16(*np.asarray(proj, float).ravel()), (ctypes.c_int * 4)(*view), d(near), d(far),
+                           *(ctypes.byref(v) for v in out))
+    assert ok, "libGLU's gluUnProject4 failed"
+    return tuple(v.value for v in out)
 
 
 def glu_errors(port):

@@ -155,6 +155,13 @@ def test_project_unproject_match_libglu(glu_oracle):
     assert got == pytest.approx(ref, rel=1e-12, abs=1e-12)
     ref, got = glu_oracle["project"]["unproject"]
     assert got == pytest.approx(ref, rel=1e-12, abs=1e-12)
+    ref, got = glu_oracle["project"]["unproject4"]
+    assert got == pytest.approx(ref, rel=1e-12, abs=1e-12)
+
+
+def test_glu_strings_match_libglu(glu_oracle):
+    for ref, got in glu_oracle["project"]["strings"] + glu_oracle["project"]["checks"]:
+        assert got == ref
 
 
 def test_error_strings_match_libglu(glu_oracle):

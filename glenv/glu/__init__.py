@@ -172,6 +172,39 @@ def gluUnProject(winX, winY, winZ, model=None, proj=None, view=None):
     return out[0] / out[3], out[1] / out[3], out[2] / out[3]
 
 
+def gluUnProject4(winX, winY, winZ, clipW, model=None, proj=None, view=None, near=0.0, far=1.0):
+    """Return (objX, objY, objZ, objW), undivided, as libGLU's gluUnProject4 (window z mapped
+    from [near, far]); like PyOpenGL, raise ValueError on a singular matrix."""
+    model, proj, view = _matrices(model, proj, view)
+    inv = _invert((model.reshape(4, 4) @ proj.reshape(4, 4)).reshape(16))
+    if inv is None:
+        raise ValueError("Projection failed!")
+    v = [(winX - view[0]) / view[2] * 2 - 1, (winY - view[1]) / view[3] * 2 - 1,
+         (winZ - near) / (far - near) * 2 - 1, clipW]
+    out = _mult_matrix_vec(inv, v)
+    if out[3] == 0.0:
+        raise ValueError("Projection failed!")
+    return tuple(out)
+
+
+# ---------------------------------------------------------------------------------------
+# Strings (glu.c's gluGetString, gluCheckExtension): libGLU 9.0's
+
+_GLU_STRINGS = {_enums.GLU_VERSION: b"1.3",
+                _enums.GLU_EXTENSIONS: b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess "}
+
+
+def gluGetString(name):
+    """GLU_VERSION or GLU_EXTENSIONS as libGLU reports them; None for another name (libGLU's NULL)."""
+    return _GLU_STRINGS.get(int(name))
+
+
+def gluCheckExtension(extName, extString):
+    """Whether `extName` is one of the space-separated names in `extString` (bytes or str)."""
+    as_bytes = [v.encode() if isinstance(v, str) else bytes(v) for v in (extName, extString)]
+    return int(as_bytes[0] in as_bytes[1].split())
+
+
 # ---------------------------------------------------------------------------------------
 # Errors (error.c); the NURBS and tessellator strings are libGLU 9.0's.
 
