@@ -7,7 +7,6 @@ function). Errors follow Mesa's: a name of the wrong kind is GL_INVALID_OPERATIO
 unknown one GL_INVALID_VALUE; glUseProgram and glUniform* are compiled into display lists
 (Mesa's save_UseProgram, save_Uniform*), the object commands are not.
 """
-import ctypes
 
 import numpy as np
 
@@ -15,7 +14,7 @@ from .. import enums as E
 from ..context import current
 from ..glsl.program import (GL_FRAGMENT_SHADER, GL_VERTEX_SHADER, MAX_VERTEX_ATTRIBS, SAMPLER_TARGETS, Program,
                             Shader, compile_shader, link_program)
-from ._entry import _entry, _entry_zero, _fail, _outside_begin, _recorded
+from ._entry import _entry, _entry_zero, _fail, _into, _outside_begin, _recorded
 
 GL_SHADER_OBJECT_ARB, GL_PROGRAM_OBJECT_ARB = 0x8B48, 0x8B40
 GL_OBJECT_TYPE_ARB, GL_OBJECT_SUBTYPE_ARB = 0x8B4E, 0x8B4F
@@ -171,16 +170,10 @@ def glGetShaderiv(shader, pname, params=None):
 
 
 def _out(value, params):
-    """A query's value: returned, and written into `params` when the caller passes an output
-    (a numpy or ctypes array, or a ctypes scalar), as PyOpenGL fills it."""
-    values = np.ravel(value)
-    if isinstance(params, ctypes._SimpleCData):
-        params.value = type(params.value)(values[0])
-    elif isinstance(params, ctypes.Array):
-        for i, v in enumerate(values[:len(params)]):
-            params[i] = type(params[i])(v)
-    elif isinstance(params, np.ndarray):
-        params.reshape(-1)[:values.size] = values
+    """A query's value, also written into `params` when the caller passes an output array
+    (entry._into, PyOpenGL's convention); the value is what these queries return."""
+    if params is not None:
+        _into(params, value)
     return value
 
 
