@@ -4,7 +4,6 @@ glPolygonMode(GL_LINE) and (GL_POINT), for independent triangles, quads, polygon
 fans: edge j of a decomposed triangle is drawn where the primitive has it and v_j's flag is set."""
 import textwrap
 
-import numpy as np
 import pytest
 
 import glenv

@@ -2,7 +2,6 @@
 calls (glCreateShader … glUseProgram, glUniform*) on both, frames within RMS <= 2 and <= 0.5%
 of pixels off by more than 8 levels at 192x160, and what the programs record (statuses,
 locations, uniform values) equal."""
-import re
 import textwrap
 
 import numpy as np

@@ -38,7 +38,6 @@ import fnmatch
 import hashlib
 import json
 import os
-import random
 import re
 import shutil
 import signal

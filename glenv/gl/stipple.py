@@ -8,7 +8,6 @@ their shaders are the unstippled ones.
 """
 import numpy as np
 
-from .. import enums as E
 from ..context import current
 from ._entry import _entry, _outside_begin, _recorded
 from .drawpix import _unpack_bitmap

@@ -323,7 +323,6 @@ def _curve_segments(nurb, pts, a, b, smat, depth=0):
         step = rng / (maxrate * rng) if maxrate * rng >= 1.0 else rng
         return [(a, b, 1 + int(rng / step))]
     proj = _to_sampling_space(pts, smat, method in (E.GLU_OBJECT_PATH_LENGTH, E.GLU_OBJECT_PARAMETRIC_ERROR))
-    order = len(pts)
     if proj is None:
         step = rng / maxrate if maxrate >= 1.0 else rng
         minstep = step
