@@ -267,6 +267,10 @@ def preamble(key):
             d[f"UNIT{i}_FRAGMENT"] = "false"
             d[f"UNIT{i}_VERTEX_TEXGEN"] = "ivec4(0)"
     d["UNIT_TEXTURE_MATRIX_INIT"] = _glsl_bools(u.texture_matrix for u in key.units)
+    # per fragment, a cube map looked up along its generated reflection needs only its direction
+    d["UNIT_REFLECTION_DIRECTION_INIT"] = _glsl_bools(
+        u.fragment and u.target == E.GL_TEXTURE_CUBE_MAP and u.affine and not u.texture_matrix
+        and u.texgen[:3] == (TEXGEN_CODES[E.GL_REFLECTION_MAP],) * 3 for u in key.units)
     return "\n".join(f"#define {name} {value}" for name, value in d.items()) + "\n"
 
 

@@ -32,25 +32,21 @@ vec3 reflect_eye(vec4 eye, vec3 n) {
     return u - 2.0 * dot(n, u) * n;
 }
 
-// GL_SPHERE_MAP with the 3-term m (exact for unnormalized r); r = (0,0,-1) gives (0.5, 0.5).
-// |r.x|, |r.y| <= m/2 exactly, so (s,t) lies in [0,1]; inversesqrt may be 2 ulp low, and the
-// clamp keeps s = 1 + 2^-22 from wrapping to 0 under GL_REPEAT near the pole.
-vec2 sphere_map(vec3 r) {
-    float m2 = r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0);
+// GL_SPHERE_MAP of r / len with the 3-term m (exact for unnormalized r): m = 2|r/len + (0,0,1)|,
+// so (s, t) = r.xy / (2|r + (0,0,len)|) + 0.5; r = (0,0,-len) gives (0.5, 0.5). |r.x|, |r.y| <=
+// m/2 exactly, so (s,t) lies in [0,1]; inversesqrt may be 2 ulp low, and the clamp keeps
+// s = 1 + 2^-22 from wrapping to 0 under GL_REPEAT near the pole.
+vec2 sphere_map(vec3 r, float len) {
+    float m2 = r.x * r.x + r.y * r.y + (r.z + len) * (r.z + len);
     if (m2 <= 0.0) return vec2(0.5);
     float inv_m = 0.5 * inversesqrt(m2);
     return clamp(r.xy * inv_m + 0.5, 0.0, 1.0);
 }
 
 // Generated coordinates for the modes in `modes` (compile-time constants, so each loop
-// iteration folds to a single assignment); other coordinates keep `tc`.
-vec4 texgen(vec4 tc, ivec4 modes, int unit, vec4 obj, vec4 eye, vec3 n) {
-    vec3 r = vec3(0.0);
-    vec2 sphere = vec2(0.0);
-    if (any(equal(modes, ivec4(TEXGEN_SPHERE_MAP))) || any(equal(modes, ivec4(TEXGEN_REFLECTION_MAP))))
-        r = reflect_eye(eye, n);
-    if (any(equal(modes, ivec4(TEXGEN_SPHERE_MAP))))
-        sphere = sphere_map(r);
+// iteration folds to a single assignment and what no mode reads is never computed); other
+// coordinates keep `tc`. r is the reflection vector, sphere its sphere-map (s, t).
+vec4 texgen_from(vec4 tc, ivec4 modes, int unit, vec4 obj, vec4 eye, vec3 n, vec3 r, vec2 sphere) {
     for (int c = 0; c < 4; c++) {
 #if ANY_OBJECT_LINEAR
         if (modes[c] == TEXGEN_OBJECT_LINEAR) tc[c] = dot(u_object_plane[unit * 4 + c], obj);
@@ -63,6 +59,12 @@ vec4 texgen(vec4 tc, ivec4 modes, int unit, vec4 obj, vec4 eye, vec3 n) {
         if (modes[c] == TEXGEN_NORMAL_MAP) tc[c] = n[c];
     }
     return tc;
+}
+
+// Per vertex, as Mesa's vertex program computes it.
+vec4 texgen(vec4 tc, ivec4 modes, int unit, vec4 obj, vec4 eye, vec3 n) {
+    vec3 r = reflect_eye(eye, n);
+    return texgen_from(tc, modes, unit, obj, eye, n, r, sphere_map(r, 1.0));
 }
 
 #if LIGHTING

@@ -142,9 +142,29 @@ out vec4 out_color;
 // Per-fragment texgen (GLENV_TEXGEN_HINT = NICEST) for the coordinates the vertex stage left,
 // then the texture matrix; a per-vertex unit arrives complete.
 #if FRAGMENT_EVAL
+// GL's reflection r = u - 2(n.u)n (u = e/|e|, n the normal as the fragment's formulas take it)
+// times L = k|e|: k e - 2(n.e)n with the interpolated normal, where k = n.n when it is
+// renormalized (a zero normal stays zero: k = 1) and 1 otherwise. Square roots and divisions are
+// what per-fragment texgen pays for on llvmpipe: a cube map whose (s, t, r) is this reflection
+// (UNIT_REFLECTION_DIRECTION) needs only its direction, the sphere map one root instead of three.
+#if NORMALIZE || RESCALE_NORMAL
+#define REFLECTION_K(n2) (n2 > 0.0 ? n2 : 1.0)
+#else
+#define REFLECTION_K(n2) 1.0
+#endif
+#if NUM_UNITS > 0
+const bool UNIT_REFLECTION_DIRECTION[NUM_UNITS] = UNIT_REFLECTION_DIRECTION_INIT;
+vec4 fragment_texgen(vec4 tc, ivec4 modes, int unit, vec3 unit_normal) {
+    vec3 e = v_eye.xyz, n = v_normal;
+    float k = REFLECTION_K(dot(n, n));
+    vec3 scaled_r = k * e - 2.0 * dot(n, e) * n;
+    float len = k * sqrt(dot(e, e));
+    vec3 r = UNIT_REFLECTION_DIRECTION[unit] ? scaled_r : (len > 0.0 ? scaled_r / len : vec3(0.0));
+    return texgen_from(tc, modes, unit, v_object, v_eye, unit_normal, r, sphere_map(scaled_r, len));
+}
+#endif
 #define FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here) \
-    (fragment_here ? texture_matrix_times(unit, texgen(tc, fragment_modes, unit, v_object, v_eye, fragment_normal)) \
-                   : tc)
+    (fragment_here ? texture_matrix_times(unit, fragment_texgen(tc, fragment_modes, unit, fragment_normal)) : tc)
 #else
 #define FRAGMENT_TEXCOORD(unit, tc, fragment_modes, fragment_here) tc
 #endif

@@ -19,16 +19,13 @@ vec2 latlong(vec3 r) {
     return vec2(0.5 + lon * (0.5 / PI), 0.5 - lat * (1.0 / PI));
 }
 
-vec3 unit_or_zero(vec3 v) {
-    float len2 = dot(v, v);
-    return len2 > 0.0 ? v * inversesqrt(len2) : vec3(0.0);
-}
-
 void main() {
 #if FRAGMENT_EVAL
-    vec3 n = unit_or_zero(v_normal);
-    vec3 u = unit_or_zero(v_eye);
-    vec3 r = u - 2.0 * dot(n, u) * n;
+    // the lookup needs only the direction of r = u - 2(n.u)n for u = e/|e| and the unit n: r
+    // times (n.n)|e| (no root), as ff.frag's fragment_texgen; a zero normal leaves r = u
+    vec3 n = v_normal;
+    float n2 = dot(n, n);
+    vec3 r = (n2 > 0.0 ? n2 : 1.0) * v_eye - 2.0 * dot(n, v_eye) * n;
 #else
     vec3 r = v_reflect;
 #endif
