@@ -7,7 +7,9 @@ parameters and returns one row per parameter.
 """
 import math
 
-import numpy as np
+from ._lazy import lazy_numpy
+
+np = lazy_numpy(__name__)
 
 
 def _bernstein(order, t):

@@ -5,9 +5,11 @@ here (QUADS → (v0,v1,v2),(v0,v2,v3); POLYGON → a fan from v0), with the prov
 each source primitive kept for GL_FLAT. Vertex data lives in float32 arrays; GPU buffers are
 made once per batch by the renderer and cached on it.
 """
-import numpy as np
 
 from . import enums as E
+from ._lazy import lazy_numpy
+
+np = lazy_numpy(__name__)
 
 TRIANGLES, LINES, POINTS = "triangles", "lines", "points"
 

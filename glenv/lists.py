@@ -6,10 +6,11 @@ list runs, as in GL. Geometry is uploaded once per list (per shading variant).
 """
 import math
 
-import numpy as np
-
 from . import enums as E
+from ._lazy import lazy_numpy
 from .geometry import Batch
+
+np = lazy_numpy(__name__)
 
 INHERIT_COLOR = (float("nan"),) * 4
 INHERIT_NORMAL = (float("nan"),) * 3

@@ -8,9 +8,9 @@ the same transpose as GL; we do not use it internally.
 """
 import math
 
-import numpy as np
+from ._lazy import lazy_numpy
 
-IDENTITY = np.eye(4)
+np = lazy_numpy(__name__)
 
 
 def from_gl(values):
@@ -131,7 +131,7 @@ class MatrixStack:
         top = self.stack[-1]
         checked = getattr(self, "_identity_checked", None)
         if checked is None or checked[0] is not top:
-            checked = self._identity_checked = (top, bool(np.array_equal(top, IDENTITY)))
+            checked = self._identity_checked = (top, bool(np.array_equal(top, np.eye(4))))
         return checked[1]
 
     @property

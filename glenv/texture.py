@@ -15,9 +15,10 @@ CLAMP_TO_EDGE, which is what llvmpipe does for PIPE_TEX_WRAP_CLAMP with nearest 
 import copy
 import ctypes
 
-import numpy as np
-
 from . import enums as E
+from ._lazy import lazy_numpy
+
+np = lazy_numpy(__name__)
 
 CUBE_FACES = tuple(E.GL_TEXTURE_CUBE_MAP_POSITIVE_X + i for i in range(6))
 TARGETS = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP)

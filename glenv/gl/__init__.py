@@ -58,6 +58,7 @@ for _version, _names in _VERSIONS.items():
 
 # What `import *` exports: every public name, but not the chapter modules themselves (a
 # program's own `texture` or `lists` variable must not meet them).
+del np  # the chapters' numpy (lazy: glenv._lazy), which PyOpenGL's GL does not export either
 __all__ = sorted(name for name, value in globals().items()
                  if not name.startswith("_")
                  and not (isinstance(value, _types.ModuleType) and value.__name__.startswith(__name__ + ".")))

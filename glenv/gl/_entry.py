@@ -9,12 +9,13 @@ import ctypes
 import functools
 import inspect
 
-import numpy as np
-
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ..errors import GLError, NullFunctionError
 from ..state import MAX_TEXTURE_UNITS
+
+np = lazy_numpy(__name__)
 
 # ctypes GL types, as PyOpenGL exports them
 GLboolean, GLbyte, GLubyte = ctypes.c_ubyte, ctypes.c_byte, ctypes.c_ubyte

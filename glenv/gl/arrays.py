@@ -2,9 +2,8 @@
 glInterleavedArrays (Mesa's varray.c, draw.c)."""
 import ctypes
 
-import numpy as np
-
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ..geometry import Batch
 from ..state import SECONDARY_COLOR_SLOT, TEXCOORD_SLOTS
@@ -13,9 +12,11 @@ from .buffers import BufferOffset, bound_pointer
 from .enable import array_key
 from .immediate import _PRIMITIVES, _submit, _texcoord, glColor4f, glNormal3f, glVertex4f
 
+np = lazy_numpy(__name__)
 
-_TYPES = {E.GL_BYTE: np.int8, E.GL_UNSIGNED_BYTE: np.uint8, E.GL_SHORT: np.int16, E.GL_UNSIGNED_SHORT: np.uint16,
-          E.GL_INT: np.int32, E.GL_UNSIGNED_INT: np.uint32, E.GL_FLOAT: np.float32, E.GL_DOUBLE: np.float64}
+
+_TYPES = {E.GL_BYTE: "int8", E.GL_UNSIGNED_BYTE: "uint8", E.GL_SHORT: "int16", E.GL_UNSIGNED_SHORT: "uint16",
+          E.GL_INT: "int32", E.GL_UNSIGNED_INT: "uint32", E.GL_FLOAT: "float32", E.GL_DOUBLE: "float64"}
 
 
 class ClientArray:
@@ -317,9 +318,9 @@ def _draw_elements_typed(gl_type, dtype):
     return draw
 
 
-glDrawElementsui = _draw_elements_typed(E.GL_UNSIGNED_INT, np.uint32)
-glDrawElementsus = _draw_elements_typed(E.GL_UNSIGNED_SHORT, np.uint16)
-glDrawElementsub = _draw_elements_typed(E.GL_UNSIGNED_BYTE, np.uint8)
+glDrawElementsui = _draw_elements_typed(E.GL_UNSIGNED_INT, "uint32")
+glDrawElementsus = _draw_elements_typed(E.GL_UNSIGNED_SHORT, "uint16")
+glDrawElementsub = _draw_elements_typed(E.GL_UNSIGNED_BYTE, "uint8")
 
 
 @_entry

@@ -8,11 +8,12 @@ GL_ELEMENT_ARRAY_BUFFER, glDrawElements' indices are. Errors and their order are
 """
 import ctypes
 
-import numpy as np
-
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ._entry import _entry, _entry_zero, _fail, _gen_names, _into, _names, _output, _outside_begin
+
+np = lazy_numpy(__name__)
 
 TARGETS = {E.GL_ARRAY_BUFFER: "array", E.GL_ELEMENT_ARRAY_BUFFER: "element"}
 USAGES = (E.GL_STREAM_DRAW, E.GL_STREAM_READ, E.GL_STREAM_COPY, E.GL_STATIC_DRAW, E.GL_STATIC_READ,

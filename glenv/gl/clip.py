@@ -4,13 +4,15 @@ A plane is stored in eye space, transformed by the inverse of the modelview curr
 call (as GL_EYE_LINEAR texgen planes are); a draw's vertex stage writes gl_ClipDistance for
 the enabled planes only (ShaderKey.clip_planes), so a scene without them compiles none of it.
 """
-import numpy as np
 
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ..matrix import safe_inverse
 from ..state import MAX_CLIP_PLANES
 from ._entry import _entry, _fail, _floats, _output, _outside_begin, _recorded
+
+np = lazy_numpy(__name__)
 
 
 def _plane_index(plane, function):

@@ -3,13 +3,15 @@ queries. It rides as the texture-coordinate slot state.SECONDARY_COLOR_SLOT (cur
 per vertex, compiled into lists and saved by glPushAttrib(GL_CURRENT_BIT) as the units' own
 coordinates are); shadergen adds it after texturing where GL_COLOR_SUM is on, and lighting's
 specular term in its place under GL_SEPARATE_SPECULAR_COLOR."""
-import numpy as np
 
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..state import SECONDARY_COLOR_SLOT
 from ._entry import _entry
 from .arrays import _TYPES, _pointer
 from .immediate import _BYTE, _INT, _SHORT, _UBYTE, _UINT, _USHORT, _texcoord
+
+np = lazy_numpy(__name__)
 
 
 def glSecondaryColor3f(r, g, b):

@@ -3,15 +3,16 @@ Python data (numpy arrays, sequences, ctypes arrays, bytes) to typed arrays, the
 data pointers. Arrays come back as numpy arrays, as PyOpenGL's numpy handler gives them."""
 import ctypes
 
-import numpy as np
-
 from .. import enums as E
 from . import _entry
+from .._lazy import lazy_numpy
+
+np = lazy_numpy(__name__)
 
 # GL type constant -> numpy dtype
-DTYPES = {E.GL_BYTE: np.int8, E.GL_UNSIGNED_BYTE: np.uint8, E.GL_SHORT: np.int16, E.GL_UNSIGNED_SHORT: np.uint16,
-          E.GL_INT: np.int32, E.GL_UNSIGNED_INT: np.uint32, E.GL_FLOAT: np.float32, E.GL_DOUBLE: np.float64,
-          E.GL_HALF_FLOAT: np.float16}
+DTYPES = {E.GL_BYTE: "int8", E.GL_UNSIGNED_BYTE: "uint8", E.GL_SHORT: "int16", E.GL_UNSIGNED_SHORT: "uint16",
+          E.GL_INT: "int32", E.GL_UNSIGNED_INT: "uint32", E.GL_FLOAT: "float32", E.GL_DOUBLE: "float64",
+          E.GL_HALF_FLOAT: "float16"}
 
 
 def _dtype(type_code):

@@ -12,11 +12,13 @@ draws nothing (colour writes off). Errors are Mesa's: an unknown enum is GL_INVA
 buffer the window lacks (GL_BACK single-buffered, the right buffers, GL_AUXi, colour
 attachments) GL_INVALID_OPERATION. The enums are kept as given and read back by glGet.
 """
-import numpy as np
 
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ._entry import _entry, _fail, _outside_begin, _recorded, _recorded_anywhere
+
+np = lazy_numpy(__name__)
 
 MAX_DRAW_BUFFERS = 8  # llvmpipe's GL_MAX_DRAW_BUFFERS
 _FRONT_ONLY = (E.GL_FRONT, E.GL_FRONT_LEFT, E.GL_LEFT, E.GL_FRONT_AND_BACK)

@@ -7,15 +7,16 @@ call is made, also while compiling a display list (Mesa's save_Bitmap / save_Dra
 """
 import math
 
-import numpy as np
-
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ..shadergen import PIXELS_BITMAP, PIXELS_DEPTH, PIXELS_IMAGE
 from ..state import RasterPos
 from ._entry import _entry, _fail, _recorded
 from .drawbuffer import check_read_colour
 from .pixels import _TYPES, _check_format_type, _source_bytes, decode_pixels, depth_transfer, pixel_transfer
+
+np = lazy_numpy(__name__)
 
 
 def _unpack_bitmap(width, height, bitmap, store):

@@ -13,10 +13,10 @@ vertices, not the glBegin/glEnd command stream), evaluated with the maps, grids 
 the list itself has set up to that point (a shadow of what they will be when it runs), so a
 list that defines its maps and evaluates them, as libGLU's NURBS do, draws what Mesa draws.
 """
-import numpy as np
 
 from .. import bezier
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ..errors import GLError
 from ..state import EVAL_CAPS, MAP1_TARGETS, MAP2_TARGETS, MAP_COMPONENTS, MAX_EVAL_ORDER, EvalMap
@@ -25,12 +25,13 @@ from .enable import glDisable, glEnable
 from .immediate import glBegin, glEnd, glVertex3f, glVertex4f
 from .raster import glPopAttrib, glPushAttrib
 
+np = lazy_numpy(__name__)
+
 __all__ = ["glMap1f", "glMap1d", "glMap2f", "glMap2d", "glMapGrid1f", "glMapGrid1d", "glMapGrid2f",
            "glMapGrid2d", "glEvalCoord1f", "glEvalCoord1d", "glEvalCoord2f", "glEvalCoord2d",
            "glEvalCoord1fv", "glEvalCoord1dv", "glEvalCoord2fv", "glEvalCoord2dv", "glEvalPoint1",
            "glEvalPoint2", "glEvalMesh1", "glEvalMesh2", "glGetMapfv", "glGetMapdv", "glGetMapiv"]
 
-_f32 = np.float32
 
 # Which enabled map feeds each attribute: Mesa's vbo_exec_eval_update (the first enabled wins;
 # colour index maps are ignored in RGBA mode).
@@ -55,7 +56,7 @@ def _active(state, choices):
 
 def _normalized(x, a, b):
     # Mesa: uu = (u - map->u1) * map->du with du = 1 / (u2 - u1), in GLfloat
-    return (np.asarray(x, dtype=np.float64) - a) * float(_f32(1.0) / (_f32(b) - _f32(a)))
+    return (np.asarray(x, dtype=np.float64) - a) * float(np.float32(1.0) / (np.float32(b) - np.float32(a)))
 
 
 class _Shadow:
@@ -163,7 +164,7 @@ def eval_coords(us, vs=None):
     """glEvalCoord1f/2f for many parameters at once (one vectorized evaluation), between
     glBegin and glEnd; glenv's NURBS use it. Not part of PyOpenGL's namespace."""
     ctx = current()
-    f32 = lambda x: np.asarray(x, dtype=_f32).astype(np.float64)  # noqa: E731
+    f32 = lambda x: np.asarray(x, dtype=np.float32).astype(np.float64)  # noqa: E731
     _eval_points(ctx, f32(us), None if vs is None else f32(vs))
 
 
@@ -195,7 +196,7 @@ def _copy_points(flat, k, strides, orders):
                + np.arange(orders[1])[None, :, None] * strides[1] + np.arange(k)[None, None, :])
     if idx.size and idx.max() >= flat.size:
         raise ValueError(f"glMap: {flat.size} values are too few for order {orders} and stride {strides}")
-    return flat[idx].astype(_f32)
+    return flat[idx].astype(np.float32)
 
 
 @_recorded
@@ -212,7 +213,7 @@ def _map1(ctx, target, u1, u2, stride, order, flat, function):
     if ctx.state.active_texture != 0:  # OpenGL 1.2.1 spec F.2.13, as Mesa checks
         _fail(E.GL_INVALID_OPERATION, function, "the active texture unit is not unit 0")
     points = _copy_points(flat, k, (stride,), (order,))
-    ctx.state.maps[target] = EvalMap(points=points, domain=(float(_f32(u1)), float(_f32(u2))))
+    ctx.state.maps[target] = EvalMap(points=points, domain=(float(np.float32(u1)), float(np.float32(u2))))
 
 
 @_recorded
@@ -235,7 +236,7 @@ def _map2(ctx, target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, flat, f
     if ctx.state.active_texture != 0:
         _fail(E.GL_INVALID_OPERATION, function, "the active texture unit is not unit 0")
     points = _copy_points(flat, k, (ustride, vstride), (uorder, vorder))
-    domain = tuple(float(_f32(x)) for x in (u1, u2, v1, v2))
+    domain = tuple(float(np.float32(x)) for x in (u1, u2, v1, v2))
     ctx.state.maps[target] = EvalMap(points=points, domain=domain)
 
 
@@ -281,10 +282,10 @@ def _map2_entry(dtype, name):
     return _entry(glMap2)
 
 
-glMap1f = _map1_entry(np.float32, "glMap1f")
-glMap1d = _map1_entry(np.float64, "glMap1d")
-glMap2f = _map2_entry(np.float32, "glMap2f")
-glMap2d = _map2_entry(np.float64, "glMap2d")
+glMap1f = _map1_entry("float32", "glMap1f")
+glMap1d = _map1_entry("float64", "glMap1d")
+glMap2f = _map2_entry("float32", "glMap2f")
+glMap2d = _map2_entry("float64", "glMap2d")
 
 
 # -- glMapGrid -----------------------------------------------------------------------------
@@ -294,7 +295,7 @@ glMap2d = _map2_entry(np.float64, "glMap2d")
 def _map_grid1(ctx, un, u1, u2, function):
     if un < 1:
         _fail(E.GL_INVALID_VALUE, function, "un < 1")
-    ctx.state.map_grid1 = (un, float(_f32(u1)), float(_f32(u2)))
+    ctx.state.map_grid1 = (un, float(np.float32(u1)), float(np.float32(u2)))
 
 
 @_recorded
@@ -303,7 +304,8 @@ def _map_grid2(ctx, un, u1, u2, vn, v1, v2, function):
         _fail(E.GL_INVALID_VALUE, function, "un < 1")
     if vn < 1:
         _fail(E.GL_INVALID_VALUE, function, "vn < 1")
-    ctx.state.map_grid2 = (un, float(_f32(u1)), float(_f32(u2)), vn, float(_f32(v1)), float(_f32(v2)))
+    f32 = np.float32
+    ctx.state.map_grid2 = (un, float(f32(u1)), float(f32(u2)), vn, float(f32(v1)), float(f32(v2)))
 
 
 @_entry
@@ -327,7 +329,7 @@ def glMapGrid2d(un, u1, u2, vn, v1, v2):
 
 
 def _grid_step(n, a, b):
-    return _f32(_f32(b) - _f32(a)) / _f32(n)
+    return np.float32(np.float32(b) - np.float32(a)) / np.float32(n)
 
 
 # -- glEvalCoord / glEvalPoint -------------------------------------------------------------
@@ -335,12 +337,12 @@ def _grid_step(n, a, b):
 
 def glEvalCoord1f(u):
     ctx = current()
-    _eval_points(ctx, [float(_f32(u))])
+    _eval_points(ctx, [float(np.float32(u))])
 
 
 def glEvalCoord2f(u, v):
     ctx = current()
-    _eval_points(ctx, [float(_f32(u))], [float(_f32(v))])
+    _eval_points(ctx, [float(np.float32(u))], [float(np.float32(v))])
 
 
 def glEvalCoord1fv(u):
@@ -358,15 +360,15 @@ glEvalCoord1d, glEvalCoord2d, glEvalCoord1dv, glEvalCoord2dv = glEvalCoord1f, gl
 def glEvalPoint1(i):
     ctx = current()
     n, u1, u2 = _eval_state(ctx).map_grid1
-    u = _f32(int(i)) * _grid_step(n, u1, u2) + _f32(u1)
+    u = np.float32(int(i)) * _grid_step(n, u1, u2) + np.float32(u1)
     _eval_points(ctx, [float(u)])
 
 
 def glEvalPoint2(i, j):
     ctx = current()
     un, u1, u2, vn, v1, v2 = _eval_state(ctx).map_grid2
-    u = _f32(int(i)) * _grid_step(un, u1, u2) + _f32(u1)
-    v = _f32(int(j)) * _grid_step(vn, v1, v2) + _f32(v1)
+    u = np.float32(int(i)) * _grid_step(un, u1, u2) + np.float32(u1)
+    v = np.float32(int(j)) * _grid_step(vn, v1, v2) + np.float32(v1)
     _eval_points(ctx, [float(u)], [float(v)])
 
 
@@ -375,11 +377,11 @@ def glEvalPoint2(i, j):
 
 def _steps(start, step, count):
     """Mesa's `for (u = u1 + i1*du; ...; u += du)`: float32 accumulation."""
-    out = np.empty(max(count, 0), dtype=_f32)
+    out = np.empty(max(count, 0), dtype=np.float32)
     u = start
     for k in range(count):
         out[k] = u
-        u = _f32(u + step)
+        u = np.float32(u + step)
     return out
 
 
@@ -400,7 +402,7 @@ def _eval_mesh1(ctx, mode, i1, i2):
         return  # no effect without a vertex map
     n, u1, u2 = ctx.state.map_grid1
     du = _grid_step(n, u1, u2)
-    us = _steps(_f32(u1) + _f32(i1) * du, du, i2 - i1 + 1)
+    us = _steps(np.float32(u1) + np.float32(i1) * du, du, i2 - i1 + 1)
     values = _evaluate(ctx, us.astype(np.float64))
 
     def draw():
@@ -418,11 +420,11 @@ def _eval_mesh2(ctx, mode, i1, i2, j1, j2):
         return
     un, u1, u2, vn, v1, v2 = ctx.state.map_grid2
     du, dv = _grid_step(un, u1, u2), _grid_step(vn, v1, v2)
-    us = _steps(_f32(u1) + _f32(i1) * du, du, i2 - i1 + 1).astype(np.float64)
-    vs = _steps(_f32(v1) + _f32(j1) * dv, dv, j2 - j1 + 1)
+    us = _steps(np.float32(u1) + np.float32(i1) * du, du, i2 - i1 + 1).astype(np.float64)
+    vs = _steps(np.float32(v1) + np.float32(j1) * dv, dv, j2 - j1 + 1)
     if mode == E.GL_FILL:
         # each strip pairs (u, v) with (u, v + dv), v + dv rounded to float32 as in C
-        rows = [(float(v), float(_f32(v + dv))) for v in vs[:-1]]
+        rows = [(float(v), float(np.float32(v + dv))) for v in vs[:-1]]
     else:
         rows = [float(v) for v in vs]
     nu = len(us)

@@ -9,20 +9,19 @@ enabled user planes (draw_pipe_clip.c, its vertex order and its interpolation), 
 culling, two-sided colour, polygon mode (draw_pipe_unfilled.c). Selection (select.py) turns the
 surviving primitives' window depths into hit records; feedback writes tokens and vertices.
 """
-import numpy as np
-
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ..errors import GLError
 from ..geometry import LINES, POINTS, TRIANGLES
 from ..state import MAX_CLIP_PLANES
 from ._entry import _Silenced, _entry, _fail, _outside_begin, _recorded
 
-_F32 = np.float32
+np = lazy_numpy(__name__)
+
 
 # Mesa's draw module: the view-volume planes in clip space, in its clip-mask bit order
-_VIEW_PLANES = np.array([(-1, 0, 0, 1), (1, 0, 0, 1), (0, -1, 0, 1), (0, 1, 0, 1), (0, 0, 1, 1), (0, 0, -1, 1)],
-                        _F32)
+_VIEW_PLANES = ((-1, 0, 0, 1), (1, 0, 0, 1), (0, -1, 0, 1), (0, 1, 0, 1), (0, 0, 1, 1), (0, 0, -1, 1))
 
 # glFeedbackBuffer type -> (window coordinates per vertex, colour, texture coordinates)
 FEEDBACK_TYPES = {E.GL_2D: (2, False, False), E.GL_3D: (3, False, False), E.GL_3D_COLOR: (3, True, False),
@@ -90,9 +89,9 @@ class _Vertices:
 
     def __init__(self, clip, color, back, texcoord, distances):
         self.count = len(clip)
-        self._rows = np.empty((max(2 * self.count, 16), 16), _F32)
+        self._rows = np.empty((max(2 * self.count, 16), 16), np.float32)
         self._rows[:self.count] = np.concatenate([clip, color, back, texcoord], axis=1)
-        self._distances = np.empty((len(self._rows), distances.shape[1]), _F32)
+        self._distances = np.empty((len(self._rows), distances.shape[1]), np.float32)
         self._distances[:self.count] = distances
         self.edgeflag = [True] * self.count
 
@@ -104,7 +103,7 @@ class _Vertices:
         if self.count == len(self._rows):
             self._rows = np.concatenate([self._rows, np.empty_like(self._rows)])
             self._distances = np.concatenate([self._distances, np.empty_like(self._distances)])
-        t = _F32(t)
+        t = np.float32(t)
         self._rows[self.count] = rows[out] + t * (rows[inside] - rows[out])
         self._distances[self.count] = distances[out] + t * (distances[inside] - distances[out])
         self.edgeflag.append(edgeflag)
@@ -120,7 +119,7 @@ def _clip_distance(rows, distances, vertex, plane):
     if plane < 6:
         p = rows[vertex, :4]
         v = _VIEW_PLANES[plane]
-        return _F32(_F32(p[0] * v[0] + p[1] * v[1]) + _F32(p[2] * v[2] + p[3] * v[3]))
+        return np.float32(np.float32(p[0] * v[0] + p[1] * v[1]) + np.float32(p[2] * v[2] + p[3] * v[3]))
     return distances[vertex, plane - 6]
 
 
@@ -148,7 +147,7 @@ def _clip_polygon(verts, tri, edges, mask):
             else:
                 different = not dp < 0.0
             if different:
-                denom = _F32(dp - dp_prev)
+                denom = np.float32(dp - dp_prev)
                 if dp < 0.0:  # going out: no edge along a view-volume plane, one along a user plane
                     flag = plane >= 6
                     if -dp < dp_prev:
@@ -171,7 +170,7 @@ def _clip_polygon(verts, tri, edges, mask):
 def _clip_line(verts, rows, distances, a, b, masks, flat):
     """draw_pipe_clip.c's do_clip_line: the segment's ends after clipping, or None."""
     mask = int(masks[a] | masks[b])
-    t0 = t1 = _F32(0.0)
+    t0 = t1 = np.float32(0.0)
     for plane in range(6 + MAX_CLIP_PLANES):
         if not mask >> plane & 1:
             continue
@@ -179,9 +178,9 @@ def _clip_line(verts, rows, distances, a, b, masks, flat):
         if not (np.isfinite(dp0) and np.isfinite(dp1)):
             return None
         if dp1 < 0.0:
-            t1 = max(t1, _F32(dp1 / _F32(dp1 - dp0)))
+            t1 = max(t1, np.float32(dp1 / np.float32(dp1 - dp0)))
         if dp0 < 0.0:
-            t0 = max(t0, _F32(dp0 / _F32(dp0 - dp1)))
+            t0 = max(t0, np.float32(dp0 / np.float32(dp0 - dp1)))
         if t0 + t1 >= 1.0:
             return None
     ends = []
@@ -198,8 +197,8 @@ def _clip_line(verts, rows, distances, a, b, masks, flat):
 
 def _mvp_clip(state, positions):
     """Clip coordinates in float32 as Mesa gets them: the float32 MVP, a multiply-add chain."""
-    mvp = state.projection.top.astype(_F32) @ state.modelview.top.astype(_F32)
-    p = positions.astype(_F32)
+    mvp = state.projection.top.astype(np.float32) @ state.modelview.top.astype(np.float32)
+    p = positions.astype(np.float32)
     return ((p[:, 0:1] * mvp[:, 0] + p[:, 1:2] * mvp[:, 1]) + p[:, 2:3] * mvp[:, 2]) + p[:, 3:4] * mvp[:, 3]
 
 
@@ -207,12 +206,12 @@ def _window(state, rows):
     """Viewport transform of clip rows (draw's emit: x * (1/w) * scale + translate), w = clip w."""
     x, y, width, height = state.viewport
     near, far = state.depth_range
-    scale = np.array([width * 0.5, height * 0.5, (far - near) * 0.5], _F32)
-    translate = np.array([x + width * 0.5, y + height * 0.5, near + (far - near) * 0.5], _F32)
+    scale = np.array([width * 0.5, height * 0.5, (far - near) * 0.5], np.float32)
+    translate = np.array([x + width * 0.5, y + height * 0.5, near + (far - near) * 0.5], np.float32)
     w = rows[:, 3:4]
-    oow = _F32(1.0) / np.where(w == 0.0, _F32(1e-30), w)
+    oow = np.float32(1.0) / np.where(w == 0.0, np.float32(1e-30), w)
     xyz = rows[:, :3] * oow * scale + translate
-    return np.concatenate([xyz, _F32(1.0) / oow], axis=1)
+    return np.concatenate([xyz, np.float32(1.0) / oow], axis=1)
 
 
 def primitives(ctx, state, batch, depths_only=False):
@@ -240,7 +239,7 @@ def primitives(ctx, state, batch, depths_only=False):
         distances[:, i] = eye @ np.asarray(state.clip_planes[i], np.float64)
     verts = _Vertices(clip, color, back, texcoord, distances)
     rows, dists = verts.table()
-    inside = np.concatenate([(rows[:, :4] @ _VIEW_PLANES.T) < 0.0, dists < 0.0], axis=1)
+    inside = np.concatenate([(rows[:, :4] @ np.array(_VIEW_PLANES, np.float32).T) < 0.0, dists < 0.0], axis=1)
     masks = (inside * (1 << np.arange(6 + MAX_CLIP_PLANES))).sum(axis=1)
     masks &= 0x3F | sum(1 << (6 + i) for i in planes)
     indices, edges = batch.indices, batch.edge_mask() if batch.kind not in (POINTS, LINES) else None
@@ -257,11 +256,11 @@ def primitives(ctx, state, batch, depths_only=False):
         rows, _ = verts.table()
         clipped = [row[2] for _, vertices, _ in _faces(state, out, rows, _window(state, rows), verts.edgeflag)
                    for row in vertices]
-        return np.concatenate([window[kept.ravel(), 2], np.asarray(clipped, _F32)])
+        return np.concatenate([window[kept.ravel(), 2], np.asarray(clipped, np.float32)])
     out = _clip_all(batch.kind, indices, edges, verts, masks, state.shade_model == E.GL_FLAT)
     rows, _ = verts.table()
     prims = _faces(state, out, rows, _window(state, rows), verts.edgeflag)
-    return np.array([row[2] for _, vertices, _ in prims for row in vertices], _F32) if depths_only else prims
+    return np.array([row[2] for _, vertices, _ in prims for row in vertices], np.float32) if depths_only else prims
 
 
 def _clip_all(kind, indices, edges, verts, masks, flat):
@@ -400,7 +399,7 @@ class Feedback:
         raster = state.raster
         self.token(token)
         self.vertex(np.array(raster.window + (raster.clip_w,) + tuple(raster.color) + tuple(raster.texcoords[0]),
-                             _F32))
+                             np.float32))
 
     def raster_position(self, state):
         pass  # a hit in GL_SELECT only
@@ -469,10 +468,10 @@ def glFeedbackBuffer(size, type, buffer=None):
     if type not in FEEDBACK_TYPES:
         _fail(E.GL_INVALID_ENUM, "glFeedbackBuffer", f"{type:#x} is not a feedback type")
     if buffer is None:
-        buffer = np.zeros(size, _F32)
+        buffer = np.zeros(size, np.float32)
     feedback = modes[E.GL_FEEDBACK]
     feedback.type, feedback.size, feedback.count = type, size, 0
-    feedback.buffer = _client_view(buffer, _F32)
+    feedback.buffer = _client_view(buffer, np.float32)
     return buffer
 
 

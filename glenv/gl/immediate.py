@@ -3,14 +3,15 @@ glRect: immediate mode, as Mesa's vbo_exec."""
 import copy
 import math
 
-import numpy as np
-
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import _local, current
 from ..geometry import TRIANGLES, Batch, Immediate
 from ..lists import INHERIT_COLOR, INHERIT_NORMAL, INHERIT_TEXCOORD, DrawOp
 from ..state import EDGE_FLAG_SLOT, FOG_COORD_SLOT, MAX_TEXTURE_UNITS, TEXCOORD_SLOTS
 from ._entry import _compile_fail, _deferred_error, _entry, _fail, _recorded
+
+np = lazy_numpy(__name__)
 
 
 _PRIMITIVES = (E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TRIANGLES, E.GL_TRIANGLE_STRIP,

@@ -1,14 +1,15 @@
 """Lights, materials, the light model and glColorMaterial, with their glGet* (Mesa's light.c)."""
 import copy
 
-import numpy as np
-
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ..state import MAX_LIGHTS
 from .immediate import note_material
 from ._entry import (_FACES, _entry, _enum, _fail, _int_to_float, _output, _outside_begin, _padded, _recorded,
                      _recorded_anywhere, _scalar_or_vector)
+
+np = lazy_numpy(__name__)
 
 
 _LIGHT_VECTOR = {E.GL_AMBIENT: 4, E.GL_DIFFUSE: 4, E.GL_SPECULAR: 4, E.GL_POSITION: 4, E.GL_SPOT_DIRECTION: 3}

@@ -1,7 +1,7 @@
 """Display lists: glGenLists, glNewList/glEndList, glCallList(s) (Mesa's dlist.c)."""
-import numpy as np
 
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ..errors import GLError
 from ..lists import DrawOp, ListCompiler
@@ -9,6 +9,8 @@ from ..state import MAX_LIST_NESTING
 from . import _entry as _machinery
 from ._entry import _Silenced, _entry, _entry_zero, _enum, _fail, _outside_begin, _recorded, as_8_bit
 from .arrays import _TYPES
+
+np = lazy_numpy(__name__)
 
 
 @_entry_zero

@@ -1,9 +1,11 @@
 """Matrix stacks, the viewport and the depth range (Mesa's matrix.c, viewport.c)."""
-import numpy as np
 
 from .. import enums as E
 from .. import matrix as M
+from .._lazy import lazy_numpy
 from ._entry import _enum, _fail, _recorded
+
+np = lazy_numpy(__name__)
 
 
 def _stack(ctx):

@@ -2,13 +2,14 @@
 the pack state, glReadPixels (Mesa's pixelstore.c, pack.c, unpack.c, readpix.c)."""
 import ctypes
 
-import numpy as np
-
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ..state import PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS
 from ._entry import _entry, _enum, _fail, _into, _output, _outside_begin, _recorded
 from .drawbuffer import check_read_colour
+
+np = lazy_numpy(__name__)
 
 
 # pixel formats: components and how they become RGBA (index into the group, or a constant)
@@ -20,10 +21,10 @@ _FORMATS = {
 }
 # type -> (numpy dtype, the value that maps to 1.0, lowest normalized value)
 _TYPES = {
-    E.GL_UNSIGNED_BYTE: (np.uint8, 255.0, 0.0), E.GL_BYTE: (np.int8, 127.0, -1.0),
-    E.GL_UNSIGNED_SHORT: (np.uint16, 65535.0, 0.0), E.GL_SHORT: (np.int16, 32767.0, -1.0),
-    E.GL_UNSIGNED_INT: (np.uint32, 4294967295.0, 0.0), E.GL_INT: (np.int32, 2147483647.0, -1.0),
-    E.GL_FLOAT: (np.float32, 1.0, None),
+    E.GL_UNSIGNED_BYTE: ("uint8", 255.0, 0.0), E.GL_BYTE: ("int8", 127.0, -1.0),
+    E.GL_UNSIGNED_SHORT: ("uint16", 65535.0, 0.0), E.GL_SHORT: ("int16", 32767.0, -1.0),
+    E.GL_UNSIGNED_INT: ("uint32", 4294967295.0, 0.0), E.GL_INT: ("int32", 2147483647.0, -1.0),
+    E.GL_FLOAT: ("float32", 1.0, None),
 }
 _PACKED_TYPES = (E.GL_UNSIGNED_BYTE_3_3_2, E.GL_UNSIGNED_SHORT_5_6_5, E.GL_UNSIGNED_SHORT_4_4_4_4,
                  E.GL_UNSIGNED_SHORT_5_5_5_1, E.GL_UNSIGNED_INT_8_8_8_8, E.GL_UNSIGNED_INT_10_10_10_2,

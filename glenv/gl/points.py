@@ -5,10 +5,12 @@ Distance attenuation gives each vertex its own size (a ShaderKey bit: only draws
 compute it); GL_POINT_SMOOTH and GL_POINT_SPRITE (with glTexEnv GL_COORD_REPLACE per unit)
 are enables the renderer turns into their point variants (Renderer._point_key).
 """
-import numpy as np
 
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ._entry import _fail, _recorded, _scalar_or_vector
+
+np = lazy_numpy(__name__)
 
 _SCALARS = {E.GL_POINT_SIZE_MIN: "point_size_min", E.GL_POINT_SIZE_MAX: "point_size_max",
             E.GL_POINT_FADE_THRESHOLD_SIZE: "point_fade_threshold"}

@@ -1,8 +1,8 @@
 """glGet*, glIsEnabled, glGetError, glGetString (Mesa's get.c, getstring.c)."""
-import numpy as np
 
 from .. import enums as E
 from .. import matrix as M
+from .._lazy import lazy_numpy
 from ..context import current
 from ..state import (EDGE_FLAG_SLOT, FOG_COORD_SLOT, PIXEL_MAPS, PIXEL_TRANSFER_DEFAULTS, CLIENT_CAPS as _CLIENT_CAPS, GLOBAL_CAPS, MAX_ATTRIB_DEPTH, MAX_CLIENT_ATTRIB_DEPTH, MAX_LIGHTS,
                      MAX_LIST_NESTING, MAX_TEXTURE_UNITS, UNIT_CAPS)
@@ -19,6 +19,8 @@ from .feedback import QUERIES as _FEEDBACK_QUERIES
 from .raster import _HINT_TARGETS
 from .select import QUERIES as _SELECT_QUERIES
 from .texture import MAX_TEXTURE_SIZE, texture_query
+
+np = lazy_numpy(__name__)
 
 
 @_entry_zero

@@ -7,11 +7,13 @@ when the point lies inside the clip volume; an invalid one makes glBitmap, glDra
 glCopyPixels draw nothing. glWindowPos sets window coordinates directly, with the current
 colour and texture coordinates, unlit.
 """
-import numpy as np
 
+from .._lazy import lazy_numpy
 from ..state import RasterPos
 from ._entry import _floats, _recorded
 from .clip import clipped_by_planes
+
+np = lazy_numpy(__name__)
 
 
 @_recorded

@@ -8,15 +8,16 @@ the pending hit record: the name count, the minimum and maximum depth as Mesa sc
 ((GLuint)(4294967296.0f * z) in float32, so depth 1.0 wraps to 0 on x86-64, as it does there),
 then the names.
 """
-import numpy as np
 
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ._entry import _entry, _fail, _outside_begin, _recorded
 from .feedback import SINKS, _client_view, primitives, render_modes
 
+np = lazy_numpy(__name__)
+
 MAX_NAME_STACK_DEPTH = 64
-_F32 = np.float32
 
 
 class GLSelectRecord:
@@ -38,7 +39,7 @@ class GLSelectRecord:
 
 
 def _scaled(z):
-    return int(_F32(4294967296.0) * _F32(z)) & 0xFFFFFFFF
+    return int(np.float32(4294967296.0) * np.float32(z)) & 0xFFFFFFFF
 
 
 class Selection:
@@ -58,7 +59,7 @@ class Selection:
         self.count += 1
 
     def hit_at(self, z):
-        z = _F32(z)
+        z = np.float32(z)
         self.hit = True
         self.min_z, self.max_z = min(self.min_z, z), max(self.max_z, z)
 

@@ -8,13 +8,14 @@ unknown one GL_INVALID_VALUE; glUseProgram and glUniform* are compiled into disp
 (Mesa's save_UseProgram, save_Uniform*), the object commands are not.
 """
 
-import numpy as np
-
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ..glsl.program import (GL_FRAGMENT_SHADER, GL_VERTEX_SHADER, MAX_VERTEX_ATTRIBS, SAMPLER_TARGETS, Program,
                             Shader, compile_shader, link_program)
 from ._entry import _entry, _entry_zero, _fail, _into, _outside_begin, _recorded
+
+np = lazy_numpy(__name__)
 
 GL_SHADER_OBJECT_ARB, GL_PROGRAM_OBJECT_ARB = 0x8B48, 0x8B40
 GL_OBJECT_TYPE_ARB, GL_OBJECT_SUBTYPE_ARB = 0x8B4E, 0x8B4F

@@ -6,11 +6,13 @@ Core GL has neither. A stippled polygon draw compiles a fragment test of the win
 "on" runs on the CPU exactly as Mesa's stipple stage cuts them (renderer._stippled_lines), so
 their shaders are the unstippled ones.
 """
-import numpy as np
 
+from .._lazy import lazy_numpy
 from ..context import current
 from ._entry import _entry, _outside_begin, _recorded
 from .drawpix import _unpack_bitmap
+
+np = lazy_numpy(__name__)
 
 
 @_recorded

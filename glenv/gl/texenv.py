@@ -1,10 +1,12 @@
 """glTexEnv: texture environment modes and GL_COMBINE (Mesa's texenv.c)."""
-import numpy as np
 
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ..state import COMBINE_DEFAULTS, COMBINE_ORDER, MAX_TEXTURE_UNITS, combine_state  # noqa: F401 (exported)
 from ._entry import _entry, _enum, _fail, _output, _outside_begin, _padded, _recorded, _scalar_or_vector, _unit
+
+np = lazy_numpy(__name__)
 
 
 _ENV_MODES = (E.GL_MODULATE, E.GL_REPLACE, E.GL_DECAL, E.GL_BLEND, E.GL_ADD, E.GL_COMBINE)

@@ -1,10 +1,12 @@
 """glTexGen: texture-coordinate generation (Mesa's texgen.c)."""
-import numpy as np
 
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ..matrix import safe_inverse
 from ._entry import _entry, _fail, _output, _outside_begin, _padded, _recorded, _scalar_or_vector, _unit
+
+np = lazy_numpy(__name__)
 
 
 _COORDS = {E.GL_S: 0, E.GL_T: 1, E.GL_R: 2, E.GL_Q: 3}

@@ -7,14 +7,15 @@ glPixelStore unpack state (pixels.py), converted to RGBA as GL's pixel transfer 
 to the texture object as its base-format texel.
 """
 
-import numpy as np
-
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..context import current
 from ..texture import BASE_FORMATS, CUBE_FACES, MAG_FILTERS, MIN_FILTERS, WRAP_MODES, LevelImage, expand
 from ._entry import (_entry, _enum, _fail, _gen_names, _into, _names, _output, _outside_begin,
                      _padded, _recorded, _scalar_or_vector, _unit, _unit_of)
 from .pixels import _FORMATS, _PIXEL_STORE, _TYPES, _check_format_type, _pack, decode_pixels
+
+np = lazy_numpy(__name__)
 
 MAX_TEXTURE_SIZE = 16384
 MAX_ANISOTROPY = 16.0  # as llvmpipe

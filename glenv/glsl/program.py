@@ -12,12 +12,13 @@ import ctypes
 import re
 from dataclasses import dataclass, replace
 
-import numpy as np
-
 from .. import enums as E
+from .._lazy import lazy_numpy
 from ..shadergen import _TEXGEN_CAPS, TEXGEN_CODES, ShaderKey, UnitKey, preamble
 from ..state import MAX_TEXTURE_UNITS, State
 from .translate import FRAGMENT, VERTEX, StageKey, TranslationError, translated as translate, user_name
+
+np = lazy_numpy(__name__)
 
 GL_VERTEX_SHADER, GL_FRAGMENT_SHADER = E.GL_VERTEX_SHADER, E.GL_FRAGMENT_SHADER
 STAGES = {GL_VERTEX_SHADER: VERTEX, GL_FRAGMENT_SHADER: FRAGMENT}
