@@ -1,5 +1,6 @@
 """Start-up: what `glenv run` and `import glenv.gl` load (no timings: benchmarks/bench_startup.py
 measures them). A module a run never needs must not load at start, nor Pillow for the PNG."""
+import ast
 import subprocess
 import sys
 from pathlib import Path
@@ -50,6 +51,75 @@ def test_numpy_random_is_seeded_when_the_program_first_loads_it(tmp_path):
 def test_import_glenv_gl_loads_no_gl_library_or_renderer():
     loaded = _loaded_after("import sys, glenv.gl; print(*sys.modules)")
     assert not _among(loaded, ("moderngl", "glcontext", "glenv.renderer") + HEAVY)
+
+
+def test_import_glenv_gl_loads_no_numpy():
+    for code, module in (("import glenv.gl", "glenv._lazy"), ("from glenv.gl import *", "glenv.gl.immediate"),
+                         ("import glenv", "glenv"), ("import glenv; glenv.Context", "glenv.context")):
+        loaded = _loaded_after(f"import sys; {code}; print(*sys.modules)")
+        assert module in loaded and not _among(loaded, ("numpy",)), code
+    loaded = _loaded_after("from glenv.gl import *; print(*dir())")
+    assert "glVertex3f" in loaded and "np" not in loaded  # PyOpenGL's GL exports no numpy either
+
+
+def test_numpy_loads_on_first_draw_and_no_proxy_remains():
+    code = """
+import sys
+import glenv
+from glenv import _lazy
+from glenv.gl import *
+assert "numpy" not in sys.modules
+with glenv.Context(8, 8) as ctx:
+    glClearColor(0, 0, 1, 1); glClear(GL_COLOR_BUFFER_BIT)
+    glBegin(GL_QUADS); glColor3f(1, 0, 0)
+    for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+        glVertex2f(x, y)
+    glEnd()
+    pixel = glReadPixels(4, 4, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE)
+numpy = sys.modules["numpy"]
+held = [name for name, module in list(sys.modules.items()) if vars(module).get("np") is _lazy._PROXY]
+wrong = [name for name in _lazy.registered() if sys.modules[name].np is not numpy]
+print(repr((list(bytes(pixel)), len(_lazy.registered()), held, wrong)))
+"""
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert done.returncode == 0, done.stderr
+    pixel, registered, held, wrong = ast.literal_eval(done.stdout)
+    assert pixel == [255, 0, 0, 255]
+    assert registered >= 20 and held == [] and wrong == []
+
+
+def test_numpy_already_loaded_is_bound_directly():
+    loaded = _loaded_after("import numpy, glenv.gl.immediate as m; print(m.np is numpy)")
+    assert loaded == {"True"}
+
+
+def test_two_threads_racing_for_numpy_import_it_once():
+    # a finder that counts numpy's imports and slows the first, so the second thread arrives mid-import
+    code = """
+import importlib.abc, sys, threading, time, types
+from glenv._lazy import lazy_numpy
+finds = []
+class Slow(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path, target=None):
+        if name == "numpy":
+            finds.append(name)
+            time.sleep(0.3)
+sys.meta_path.insert(0, Slow())
+racer = sys.modules["racer"] = types.ModuleType("racer")
+racer.np = proxy = lazy_numpy("racer")
+start, got = threading.Barrier(2), []
+def first_use():
+    start.wait()
+    got.append(proxy.ndarray)
+threads = [threading.Thread(target=first_use) for _ in range(2)]
+for t in threads: t.start()
+for t in threads: t.join()
+import numpy
+print(len(finds), len(got), all(g is numpy.ndarray for g in got), racer.np is numpy)
+"""
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["1", "2", "True", "True"]
 
 
 def test_help_still_lists_every_command():
