@@ -11,7 +11,8 @@ import glenv.enums
 ROOT = pathlib.Path(glenv.__file__).parent
 
 # The public names of glenv.gl before it became a package (besides glenv.enums' constants,
-# which it exports too): `from glenv.gl import *` must keep exporting every one.
+# which it exports too): `from glenv.gl import *` must keep exporting every one. Not numpy's `np`
+# (as PyOpenGL's GL: importing glenv.gl loads no numpy, tests/test_startup.py).
 EXPORTS_BEFORE_PACKAGE = """
     BASE_FORMATS Batch COMBINE_DEFAULTS COMBINE_ORDER CUBE_FACES ClientArray DrawOp E GLENV_TEXGEN_HINT
     GLError GLOBAL_CAPS GLbitfield GLboolean GLbyte GLchar GLclampd GLclampf GLdouble GLenum GLfloat
@@ -59,7 +60,7 @@ EXPORTS_BEFORE_PACKAGE = """
     glTranslatef glVertex glVertex2d glVertex2dv glVertex2f glVertex2fv glVertex2i glVertex2iv
     glVertex2s glVertex2sv glVertex3d glVertex3dv glVertex3f glVertex3fv glVertex3i glVertex3iv
     glVertex3s glVertex3sv glVertex4d glVertex4dv glVertex4f glVertex4fv glVertex4i glVertex4iv
-    glVertex4s glVertex4sv glVertexPointer glVertexPointerd glVertexPointerf glViewport math np
+    glVertex4s glVertex4sv glVertexPointer glVertexPointerd glVertexPointerf glViewport math
     pop_attrib push_attrib safe_inverse sys texture_query
 """.split()
 
