@@ -15,6 +15,7 @@ from .immediate import _PRIMITIVES, _submit, _texcoord, glColor4f, glNormal3f, g
 np = lazy_numpy(__name__)
 
 
+# GL type -> numpy dtype name (names: numpy is imported on first use, glenv/_lazy.py)
 _TYPES = {E.GL_BYTE: "int8", E.GL_UNSIGNED_BYTE: "uint8", E.GL_SHORT: "int16", E.GL_UNSIGNED_SHORT: "uint16",
           E.GL_INT: "int32", E.GL_UNSIGNED_INT: "uint32", E.GL_FLOAT: "float32", E.GL_DOUBLE: "float64"}
 

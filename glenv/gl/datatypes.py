@@ -9,7 +9,7 @@ from .._lazy import lazy_numpy
 
 np = lazy_numpy(__name__)
 
-# GL type constant -> numpy dtype
+# GL type constant -> numpy dtype name (names: numpy is imported on first use, glenv/_lazy.py)
 DTYPES = {E.GL_BYTE: "int8", E.GL_UNSIGNED_BYTE: "uint8", E.GL_SHORT: "int16", E.GL_UNSIGNED_SHORT: "uint16",
           E.GL_INT: "int32", E.GL_UNSIGNED_INT: "uint32", E.GL_FLOAT: "float32", E.GL_DOUBLE: "float64",
           E.GL_HALF_FLOAT: "float16"}

@@ -19,7 +19,7 @@ _FORMATS = {
     E.GL_BGR: (3, (2, 1, 0, 1.0)), E.GL_BGRA: (4, (2, 1, 0, 3)),
     E.GL_LUMINANCE: (1, (0, 0, 0, 1.0)), E.GL_LUMINANCE_ALPHA: (2, (0, 0, 0, 1)),
 }
-# type -> (numpy dtype, the value that maps to 1.0, lowest normalized value)
+# type -> (numpy dtype name, the value that maps to 1.0, lowest normalized value)
 _TYPES = {
     E.GL_UNSIGNED_BYTE: ("uint8", 255.0, 0.0), E.GL_BYTE: ("int8", 127.0, -1.0),
     E.GL_UNSIGNED_SHORT: ("uint16", 65535.0, 0.0), E.GL_SHORT: ("int16", 32767.0, -1.0),
