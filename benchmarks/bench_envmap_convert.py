@@ -9,7 +9,10 @@ depend on what else the machine runs). Errors: RMS against the input after the r
 
 --stages splits one warm glenv conversion into upload, sampling (the draws) and readback, each
 against a floor: a plain copy of the same bytes into an llvmpipe texture and out of an
-llvmpipe framebuffer.
+llvmpipe framebuffer; for sampling, the same draws with a shader that only writes a constant,
+and with one that only makes one bilinear texture() lookup per texel at screen-aligned
+coordinates (no direction math: the cheapest lookup pattern there is). The sum of the three
+floors bounds the speed-up any shader could reach on this llvmpipe.
 
     pip install 'glenv[bench]'   # py360convert, the comparison
     python benchmarks/bench_envmap_convert.py [--width 4096] [--face 1024] [--repeat 5] [--stages]
@@ -78,6 +81,8 @@ def stages(mgl, data, src, dst, size):
 
     sampling, readback = best(draw, mgl), best(read, mgl)
     vao.release()
+    floors_sampling = [best(lambda: draw_with(mgl, shader, dst.faces), mgl)
+                       for shader in (FLOOR_WRITE, FLOOR_FETCH_CUBE if src.faces == 6 else FLOOR_FETCH_2D)]
     # The floor: the same bytes into a plain float texture of as many texels, and out of a
     # float framebuffer of the output face size, as many times as there are faces.
     f, h, w, _ = data.shape
@@ -87,11 +92,34 @@ def stages(mgl, data, src, dst, size):
     floor_upload = best(lambda: plain.write(flat), mgl)
     floor_read = best(lambda: [fbo.read_into(out[face], components=c, dtype="f4") for face in range(dst.faces)], mgl)
     plain.release()
-    return upload, sampling, readback, floor_upload, floor_read
+    return upload, sampling, readback, floor_upload, floor_read, floors_sampling
 
 
-def print_stages(mgl, label, data, src, dst, size):
-    upload, sampling, readback, floor_upload, floor_read = stages(mgl, data, src, dst, size)
+# Sampling floors: the converter's draws with nothing but a constant written, or one bilinear
+# lookup per texel along the screen (texel-coherent, no direction math), on the same source
+# (unit SOURCE_UNIT) and framebuffer.
+FLOOR_WRITE = "#version 330\nout vec4 color;\nvoid main() { color = vec4(0.25); }\n"
+FLOOR_FETCH_2D = ("#version 330\nuniform sampler2D src; out vec4 color;\n"
+                  "void main() { color = texture(src, gl_FragCoord.xy / vec2(textureSize(src, 0))); }\n")
+FLOOR_FETCH_CUBE = ("#version 330\nuniform samplerCube src; out vec4 color;\n"
+                    "void main() { color = texture(src, vec3(gl_FragCoord.xy / vec2(textureSize(src, 0)) - 1.0, 1.0)); }\n")
+
+
+def draw_with(mgl, fragment_shader, faces):
+    prog = mgl.program(vertex_shader=gpu.load_source("convert.vert"), fragment_shader=fragment_shader)
+    if "src" in prog:
+        prog["src"].value = gpu.SOURCE_UNIT
+    vao = mgl.vertex_array(prog, [])
+    for _ in range(faces):
+        vao.render(mode=mgl.TRIANGLES, vertices=3)
+        mgl.finish()  # as the converter's readback after each face
+    vao.release()
+    prog.release()
+
+
+def print_stages(mgl, label, data, src, dst, size, theirs_cpu=None):
+    upload, sampling, readback, floor_upload, floor_read, (floor_write, floor_fetch) = stages(
+        mgl, data, src, dst, size)
     dh, dw = P.get(dst).face_shape(size)
     in_mb = data.nbytes / 1e6
     out_mb = P.get(dst).faces * dh * dw * data.shape[3] * 4 / 1e6
@@ -104,6 +132,13 @@ def print_stages(mgl, label, data, src, dst, size):
             line += (f"  {mb / stage[1]:6.0f} MB/s, floor (plain copy) {floor[1] * 1e3:5.1f} ms = "
                      f"{mb / floor[1]:6.0f} MB/s: {floor[1] / stage[1]:4.0%} of it")
         print(line)
+    print(f"  sampling floors: a constant written {floor_write[1] * 1e3:5.1f} ms CPU, one screen-aligned "
+          f"bilinear texture() per texel {floor_fetch[1] * 1e3:5.1f} ms CPU")
+    bound = floor_upload[1] + floor_fetch[1] + floor_read[1]
+    line = f"  floors together (upload + one lookup per texel + readback): {bound * 1e3:5.1f} ms CPU"
+    if theirs_cpu:
+        line += f", so at most {theirs_cpu / bound:4.1f}x py360convert's CPU time here"
+    print(line)
 
 
 def main(argv=None):
@@ -170,8 +205,9 @@ def main(argv=None):
     if args.stages:
         mgl = gpu.get_context()
         mgl.__enter__()  # as convert_gpu does: the standalone context current
-        print_stages(mgl, "e2c", latlong, "latlong", "cube", n)
-        print_stages(mgl, "c2e", cube.data, "cube", "latlong", h)
+        theirs = {name: median(name, "py360", 1) if py360convert else None for name in sides}
+        print_stages(mgl, "e2c", latlong, "latlong", "cube", n, theirs["e2c"])
+        print_stages(mgl, "c2e", cube.data, "cube", "latlong", h, theirs["c2e"])
     return 0
 
 
