@@ -18,7 +18,9 @@ class EnvMap:
     image in file order (row 0 on top). `info` records where it came from (path, layout, bits).
     """
 
-    def __init__(self, data, param, info=None):
+    def __init__(self, data, param, info=None, *, bounded=False):
+        """bounded=True: the data is known to be finite with every |value| below 1.8e19 (a
+        conversion of a map that was: its filters average), so the check's pass is skipped."""
         param = P.get(param)
         data = np.asarray(data)
         if data.ndim == 3:
@@ -31,7 +33,7 @@ class EnvMap:
         if not 1 <= data.shape[3] <= 4:
             raise EnvMapError(f"1 to 4 channels supported, got {data.shape[3]}")
         self.data = np.ascontiguousarray(data, np.float32)
-        check_finite(self.data, "environment map")
+        self._bounded = bounded or check_finite(self.data, "environment map")
         self.param = param
         self.info = dict(info or {})
 
@@ -116,7 +118,7 @@ class EnvMap:
         else:
             raise EnvMapError(f"device must be 'gpu' or 'cpu', got {device!r}")
         return EnvMap(data.astype(np.float32, copy=False), to,
-                      {"converted_from": self.param.name, "filter": filter})
+                      {"converted_from": self.param.name, "filter": filter}, bounded=self._bounded)
 
     def lookup(self, directions, filter="bilinear"):
         """float64 values at world directions (..., 3), with the converters' filtering."""

@@ -65,11 +65,16 @@ def read_image(path):
 
 
 def check_finite(data, name):
-    """EnvMapError naming how many NaN/Inf values there are and where the first one is."""
+    """EnvMapError naming how many NaN/Inf values there are and where the first one is.
+
+    Returns True when the sum of squares is finite: then every |value| is below sqrt(max
+    float), about 1.8e19 for float32, so no weighted mean of the values (every conversion
+    filter is one) can overflow; False when the data is finite but not that bounded."""
     data = np.asarray(data)
+    flat = data.ravel()
     with np.errstate(over="ignore", invalid="ignore"):
-        if np.isfinite(np.sum(data)):
-            return  # a sum is finite only if every term is: one cheap pass instead of a mask
+        if np.isfinite(np.dot(flat, flat)):
+            return True  # finite only if every term is: one BLAS pass instead of a mask
     bad = ~np.isfinite(data)
     if bad.any():
         n_nan = int(np.isnan(data).sum())
@@ -78,6 +83,7 @@ def check_finite(data, name):
         where = f"row {first[-3]}, column {first[-2]}" if data.ndim >= 3 else f"index {tuple(first)}"
         raise EnvMapError(f"{name}: {n_nan} NaN and {n_inf} Inf values (first at {where}); "
                           "fix or clamp the source, glenv does not propagate them")
+    return False
 
 
 def _read_hdr(path):

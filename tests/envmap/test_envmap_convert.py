@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from glenv.envmap import EnvMap, evaluate, look_rotation
+from glenv.envmap import EnvMap, EnvMapError, evaluate, look_rotation
 from glenv.envmap import params as P
 from glenv.envmap import sampling as S
 from glenv.envmap.accuracy import analytic_env, exact_mean
@@ -65,6 +65,22 @@ def test_no_nan_from_any_conversion(mgl):
             out = convert_gpu(data, src, dst, 3, "bilinear", ctx=mgl)
             assert np.all(np.isfinite(out)), (src, dst)
             assert np.all(np.isfinite(S.convert_cpu(data, src, dst, 3, "area")))
+
+
+def test_only_a_bounded_source_skips_checking_its_conversion(mgl):
+    """A map whose sum of squares is finite (every |value| < 1.8e19) converts without a second
+    finiteness pass, since averages cannot overflow; a finite map beyond that bound gets its
+    result checked, and a result that overflowed is an error, not an Inf in the data."""
+    bounded = EnvMap(evaluate(analytic_env, "cube", 4), "cube")
+    out = bounded.convert("latlong", size=4, ctx=mgl)
+    assert bounded._bounded and out._bounded and np.all(np.isfinite(out.data))
+    huge = evaluate(analytic_env, "cube", 4)
+    huge[::2] = 3e38  # +X, +Y, +Z faces
+    huge[1::2] = -3e38
+    wild = EnvMap(huge, "cube")
+    assert not wild._bounded  # finite, accepted, but its squares overflow
+    with pytest.raises(EnvMapError, match="Inf"):
+        wild.convert("latlong", size=8, ctx=mgl)  # texels across face edges: -3e38 + t * 6e38
 
 
 SEAM_PAIRS = [("latlong", "cube"), ("cube", "latlong"), ("cube", "cube"), ("octahedral", "octahedral"),
