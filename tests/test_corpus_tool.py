@@ -58,9 +58,11 @@ glutDisplayFunc(display)
 glutMainLoop()
 """
 
-# the clear colour follows the wall clock: the second Mesa run starts 0.5 s later
+# the clear colour follows the wall clock: the second Mesa run starts 0.5 s later. Not periodic in
+# it (time % 1.0 was): the runs' start-up plus the delay can come to a whole second, in phase again
 WALL_CLOCK = GOOD.replace("glClearColor(0.2, 0.3, 0.4, 1.0)",
-                          "import time; glClearColor(time.time() % 1.0, 0.3, 0.4, 1.0)")
+                          "import random, time; clock = random.Random(time.time()); "
+                          "glClearColor(clock.random(), clock.random(), clock.random(), 1.0)")
 
 BROKEN = GOOD.replace("    glutSwapBuffers()", "    raise ValueError('broken everywhere')")
 
