@@ -25,6 +25,7 @@ from .immediate import *  # noqa: F401,F403
 from .lighting import *  # noqa: F401,F403
 from .arrays import *  # noqa: F401,F403
 from .buffers import *  # noqa: F401,F403
+from .vao import *  # noqa: F401,F403
 from .lists import *  # noqa: F401,F403
 from .query import *  # noqa: F401,F403
 from .pixels import *  # noqa: F401,F403

@@ -319,6 +319,8 @@ def binding_query(ctx, pname):
         return (registry.bound["array"] if registry else 0,)
     if pname == E.GL_ELEMENT_ARRAY_BUFFER_BINDING:
         return (registry.bound["element"] if registry else 0,)
+    if pname == E.GL_VERTEX_ARRAY_BINDING:  # glenv.gl.vao's
+        return (getattr(ctx.vertex_arrays, "bound", 0) if getattr(ctx, "vertex_arrays", None) else 0,)
     kind = _ARRAY_BINDINGS.get(pname)
     if kind is None:
         return None

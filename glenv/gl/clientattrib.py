@@ -1,10 +1,13 @@
 """glPushClientAttrib / glPopClientAttrib (Mesa's attrib.c): the client state groups, the pixel
 store (GL_CLIENT_PIXEL_STORE_BIT) and the vertex arrays with their enables and the
-client-active unit (GL_CLIENT_VERTEX_ARRAY_BIT). Client state is not compiled into lists."""
+client-active unit (GL_CLIENT_VERTEX_ARRAY_BIT), which includes the bound vertex array object
+and a copy of its arrays (Mesa's save_array_attrib / restore_array_attrib). Client state is not
+compiled into lists."""
 from .. import enums as E
 from ..context import current
 from ..state import MAX_CLIENT_ATTRIB_DEPTH
 from ._entry import _entry, _fail, _outside_begin
+from .vao import bind, registry
 
 
 @_entry
@@ -19,8 +22,9 @@ def glPushClientAttrib(mask):
     if mask & E.GL_CLIENT_PIXEL_STORE_BIT:
         saved["pixel_store"] = (dict(ctx.textures.unpack), dict(ctx.textures.pack))
     if mask & E.GL_CLIENT_VERTEX_ARRAY_BIT:
-        buffer = ctx.buffers.bound["array"] if ctx.buffers is not None else 0  # GL_ARRAY_BUFFER_BINDING
-        saved["arrays"] = (dict(ctx.client_arrays), set(ctx.client_enables), ctx.state.client_active_texture, buffer)
+        bound = ctx.buffers.bound if ctx.buffers is not None else {"array": 0, "element": 0}
+        saved["arrays"] = (dict(ctx.client_arrays), set(ctx.client_enables), ctx.state.client_active_texture,
+                           bound["array"], registry(ctx).bound, dict(ctx.generic_normalized), bound["element"])
     stack.append(saved)
 
 
@@ -38,12 +42,23 @@ def glPopClientAttrib():
         ctx.textures.pack.clear()
         ctx.textures.pack.update(pack)
     if "arrays" in saved:
-        arrays, enables, unit, buffer = saved["arrays"]
-        ctx.client_arrays = arrays
-        ctx.client_enables = enables
+        arrays, enables, unit, buffer, vao, normalized, element = saved["arrays"]
         ctx.state.client_active_texture = unit
+        # as Mesa: popping a VAO deleted since cannot recreate it (nothing of the arrays comes
+        # back); otherwise it is bound again with its arrays, and the buffer bindings come back
+        # where those buffers still exist
+        if vao not in registry(ctx).objects:
+            return
+        bind(ctx, vao)
+        ctx.client_arrays.clear()
+        ctx.client_arrays.update(arrays)
+        ctx.client_enables.clear()
+        ctx.client_enables.update(enables)
+        ctx.generic_normalized = normalized
         if ctx.buffers is not None:
-            ctx.buffers.bound["array"] = buffer
+            for point, name in (("array", buffer), ("element", element)):
+                if name == 0 or name in ctx.buffers.objects:
+                    ctx.buffers.bound[point] = name
 
 
 __all__ = ["glPopClientAttrib", "glPushClientAttrib"]

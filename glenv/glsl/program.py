@@ -256,12 +256,21 @@ def _link(mgl, cache, program):
         location += info.size
     used = set()
     generic = [(user_name(n), a) for n, a in variant.attributes.items() if is_user_name(n)]
+    explicit = explicit_locations(program.sources.get(VERTEX, ""))
     for name, attribute in generic:
-        index = program.bound_attributes.get(name)
+        # layout(location = N) wins over glBindAttribLocation, as GL says
+        index = explicit.get(name, program.bound_attributes.get(name))
         if index is not None:
             program.attributes[name] = (index, attribute.gl_type)
             used.add(index)
-    free = (i for i in range(1, MAX_VERTEX_ATTRIBS) if i not in used)
+    # a shader without gl_Vertex (a 1.40+ one declaring its own inputs) has generic 0 free:
+    # the driver's own assignment there is Mesa's (attribute 0 upwards)
+    core = translate(program.sources[VERTEX], VERTEX).version >= 140 if VERTEX in program.sources else False
+    for name, attribute in sorted(generic, key=lambda item: item[1].location):
+        if core and name not in program.attributes and attribute.location not in used:
+            program.attributes[name] = (attribute.location, attribute.gl_type)
+            used.add(attribute.location)
+    free = (i for i in range(0 if core else 1, MAX_VERTEX_ATTRIBS) if i not in used)
     for name, attribute in sorted(generic, key=lambda item: item[1].location):
         if name not in program.attributes:
             program.attributes[name] = (next(free), attribute.gl_type)
@@ -269,6 +278,22 @@ def _link(mgl, cache, program):
     program.variants[(StageKey(), None)] = variant  # link-time variant, keyed as variant_for_draw keys
     program.linked = True
     return True
+
+
+_COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
+_LAYOUT_IN = re.compile(r"\blayout\s*\(([^)]*)\)\s*(?:(?:flat|smooth|noperspective|highp|mediump|lowp|invariant)\s+)*"
+                        r"in\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+)")
+
+
+def explicit_locations(source, inputs=True):
+    """name -> N of the `layout(location = N) in` declarations (`out` ones with inputs=False)."""
+    pattern = _LAYOUT_IN if inputs else re.compile(_LAYOUT_IN.pattern.replace("in\\s+", "out\\s+", 1))
+    found = {}
+    for m in pattern.finditer(_COMMENTS.sub(" ", source)):
+        location = re.search(r"\blocation\s*=\s*(\d+)", m.group(1))
+        if location:
+            found[m.group(2)] = int(location.group(1))
+    return found
 
 
 def _active_builtins(variant):
