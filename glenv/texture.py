@@ -174,6 +174,10 @@ class TextureObject:
         """GL_GENERATE_MIPMAP: a change to the base level regenerates the levels above it."""
         if not self.generate_mipmap or level != self.base_level or not self.base_complete():
             return
+        self.generate_levels()
+
+    def generate_levels(self):
+        """The levels above the base made from it by the driver (glGenerateMipmap's work)."""
         base = self.level(self.base_level)
         self.bind_for_update()
         self._apply_parameters()  # glGenerateMipmap honours BASE/MAX_LEVEL

@@ -679,3 +679,24 @@ def glGetTexParameteriv(target, pname):
     if isinstance(value, tuple):
         return np.asarray(np.round(np.asarray(value) * 2147483647.0), np.int64).astype(np.int32)
     return np.int32(round(value))
+
+
+@_entry
+def glGenerateMipmap(target):
+    """GL 3.0: the levels above the base made from it (Mesa's genmipmap.c, its checks in its order);
+    not compiled into display lists (Mesa's dlist.c has no save_GenerateMipmap)."""
+    ctx = current()
+    _outside_begin(ctx, "glGenerateMipmap")
+    target = _enum(target, _BIND_TARGETS, "glGenerateMipmap", "texture target")
+    obj = _bound(ctx, target)
+    if obj.base_level >= obj.max_level:
+        return  # nothing to do, no error
+    if target == E.GL_TEXTURE_CUBE_MAP and not obj.base_complete():
+        _fail(E.GL_INVALID_OPERATION, "glGenerateMipmap", "incomplete cube map")
+    base = obj.level(obj.base_level, E.GL_TEXTURE_CUBE_MAP_POSITIVE_X if target == E.GL_TEXTURE_CUBE_MAP else None)
+    if base is None or base.width == 0:
+        _fail(E.GL_INVALID_OPERATION, "glGenerateMipmap", "zero size base image")
+    if base.base_format == E.GL_DEPTH_STENCIL:  # Mesa's _mesa_is_depthstencil_format (plain depth is fine)
+        _fail(E.GL_INVALID_OPERATION, "glGenerateMipmap", "invalid internal format (depth-stencil)")
+    obj.generate_levels()
+    obj.touch()

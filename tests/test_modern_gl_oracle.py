@@ -1,0 +1,192 @@
+"""GL 3.x calls of "modern" PyOpenGL programs against Mesa's compatibility profile:
+glGenerateMipmap (2D and cube maps, its errors, not compiled into lists), `#version 330 core`
+programs with samplers, attribute locations as the linker assigns them, uniform matrices."""
+import textwrap
+
+import numpy as np
+import pytest
+
+from glenv import oracle as O
+
+W, H = 96, 72
+
+HEADER = '''
+import ctypes
+import numpy as np
+from OpenGL.GL import *
+
+def shader(kind, text):
+    s = glCreateShader(kind); glShaderSource(s, text); glCompileShader(s)
+    assert glGetShaderiv(s, GL_COMPILE_STATUS), glGetShaderInfoLog(s)
+    return s
+
+def program(vs, fs):
+    p = glCreateProgram()
+    glAttachShader(p, shader(GL_VERTEX_SHADER, vs)); glAttachShader(p, shader(GL_FRAGMENT_SHADER, fs))
+    glLinkProgram(p)
+    assert glGetProgramiv(p, GL_LINK_STATUS), glGetProgramInfoLog(p)
+    return p
+
+def checker(size, a, b, cell=2):
+    i, j = np.indices((size, size))
+    return np.where(((i // cell + j // cell) % 2)[..., None] == 0, a, b).astype(np.uint8)
+
+def draw():
+    def code(name, call):
+        call()
+        record(name, int(glGetError()))
+'''
+
+
+def source(body):
+    return HEADER + textwrap.indent(textwrap.dedent(body), "    ")
+
+
+MIPMAP_ERRORS = '''
+    tex = glGenTextures(1)
+    glBindTexture(GL_TEXTURE_2D, tex)
+    code("no-base-image", lambda: glGenerateMipmap(GL_TEXTURE_2D))
+    code("bad-target", lambda: glGenerateMipmap(GL_TEXTURE_ENV))
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, checker(16, (255, 0, 0, 255), (0, 0, 255, 255))[:8])
+    record("level1-before", int(glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_WIDTH)))
+    glNewList(1, GL_COMPILE)
+    glGenerateMipmap(GL_TEXTURE_2D)  # executed now, not compiled
+    glEndList()
+    record("level1-after-compile", int(glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_WIDTH)))
+    record("level4", [int(glGetTexLevelParameteriv(GL_TEXTURE_2D, 4, p)) for p in (GL_TEXTURE_WIDTH, GL_TEXTURE_HEIGHT)])
+    record("level5", int(glGetTexLevelParameteriv(GL_TEXTURE_2D, 5, GL_TEXTURE_WIDTH)))
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0)
+    code("base-at-max", lambda: glGenerateMipmap(GL_TEXTURE_2D))
+    cube = glGenTextures(1)
+    glBindTexture(GL_TEXTURE_CUBE_MAP, cube)
+    glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, None)
+    code("incomplete-cube", lambda: glGenerateMipmap(GL_TEXTURE_CUBE_MAP))
+    code("begin-end", lambda: (glBegin(GL_POINTS), glGenerateMipmap(GL_TEXTURE_2D), glEnd()))
+    record("error-at-end", int(glGetError()))
+'''
+
+
+def test_generate_mipmap_errors_are_mesas(needs_oracle):
+    text = source(MIPMAP_ERRORS)
+    mesa = O.run_oracle(text, 8, 8, error_checking=False).check()
+    ours = O.run_glenv(text, 8, 8, error_checking=False)
+    assert ours.error is None, ours.error
+    assert ours.records == mesa.records
+    assert mesa.records["no-base-image"] == 0x502 and mesa.records["level4"] == [1, 1]
+
+
+SCENES = {
+    # a 330 core program sampling a generated mipmap (minified: the small levels show), next
+    # to the same texture drawn by fixed function
+    "core-sampler-generated-mipmap": '''
+        vs = """#version 330 core
+        layout(location = 0) in vec2 pos;
+        layout(location = 1) in vec2 uv;
+        out vec2 t;
+        void main() { t = uv; gl_Position = vec4(pos, 0.0, 1.0); }"""
+        fs = """#version 330 core
+        in vec2 t;
+        uniform sampler2D image;
+        out vec4 color;
+        void main() { color = texture(image, t * 1.5); }"""
+        prog = program(vs, fs)
+        tex = glGenTextures(1)
+        glBindTexture(GL_TEXTURE_2D, tex)
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     checker(64, (255, 40, 0, 255), (0, 90, 255, 255), 8))
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR)
+        glGenerateMipmap(GL_TEXTURE_2D)
+        data = np.array([(-0.9, -0.9, 0, 0), (0.0, -0.9, 1, 0), (0.0, 0.9, 1, 1), (-0.9, 0.9, 0, 1)], np.float32)
+        vao = glGenVertexArrays(1); glBindVertexArray(vao)
+        vbo = glGenBuffers(1); glBindBuffer(GL_ARRAY_BUFFER, vbo)
+        glBufferData(GL_ARRAY_BUFFER, data.nbytes, data, GL_STATIC_DRAW)
+        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 16, None); glEnableVertexAttribArray(0)
+        glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 16, ctypes.c_void_p(8)); glEnableVertexAttribArray(1)
+        glClearColor(0.1, 0.1, 0.1, 1); glClear(GL_COLOR_BUFFER_BIT)
+        glUseProgram(prog)
+        glUniform1i(glGetUniformLocation(prog, "image"), 0)
+        glDrawArrays(GL_TRIANGLE_FAN, 0, 4)
+        glUseProgram(0); glBindVertexArray(0)
+        glEnable(GL_TEXTURE_2D)
+        glBegin(GL_QUADS)
+        for s, t, x, y in ((0, 0, 0.1, -0.9), (3, 0, 0.9, -0.9), (3, 3, 0.9, 0.9), (0, 3, 0.1, 0.9)):
+            glTexCoord2f(s, t); glVertex2f(x, y)
+        glEnd()
+    ''',
+    # a cube map's generated levels, looked up by a 330 core program
+    "core-cube-generated-mipmap": '''
+        vs = """#version 330 core
+        in vec2 pos;
+        out vec3 dir;
+        void main() { dir = vec3(pos.x * 1.5, pos.y, 0.6); gl_Position = vec4(pos, 0.0, 1.0); }"""
+        fs = """#version 330 core
+        in vec3 dir;
+        uniform samplerCube sky;
+        out vec4 color;
+        void main() { color = texture(sky, dir, gl_FragCoord.y / 24.0); }"""
+        prog = program(vs, fs)
+        record("pos", glGetAttribLocation(prog, "pos"))
+        cube = glGenTextures(1)
+        glBindTexture(GL_TEXTURE_CUBE_MAP, cube)
+        colors = [(255, 0, 0, 255), (0, 255, 0, 255), (0, 0, 255, 255), (255, 255, 0, 255), (0, 255, 255, 255),
+                  (255, 0, 255, 255)]
+        for face, color in enumerate(colors):
+            glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                         checker(64, color, (255, 255, 255, 255), 4))
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR)
+        glGenerateMipmap(GL_TEXTURE_CUBE_MAP)
+        data = np.array([(-1, -1), (1, -1), (1, 1), (-1, 1)], np.float32)
+        glEnableVertexAttribArray(0)
+        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, data)
+        glUseProgram(prog)
+        glDrawArrays(GL_TRIANGLE_FAN, 0, 4)
+    ''',
+    # attribute locations the linker chose (no layout, no glBindAttribLocation), one bound
+    # with glBindAttribLocation, and matrices given transposed and as nested lists
+    "core-linker-locations-and-matrices": '''
+        vs = """#version 330 core
+        in vec3 color;
+        in vec2 corner;
+        in float shade;
+        uniform mat3 warp;
+        uniform mat2 spin;
+        out vec3 c;
+        void main() { c = color * shade; gl_Position = vec4(spin * (warp * vec3(corner, 1.0)).xy, 0.0, 1.0); }"""
+        fs = """#version 330 core
+        in vec3 c;
+        out vec4 result;
+        void main() { result = vec4(c, 1.0); }"""
+        p = glCreateProgram()
+        glAttachShader(p, shader(GL_VERTEX_SHADER, vs)); glAttachShader(p, shader(GL_FRAGMENT_SHADER, fs))
+        glBindAttribLocation(p, 5, "shade")
+        glLinkProgram(p)
+        names = ("color", "corner", "shade")
+        locations = {n: glGetAttribLocation(p, n) for n in names}
+        record("shade", locations["shade"])
+        record("distinct", len(set(locations.values())) == 3)
+        corners = np.array([(-0.8, -0.8), (0.8, -0.8), (0.8, 0.8), (-0.8, 0.8)], np.float32)
+        colors = np.array([(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)], np.float32)
+        glEnableVertexAttribArray(locations["corner"])
+        glVertexAttribPointer(locations["corner"], 2, GL_FLOAT, GL_FALSE, 0, corners)
+        glEnableVertexAttribArray(locations["color"])
+        glVertexAttribPointer(locations["color"], 3, GL_FLOAT, GL_FALSE, 0, colors)
+        glVertexAttrib1f(locations["shade"], 0.8)
+        glUseProgram(p)
+        glUniformMatrix3fv(glGetUniformLocation(p, "warp"), 1, GL_TRUE,
+                           [[0.9, 0.2, 0.05], [0.0, 0.7, -0.1], [0, 0, 1]])
+        glUniformMatrix2fv(glGetUniformLocation(p, "spin"), 1, GL_FALSE, np.array([[0.8, 0.6], [-0.6, 0.8]], np.float32))
+        glClearColor(0.1, 0.1, 0.1, 1); glClear(GL_COLOR_BUFFER_BIT)
+        glDrawArrays(GL_TRIANGLE_FAN, 0, 4)
+    ''',
+}
+
+
+@pytest.mark.parametrize("scene", sorted(SCENES))
+def test_modern_scene_matches_mesa(scene, needs_oracle, tmp_path):
+    comparison = O.compare_programs(source(SCENES[scene]), W, H)
+    assert comparison.oracle.error is None, comparison.oracle.error
+    assert comparison.glenv.error is None, comparison.glenv.error
+    assert comparison.glenv.records == comparison.oracle.records
+    frame = comparison.glenv.frame
+    assert len(np.unique(frame[..., :3].reshape(-1, 3), axis=0)) > 20  # shaded, not a blank frame
+    comparison.assert_close(name=f"modern-{scene}", output_dir=tmp_path)
