@@ -50,6 +50,9 @@ CASES = {
     # bitmaps and a list font, glDrawPixels, a clip plane, stipples, smooth points and lines,
     # fog coordinates, a two-sided grid in GL_LINE mode; 'c' and 's' switch clip and stipple off
     "redbook_chapters.py": (2, [("keys", "cs")]),
+    # the GL 3.3 style: VAOs with element buffers switched per draw, 330 core shaders, a
+    # glGenerateMipmap texture, numpy matrices, a fixed-function overlay; 'r' turns it back
+    "modern_vao.py": (3, [("keys", "r")]),
 }
 
 ORACLE_SHIM = textwrap.dedent("""
