@@ -224,6 +224,7 @@ class Context:
         self.buffers = None  # buffer objects (glenv.gl.buffers), made on first use
         self.vertex_arrays = None  # vertex array objects (glenv.gl.vao), made on first use
         self.generic_normalized = {}  # glVertexAttribPointer's normalized flags (the bound VAO's)
+        self.generic_divisors = {}  # glVertexAttribDivisor's (the bound VAO's)
 
     def reset(self, texgen=None):
         """Back to the GL state of a new context of this size and buffers (objects deleted,

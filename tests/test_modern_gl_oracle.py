@@ -190,3 +190,78 @@ def test_modern_scene_matches_mesa(scene, needs_oracle, tmp_path):
     frame = comparison.glenv.frame
     assert len(np.unique(frame[..., :3].reshape(-1, 3), axis=0)) > 20  # shaded, not a blank frame
     comparison.assert_close(name=f"modern-{scene}", output_dir=tmp_path)
+
+
+INSTANCED = '''
+    vs = """#version 330 core
+    layout(location = 0) in vec2 corner;
+    layout(location = 1) in vec3 color;
+    layout(location = 2) in vec2 offset;
+    out vec3 c;
+    void main() {
+        c = color * (0.5 + 0.25 * float(gl_InstanceID % 3));
+        gl_Position = vec4(corner * 0.2 + offset + vec2(0.0, 0.1 * float(gl_InstanceID / 3)), 0.0, 1.0);
+    }"""
+    fs = """#version 330 core
+    in vec3 c;
+    out vec4 color;
+    void main() { color = vec4(c, 1.0); }"""
+    prog = program(vs, fs)
+    quad = np.array([(-1, -1), (1, -1), (1, 1), (-1, 1)], np.float32)
+    colors = np.array([(1, 0.2, 0.2), (0.2, 1, 0.2), (0.2, 0.2, 1), (1, 1, 0.2)], np.float32)
+    offsets = np.array([(-0.7, -0.6), (-0.2, -0.5), (0.3, -0.4), (0.7, -0.3), (-0.5, 0.4), (0.5, 0.5)], np.float32)
+    vao = glGenVertexArrays(1); glBindVertexArray(vao)
+    for index, data, size in ((0, quad, 2), (1, colors, 3), (2, offsets, 2)):
+        vbo = glGenBuffers(1); glBindBuffer(GL_ARRAY_BUFFER, vbo)
+        glBufferData(GL_ARRAY_BUFFER, data.nbytes, data, GL_STATIC_DRAW)
+        glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, 0, None); glEnableVertexAttribArray(index)
+    glVertexAttribDivisor(1, 2)  # a colour per two instances
+    glVertexAttribDivisor(2, 1)  # an offset per instance
+    record("divisor", int(np.ravel(glGetVertexAttribiv(1, GL_VERTEX_ATTRIB_ARRAY_DIVISOR))[0]))
+    ebo = glGenBuffers(1); glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo)
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, np.array([0, 1, 2, 0, 2, 3], np.uint16), GL_STATIC_DRAW)
+    glClearColor(0.1, 0.1, 0.1, 1); glClear(GL_COLOR_BUFFER_BIT)
+    glUseProgram(prog)
+    glDrawElementsInstanced(GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, None, 4)
+    glVertexAttribDivisor(2, 0)  # offsets per vertex again: the first four
+    glDrawArraysInstanced(GL_TRIANGLE_FAN, 0, 4, 2)
+    glVertexAttribDivisor(2, 1)
+    glDrawArraysInstanced(GL_TRIANGLE_FAN, 0, 4, 0)  # no instances: nothing
+    glDrawArraysInstanced(GL_LINE_LOOP, 0, 4, 6)
+'''
+
+INSTANCED_ERRORS = '''
+    glEnableVertexAttribArray(0)
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, np.zeros((4, 2), np.float32))
+    code("arrays-negative-instances", lambda: glDrawArraysInstanced(GL_TRIANGLES, 0, 3, -1))
+    code("arrays-negative-first", lambda: glDrawArraysInstanced(GL_TRIANGLES, -1, 3, 1))
+    code("arrays-negative-count", lambda: glDrawArraysInstanced(GL_TRIANGLES, 0, -3, 1))
+    code("arrays-bad-mode", lambda: glDrawArraysInstanced(GL_TEXTURE_2D, 0, 3, 1))
+    code("arrays-bad-mode-negative-count", lambda: glDrawArraysInstanced(GL_TEXTURE_2D, 0, -3, 1))
+    index = np.array([0, 1, 2], np.uint8)
+    code("elements-negative-instances", lambda: glDrawElementsInstanced(GL_TRIANGLES, 3, GL_UNSIGNED_BYTE, index, -1))
+    code("elements-bad-type", lambda: glDrawElementsInstanced(GL_TRIANGLES, 3, GL_FLOAT, index, 1))
+    code("elements-bad-mode", lambda: glDrawElementsInstanced(GL_TEXTURE_2D, 3, GL_UNSIGNED_BYTE, index, 1))
+    code("divisor-bad-index", lambda: glVertexAttribDivisor(16, 1))
+    record("divisor-unchanged", int(np.ravel(glGetVertexAttribiv(3, GL_VERTEX_ATTRIB_ARRAY_DIVISOR))[0]))
+    code("begin-end", lambda: (glBegin(GL_POINTS), glVertexAttribDivisor(1, 1), glEnd()))
+'''
+
+
+def test_instanced_draws_match_mesa(needs_oracle, tmp_path):
+    comparison = O.compare_programs(source(INSTANCED), W, H)
+    assert comparison.oracle.error is None, comparison.oracle.error
+    assert comparison.glenv.error is None, comparison.glenv.error
+    assert comparison.glenv.records == comparison.oracle.records == {"divisor": 2}
+    frame = comparison.glenv.frame
+    assert len(np.unique(frame[..., :3].reshape(-1, 3), axis=0)) > 5  # the instances' colours
+    comparison.assert_close(name="modern-instanced", output_dir=tmp_path)
+
+
+def test_instanced_errors_are_mesas(needs_oracle):
+    text = source(INSTANCED_ERRORS)
+    mesa = O.run_oracle(text, 8, 8, error_checking=False).check()
+    ours = O.run_glenv(text, 8, 8, error_checking=False)
+    assert ours.error is None, ours.error
+    assert ours.records == mesa.records
+    assert mesa.records["arrays-negative-instances"] == 0x501

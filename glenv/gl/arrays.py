@@ -10,6 +10,7 @@ from ..state import SECONDARY_COLOR_SLOT, TEXCOORD_SLOTS
 from ._entry import _compile_fail, _entry, _fail, _outside_begin, _typed, _unit_of
 from .buffers import BufferOffset, bound_pointer
 from .enable import array_key
+from ..glsl.program import MAX_VERTEX_ATTRIBS
 from .immediate import _PRIMITIVES, _submit, _texcoord, glColor4f, glNormal3f, glVertex4f
 
 np = lazy_numpy(__name__)
@@ -195,13 +196,16 @@ def _has_positions(ctx):
     return "vertex" in ctx.client_enables or ("generic", 0) in ctx.client_enables
 
 
-def _with_generic(ctx, batch, order):
-    """The batch with the enabled generic attribute arrays (glVertexAttribPointer, index >= 1)."""
-    normalized = getattr(ctx, "generic_normalized", {})
+def _with_generic(ctx, batch, order, instance=0):
+    """The batch with the enabled generic attribute arrays (glVertexAttribPointer, index >= 1);
+    an array with a divisor d (glVertexAttribDivisor) gives every vertex its row instance // d."""
+    normalized, divisors = ctx.generic_normalized, ctx.generic_divisors
     attribs = {}
     for key in ctx.client_enables:
         if isinstance(key, tuple) and key[0] == "generic" and key[1] > 0 and key in ctx.client_arrays:
-            values = ctx.client_arrays[key].rows(normalized.get(key[1], False))[order]
+            rows = ctx.client_arrays[key].rows(normalized.get(key[1], False))
+            divisor = divisors.get(key[1], 0)
+            values = rows[order] if not divisor else np.repeat(rows[instance // divisor][None], len(order), 0)
             out = np.zeros((len(order), 4), dtype=np.float32)
             out[:, 3] = 1.0
             out[:, :values.shape[1]] = values
@@ -238,16 +242,68 @@ def glDrawArrays(mode, first, count):
 
 @_entry
 def glDrawElements(mode, count, type, indices):
-    ctx = current()
-    mode = _check_draw(ctx, mode, count, "glDrawElements")
+    _draw_elements(current(), mode, count, type, indices, 1, "glDrawElements")
+
+
+def _draw_elements(ctx, mode, count, type, indices, instances, function):
+    mode = _check_draw(ctx, mode, count, function)
     dtype = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_UNSIGNED_SHORT: np.uint16, E.GL_UNSIGNED_INT: np.uint32}.get(int(type))
     if dtype is None:
-        _fail(E.GL_INVALID_ENUM, "glDrawElements", f"{int(type):#x} is not an index type")
+        _fail(E.GL_INVALID_ENUM, function, f"{int(type):#x} is not an index type")
+    if int(instances) < 0:
+        _fail(E.GL_INVALID_VALUE, function, "negative instance count")
     if not _has_positions(ctx) or int(count) == 0:
         return
     indices = bound_pointer(ctx, E.GL_ELEMENT_ARRAY_BUFFER, indices)  # an offset while a buffer is bound
     order = np.frombuffer(_as_bytes(indices, dtype), dtype=dtype)[:int(count)].astype(np.int64)
-    _submit(ctx, _with_generic(ctx, Batch.from_primitive(mode, *_gather(ctx, order), indexed=True), order))
+    _instances(ctx, int(instances), lambda instance: _submit(ctx, _with_generic(
+        ctx, Batch.from_primitive(mode, *_gather(ctx, order), indexed=True), order, instance)))
+
+
+def _instances(ctx, count, draw):
+    """An instanced draw as `count` draws, one per instance: generic arrays with a divisor
+    advance per instance, and a 1.40+ vertex shader's gl_InstanceID (a uniform there,
+    glenv.glsl.translate) reads ctx.instance_id."""
+    try:
+        for instance in range(count):
+            ctx.instance_id = instance
+            draw(instance)
+    finally:
+        ctx.instance_id = 0
+
+
+@_entry
+def glDrawElementsInstanced(mode, count, type, indices, instancecount):
+    """GL 3.1 (ARB_draw_instanced)."""
+    _draw_elements(current(), mode, count, type, indices, instancecount, "glDrawElementsInstanced")
+
+
+@_entry
+def glDrawArraysInstanced(mode, first, count, instancecount):
+    """GL 3.1 (ARB_draw_instanced): glDrawArrays once per instance, validated as Mesa's
+    validate_draw_arrays (counts, then the mode; a negative first is GL_INVALID_VALUE here)."""
+    ctx = current()
+    _outside_begin(ctx, "glDrawArraysInstanced")
+    if int(first) < 0:
+        _fail(E.GL_INVALID_VALUE, "glDrawArraysInstanced", "negative first")
+    if int(instancecount) < 0:
+        _fail(E.GL_INVALID_VALUE, "glDrawArraysInstanced", "negative instance count")
+    mode = _check_draw(ctx, mode, count, "glDrawArraysInstanced")
+    if not _has_positions(ctx) or int(count) == 0:
+        return
+    order = np.arange(int(first), int(first) + int(count))
+    _instances(ctx, int(instancecount), lambda instance: _submit(ctx, _with_generic(
+        ctx, Batch.from_primitive(mode, *_gather(ctx, order)), order, instance), mode))
+
+
+@_entry
+def glVertexAttribDivisor(index, divisor):
+    """GL 3.3 (ARB_instanced_arrays): generic array `index` advances once per `divisor` instances."""
+    ctx = current()
+    _outside_begin(ctx, "glVertexAttribDivisor")
+    if not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
+        _fail(E.GL_INVALID_VALUE, "glVertexAttribDivisor", f"index {int(index)} is not below {MAX_VERTEX_ATTRIBS}")
+    ctx.generic_divisors = {**ctx.generic_divisors, int(index): int(divisor)}
 
 
 @_entry

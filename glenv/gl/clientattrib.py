@@ -24,7 +24,8 @@ def glPushClientAttrib(mask):
     if mask & E.GL_CLIENT_VERTEX_ARRAY_BIT:
         bound = ctx.buffers.bound if ctx.buffers is not None else {"array": 0, "element": 0}
         saved["arrays"] = (dict(ctx.client_arrays), set(ctx.client_enables), ctx.state.client_active_texture,
-                           bound["array"], registry(ctx).bound, dict(ctx.generic_normalized), bound["element"])
+                           bound["array"], registry(ctx).bound, dict(ctx.generic_normalized),
+                           bound["element"], dict(ctx.generic_divisors))
     stack.append(saved)
 
 
@@ -42,7 +43,7 @@ def glPopClientAttrib():
         ctx.textures.pack.clear()
         ctx.textures.pack.update(pack)
     if "arrays" in saved:
-        arrays, enables, unit, buffer, vao, normalized, element = saved["arrays"]
+        arrays, enables, unit, buffer, vao, normalized, element, divisors = saved["arrays"]
         ctx.state.client_active_texture = unit
         # as Mesa: popping a VAO deleted since cannot recreate it (nothing of the arrays comes
         # back); otherwise it is bound again with its arrays, and the buffer bindings come back
@@ -54,7 +55,7 @@ def glPopClientAttrib():
         ctx.client_arrays.update(arrays)
         ctx.client_enables.clear()
         ctx.client_enables.update(enables)
-        ctx.generic_normalized = normalized
+        ctx.generic_normalized, ctx.generic_divisors = normalized, divisors
         if ctx.buffers is not None:
             for point, name in (("array", buffer), ("element", element)):
                 if name == 0 or name in ctx.buffers.objects:

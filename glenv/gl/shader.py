@@ -711,6 +711,7 @@ def _attrib_queries():
         E.GL_VERTEX_ATTRIB_ARRAY_NORMALIZED: lambda ctx, index: int(getattr(ctx, "generic_normalized", {})
                                                                     .get(index, False)),
         E.GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING: array_field("buffer_name", 0),
+        E.GL_VERTEX_ATTRIB_ARRAY_DIVISOR: lambda ctx, index: ctx.generic_divisors.get(index, 0),  # GL 3.3
     }
 
 

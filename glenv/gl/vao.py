@@ -1,13 +1,13 @@
 """Vertex array objects (GL 3.0, ARB_vertex_array_object; Mesa's arrayobj.c).
 
 A VAO is the vertex-array half of the client state: every array pointer with its enable
-(fixed-function and generic), the generic arrays' normalized flags and the
-GL_ELEMENT_ARRAY_BUFFER binding. The context's current arrays (ctx.client_arrays,
-ctx.client_enables, ctx.generic_normalized, the element binding) are the bound VAO's; binding
-another one parks them in the old object and loads the new one's, so every drawing and query
-path keeps reading the context as before. Object 0 is the compatibility profile's default VAO.
-GL_ARRAY_BUFFER and the client-active texture unit are not VAO state. None of these calls is
-compiled into a display list (Mesa's dlist.c has no save_ for them: they execute at once).
+(fixed-function and generic), the generic arrays' normalized flags and divisors, and the
+GL_ELEMENT_ARRAY_BUFFER binding. The context's current arrays (FIELDS below, and the element
+binding) are the bound VAO's; binding another one parks them in the old object and loads the
+new one's, so every drawing and query path keeps reading the context as before. Object 0 is
+the compatibility profile's default VAO. GL_ARRAY_BUFFER and the client-active texture unit
+are not VAO state. None of these calls is compiled into a display list (Mesa's dlist.c has
+no save_ for them: they execute at once).
 """
 from .. import enums as E
 from ..context import current
@@ -15,13 +15,18 @@ from ._entry import _entry, _entry_zero, _fail, _gen_names, _names, _outside_beg
 from .buffers import buffers
 
 
+# the context attributes that are the bound VAO's (a fresh VAO's: empty)
+FIELDS = {"client_arrays": dict, "client_enables": set, "generic_normalized": dict, "generic_divisors": dict}
+
+
 class VertexArray:
     """One VAO's parked state (while another is bound)."""
 
-    __slots__ = ("arrays", "enables", "normalized", "element", "ever_bound")
+    __slots__ = ("fields", "element", "ever_bound")
 
     def __init__(self):
-        self.arrays, self.enables, self.normalized, self.element = {}, set(), {}, 0
+        self.fields = {name: make() for name, make in FIELDS.items()}
+        self.element = 0
         self.ever_bound = False  # glIsVertexArray: a generated name is a VAO once bound (Mesa's EverBound)
 
 
@@ -49,12 +54,13 @@ def bind(ctx, name):
     old = vaos.objects.get(vaos.bound)
     element = buffers(ctx).bound
     if old is not None:  # None: the bound one was deleted just now
-        old.arrays, old.enables = ctx.client_arrays, ctx.client_enables
-        old.normalized, old.element = getattr(ctx, "generic_normalized", {}), element["element"]
+        old.fields = {field: getattr(ctx, field) for field in FIELDS}
+        old.element = element["element"]
     new = vaos.objects[name]
     new.ever_bound = True
-    ctx.client_arrays, ctx.client_enables = new.arrays, new.enables
-    ctx.generic_normalized, element["element"] = new.normalized, new.element
+    for field, value in new.fields.items():
+        setattr(ctx, field, value)
+    element["element"] = new.element
     vaos.bound = name
 
 

@@ -16,7 +16,7 @@ from ..shadergen import key_of
 from ..state import MAX_TEXTURE_UNITS, TEXCOORD_SLOTS
 from .builtins import elements as builtin_elements, values as builtin_values
 from .program import FRAGMENT, SAMPLER_TARGETS, VERTEX, variant_for_draw
-from .translate import StageKey
+from .translate import INSTANCE_UNIFORM, StageKey
 from .translate import translated, user_name
 
 _F32 = np.float32
@@ -58,6 +58,8 @@ def draw(renderer, state, batch, program):
             if written.get(name) != data:
                 mp[name].write(data)
                 written[name] = data
+    if INSTANCE_UNIFORM in present:  # gl_InstanceID of an instanced draw (glenv.gl.arrays._instances)
+        mp[INSTANCE_UNIFORM].value = getattr(ctx, "instance_id", 0)
     if variant.key.stage_key.alpha_func and "u_alpha_ref" in present:
         mp["u_alpha_ref"].value = float(state.alpha_func[1])
     if variant.key.stage_key.polygon_stipple:

@@ -307,11 +307,30 @@ def translate(source, stage, key=StageKey()):
             hoisted.append("".join(tokens[k].text for k in range(first, end)))
             _blank(tokens, first, end)
     if version >= 140 and profile != "es":
-        return Translation(source, stage, version)  # already a core shader: nothing to translate
+        # already a core shader: nothing to translate but gl_InstanceID (below)
+        return Translation(_instance_uniform(source, version) if stage == VERTEX else source, stage, version)
     if version not in (110, 120, 130):
         raise TranslationError(f"GLSL {version}{' ' + profile if profile else ''} is not supported by glenv "
                                f"(GLSL 1.10, 1.20, 1.30 and core 1.40+ are)", 1, 1)
     return _Rewriter(tokens, directives, in_directive, stage, key, version, hoisted).run()
+
+
+INSTANCE_UNIFORM = "u_instance_id"  # glenv's own name: not a user uniform, not a built-in one
+_INSTANCE_ID = re.compile(r"\bgl_InstanceID\b")
+_HEAD = re.compile(r"\A(?:[ \t]*(?:#[ \t]*(?:version|extension)[^\n]*)?\n)*")
+
+
+def _instance_uniform(source, version):
+    """gl_InstanceID as a uniform: glenv draws an instanced call one instance at a time
+    (glenv.gl.arrays), each with its instance number there; the declaration goes after the
+    #version and #extension lines, and a #line keeps the user's line numbers."""
+    if not _INSTANCE_ID.search(source):
+        return source
+    head = _HEAD.match(source).group()
+    lines = head.count("\n")
+    following = lines + 1 if version >= 330 else lines  # GLSL 3.30 made #line name the next line
+    return (head + f"uniform int {INSTANCE_UNIFORM};\n#line {following}\n"
+            + _INSTANCE_ID.sub(INSTANCE_UNIFORM, source[len(head):]))
 
 
 @functools.lru_cache(maxsize=512)
