@@ -265,3 +265,41 @@ def test_instanced_errors_are_mesas(needs_oracle):
     assert ours.error is None, ours.error
     assert ours.records == mesa.records
     assert mesa.records["arrays-negative-instances"] == 0x501
+
+
+FRAG_DATA = '''
+    vs = """#version 330 core
+    in vec2 corner;
+    void main() { gl_Position = vec4(corner, 0.0, 1.0); }"""
+    fs = """#version 330 core
+    out vec4 outColor;
+    void main() { outColor = vec4(0.2, 0.7, 0.4, 1.0); }"""
+    fs_two = """#version 330 core
+    layout(location = 1) out vec4 second;
+    out vec4 first;
+    void main() { first = vec4(1.0); second = vec4(0.5); }"""
+    p = glCreateProgram()
+    glAttachShader(p, shader(GL_VERTEX_SHADER, vs)); glAttachShader(p, shader(GL_FRAGMENT_SHADER, fs))
+    code("bind-bad-color", lambda: glBindFragDataLocation(p, 8, "outColor"))
+    code("bind-gl-name", lambda: glBindFragDataLocation(p, 0, "gl_FragColor"))
+    code("get-unlinked", lambda: glGetFragDataLocation(p, "outColor"))
+    glBindFragDataLocation(p, 0, "outColor")  # open.gl's tutorial call
+    glLinkProgram(p)
+    record("linked", int(glGetProgramiv(p, GL_LINK_STATUS)))
+    record("outColor", glGetFragDataLocation(p, "outColor"))
+    record("unknown", glGetFragDataLocation(p, "nothing"))
+    two = glCreateProgram()
+    glAttachShader(two, shader(GL_VERTEX_SHADER, vs)); glAttachShader(two, shader(GL_FRAGMENT_SHADER, fs_two))
+    glLinkProgram(two)
+    record("two", [glGetFragDataLocation(two, n) for n in ("first", "second")])
+    record("error-at-end", int(glGetError()))
+'''
+
+
+def test_frag_data_locations_are_mesas(needs_oracle):
+    text = source(FRAG_DATA)
+    mesa = O.run_oracle(text, 8, 8, error_checking=False).check()
+    ours = O.run_glenv(text, 8, 8, error_checking=False)
+    assert ours.error is None, ours.error
+    assert ours.records == mesa.records
+    assert mesa.records["outColor"] == 0 and mesa.records["bind-bad-color"] == 0x501

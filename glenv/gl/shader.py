@@ -14,6 +14,7 @@ from ..context import current
 from ..glsl.program import (GL_FRAGMENT_SHADER, GL_VERTEX_SHADER, MAX_VERTEX_ATTRIBS, SAMPLER_TARGETS, Program,
                             Shader, compile_shader, link_program)
 from ._entry import _entry, _entry_zero, _fail, _into, _outside_begin, _recorded
+from .drawbuffer import MAX_DRAW_BUFFERS
 
 np = lazy_numpy(__name__)
 
@@ -252,6 +253,29 @@ def glBindAttribLocation(program, index, name):
     if name.startswith("gl_"):
         _fail(E.GL_INVALID_OPERATION, "glBindAttribLocation", "names starting with gl_ are reserved")
     p.bound_attributes[name] = int(index)
+
+
+@_export
+@_entry
+def glBindFragDataLocation(program, color, name):
+    """GL 3.0: the colour number of a fragment output, applied at the next link."""
+    ctx = current()
+    p = _program(ctx, program, "glBindFragDataLocation")
+    name = _text(name)
+    if not 0 <= int(color) < MAX_DRAW_BUFFERS:  # Mesa's order: the number, then the gl_ prefix
+        _fail(E.GL_INVALID_VALUE, "glBindFragDataLocation", f"colour {int(color)} >= GL_MAX_DRAW_BUFFERS")
+    if name.startswith("gl_"):
+        _fail(E.GL_INVALID_OPERATION, "glBindFragDataLocation", "names starting with gl_ are reserved")
+    p.bound_frag_data[name] = int(color)
+
+
+@_export
+@_entry
+def glGetFragDataLocation(program, name):
+    p = _program(current(), program, "glGetFragDataLocation")
+    if not p.linked:
+        _fail(E.GL_INVALID_OPERATION, "glGetFragDataLocation", f"program {p.name} is not linked")
+    return p.frag_data.get(_text(name), -1)
 
 
 @_export

@@ -65,6 +65,7 @@ class Program:
         self.name = name
         self.shaders = []  # attached Shader objects
         self.bound_attributes = {}  # glBindAttribLocation: name -> index (applied at the next link)
+        self.bound_frag_data = {}  # glBindFragDataLocation: name -> colour number (the same)
         self.linked = False
         self.validated = False
         self.log = ""
@@ -78,6 +79,7 @@ class Program:
         self.locations = {}  # location -> (UniformInfo, element)
         self.values = {}  # glsl base name -> np array (size, components)
         self.attributes = {}  # user name -> (index, gl type)
+        self.frag_data = {}  # fragment output name -> colour number (glGetFragDataLocation)
         self.builtin_uniforms = []  # gl_ uniforms the shaders read (active in GL, location -1)
         self.values_version = 0
         self.variants = {}
@@ -274,6 +276,7 @@ def _link(mgl, cache, program):
     for name, attribute in sorted(generic, key=lambda item: item[1].location):
         if name not in program.attributes:
             program.attributes[name] = (next(free), attribute.gl_type)
+    program.frag_data = _frag_data(program.sources.get(FRAGMENT, ""), program.bound_frag_data)
     program.builtin_uniforms = _active_builtins(variant)
     program.variants[(StageKey(), None)] = variant  # link-time variant, keyed as variant_for_draw keys
     program.linked = True
@@ -293,6 +296,26 @@ def explicit_locations(source, inputs=True):
         location = re.search(r"\blocation\s*=\s*(\d+)", m.group(1))
         if location:
             found[m.group(2)] = int(location.group(1))
+    return found
+
+
+_OUT = re.compile(r"(?:^|[;}\n])\s*(?:layout\s*\([^)]*\)\s*)?out\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+)\s*;")
+
+
+def _frag_data(source, bound):
+    """A 1.30+ fragment shader's outputs and their colour numbers: layout(location) first, then
+    glBindFragDataLocation's, then the free numbers from 0 in declaration order (a single
+    output is 0, as on Mesa; glenv draws colour 0 only, so this is what the queries report)."""
+    text = _COMMENTS.sub(" ", source)
+    names = [m.group(1) for m in _OUT.finditer(text)]
+    found = dict(explicit_locations(text, inputs=False))
+    for name in names:
+        if name not in found and name in bound:
+            found[name] = bound[name]
+    free = (i for i in range(16) if i not in found.values())
+    for name in names:
+        if name not in found:
+            found[name] = next(free)
     return found
 
 
