@@ -178,6 +178,45 @@ SCENES = {
         glClearColor(0.1, 0.1, 0.1, 1); glClear(GL_COLOR_BUFFER_BIT)
         glDrawArrays(GL_TRIANGLE_FAN, 0, 4)
     ''',
+    # a vertex shader that reads no arrays (the full-screen triangle from gl_VertexID) and one
+    # fed from attribute 1 only, indexed: under a vertex shader no position array is needed
+    "core-vertex-id-and-no-position-array": '''
+        vs = """#version 330 core
+        out vec2 t;
+        void main() {
+            vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
+            t = p;
+            gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+        }"""
+        fs = """#version 330 core
+        in vec2 t;
+        out vec4 color;
+        void main() { color = vec4(t * 0.5, 0.3, 1.0); }"""
+        vs_indexed = """#version 150
+        in vec2 where;
+        flat out int id;
+        void main() { id = gl_VertexID; gl_Position = vec4(where, 0.0, 1.0); }"""
+        fs_indexed = """#version 150
+        flat in int id;
+        out vec4 color;
+        void main() { color = vec4(float(id) / 5.0, 1.0 - float(id) / 5.0, 0.5, 1.0); }"""
+        glClearColor(0.1, 0.1, 0.1, 1); glClear(GL_COLOR_BUFFER_BIT)
+        glUseProgram(program(vs, fs))
+        vao = glGenVertexArrays(1); glBindVertexArray(vao)
+        glDrawArrays(GL_TRIANGLES, 0, 3)
+        indexed = glCreateProgram()
+        glAttachShader(indexed, shader(GL_VERTEX_SHADER, vs_indexed))
+        glAttachShader(indexed, shader(GL_FRAGMENT_SHADER, fs_indexed))
+        glBindAttribLocation(indexed, 1, "where")
+        glLinkProgram(indexed)
+        glUseProgram(indexed)
+        where = np.array([(0, 0), (0, 0), (-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)], np.float32)
+        glEnableVertexAttribArray(1)
+        glBindBuffer(GL_ARRAY_BUFFER, glGenBuffers(1))
+        glBufferData(GL_ARRAY_BUFFER, where.nbytes, where, GL_STATIC_DRAW)
+        glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 0, None)
+        glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_BYTE, np.array([2, 3, 4, 2, 4, 5], np.uint8))
+    ''',
 }
 
 

@@ -10,7 +10,8 @@ from ..state import SECONDARY_COLOR_SLOT, TEXCOORD_SLOTS
 from ._entry import _compile_fail, _entry, _fail, _outside_begin, _typed, _unit_of
 from .buffers import BufferOffset, bound_pointer
 from .enable import array_key
-from ..glsl.program import MAX_VERTEX_ATTRIBS
+from ..glsl.program import MAX_VERTEX_ATTRIBS, VERTEX
+from ..glsl.translate import VERTEX_ID_SLOT, uses_vertex_id
 from .immediate import _PRIMITIVES, _submit, _texcoord, glColor4f, glNormal3f, glVertex4f
 
 np = lazy_numpy(__name__)
@@ -162,8 +163,9 @@ def _gather(ctx, order):
     n = len(order)
     positions = np.zeros((n, 4))
     positions[:, 3] = 1.0
-    rows = arrays[_position_array(ctx)].rows()[order]
-    positions[:, :rows.shape[1]] = rows
+    if _position_array(ctx) in arrays:  # else a vertex shader draws from other attributes (or none)
+        rows = arrays[_position_array(ctx)].rows()[order]
+        positions[:, :rows.shape[1]] = rows
 
     def attribute(kind, current_value, width, normalized):
         if kind in enabled and kind in arrays:
@@ -193,7 +195,17 @@ def _position_array(ctx):
 
 
 def _has_positions(ctx):
-    return "vertex" in ctx.client_enables or ("generic", 0) in ctx.client_enables
+    """Whether a draw draws: with a position array, or under a vertex shader, which may read any
+    attributes or none (Mesa's compatibility check wants a position only for fixed function)."""
+    return ("vertex" in ctx.client_enables or ("generic", 0) in ctx.client_enables
+            or _vertex_program(ctx) is not None)
+
+
+def _vertex_program(ctx):
+    """The linked vertex shader source in use, or None."""
+    registry = getattr(ctx, "glsl_objects", None)
+    program = registry.objects.get(ctx.state.program) if registry is not None and ctx.state.program else None
+    return None if program is None else program.sources.get(VERTEX)
 
 
 def _with_generic(ctx, batch, order, instance=0):
@@ -210,6 +222,10 @@ def _with_generic(ctx, batch, order, instance=0):
             out[:, 3] = 1.0
             out[:, :values.shape[1]] = values
             attribs[key[1]] = out
+    source = _vertex_program(ctx) if ctx.state.program else None
+    if source is not None and uses_vertex_id(source):  # gl_VertexID: each vertex's array index
+        attribs[VERTEX_ID_SLOT] = np.zeros((len(order), 4), np.float32)
+        attribs[VERTEX_ID_SLOT][:, 0] = order
     if attribs:
         batch.attribs = attribs
     return batch

@@ -16,7 +16,7 @@ from ..shadergen import key_of
 from ..state import MAX_TEXTURE_UNITS, TEXCOORD_SLOTS
 from .builtins import elements as builtin_elements, values as builtin_values
 from .program import FRAGMENT, SAMPLER_TARGETS, VERTEX, variant_for_draw
-from .translate import INSTANCE_UNIFORM, StageKey
+from .translate import INSTANCE_UNIFORM, VERTEX_ID_ATTRIBUTE, VERTEX_ID_SLOT, StageKey
 from .translate import translated, user_name
 
 _F32 = np.float32
@@ -113,6 +113,9 @@ def _feeds(variant, program, gpu):
     for name in variant.attributes:
         if name in gpu.sources:
             feeds[name] = name
+            continue
+        if name == VERTEX_ID_ATTRIBUTE and f"g{VERTEX_ID_SLOT}" in gpu.sources:  # gl_VertexID (translate.py)
+            feeds[name] = f"g{VERTEX_ID_SLOT}"
             continue
         index = program.attributes.get(user_name(name), (None,))[0]
         if index == 0:

@@ -315,22 +315,36 @@ def translate(source, stage, key=StageKey()):
     return _Rewriter(tokens, directives, in_directive, stage, key, version, hoisted).run()
 
 
-INSTANCE_UNIFORM = "u_instance_id"  # glenv's own name: not a user uniform, not a built-in one
+# glenv's own names (not user uniforms or attributes, not built-in ones)
+INSTANCE_UNIFORM = "u_instance_id"
+VERTEX_ID_ATTRIBUTE, VERTEX_ID_SLOT = "a_vertex_id", 16  # the batch's generic slot past the user's 0-15
 _INSTANCE_ID = re.compile(r"\bgl_InstanceID\b")
+_VERTEX_ID = re.compile(r"\bgl_VertexID\b")
 _HEAD = re.compile(r"\A(?:[ \t]*(?:#[ \t]*(?:version|extension)[^\n]*)?\n)*")
 
 
+def uses_vertex_id(source):
+    return bool(_VERTEX_ID.search(source))
+
+
 def _instance_uniform(source, version):
-    """gl_InstanceID as a uniform: glenv draws an instanced call one instance at a time
-    (glenv.gl.arrays), each with its instance number there; the declaration goes after the
-    #version and #extension lines, and a #line keeps the user's line numbers."""
-    if not _INSTANCE_ID.search(source):
+    """gl_InstanceID as a uniform and gl_VertexID as an attribute: glenv draws an instanced call
+    one instance at a time (glenv.gl.arrays), each with its instance number there, from
+    de-indexed, re-ordered vertices that carry their array index along. The declarations go
+    after the #version and #extension lines, and a #line keeps the user's line numbers."""
+    declarations = ""
+    if _INSTANCE_ID.search(source):
+        declarations += f"uniform int {INSTANCE_UNIFORM};\n"
+    if _VERTEX_ID.search(source):
+        declarations += f"in float {VERTEX_ID_ATTRIBUTE};\n"
+    if not declarations:
         return source
     head = _HEAD.match(source).group()
     lines = head.count("\n")
     following = lines + 1 if version >= 330 else lines  # GLSL 3.30 made #line name the next line
-    return (head + f"uniform int {INSTANCE_UNIFORM};\n#line {following}\n"
-            + _INSTANCE_ID.sub(INSTANCE_UNIFORM, source[len(head):]))
+    body = _INSTANCE_ID.sub(INSTANCE_UNIFORM, source[len(head):])
+    body = _VERTEX_ID.sub(f"int({VERTEX_ID_ATTRIBUTE})", body)
+    return head + declarations + f"#line {following}\n" + body
 
 
 @functools.lru_cache(maxsize=512)
