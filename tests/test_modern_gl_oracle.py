@@ -217,6 +217,42 @@ SCENES = {
         glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 0, None)
         glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_BYTE, np.array([2, 3, 4, 2, 4, 5], np.uint8))
     ''',
+    # GL 2.1's non-square matrices (given column-major and transposed) and GL 3.2's
+    # glDrawElementsBaseVertex (the second quad's indices count from vertex 4)
+    "core-non-square-matrices-base-vertex": '''
+        vs = """#version 330 core
+        layout(location = 0) in vec3 p;
+        layout(location = 1) in vec3 col;
+        uniform mat2x3 lift;
+        uniform mat3x2 squash;
+        out vec3 c;
+        void main() { c = col; gl_Position = vec4(squash * (lift * p.xy + vec3(0.0, 0.0, p.z)), 0.0, 1.0); }"""
+        fs = """#version 330 core
+        in vec3 c;
+        out vec4 color;
+        void main() { color = vec4(c, 1.0); }"""
+        prog = program(vs, fs)
+        data = np.array([(-0.9, -0.9, 0, 1, 0, 0), (-0.1, -0.9, 0, 0, 1, 0), (-0.1, -0.1, 0, 0, 0, 1), (-0.9, -0.1, 0, 1, 1, 0),
+                         (0.1, 0.1, 0.1, 1, 0, 1), (0.9, 0.1, 0.1, 0, 1, 1), (0.9, 0.9, 0.1, 1, 1, 1), (0.1, 0.9, 0.1, 0.5, 0.5, 0)],
+                        np.float32)
+        vao = glGenVertexArrays(1); glBindVertexArray(vao)
+        glBindBuffer(GL_ARRAY_BUFFER, glGenBuffers(1))
+        glBufferData(GL_ARRAY_BUFFER, data.nbytes, data, GL_STATIC_DRAW)
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 24, None); glEnableVertexAttribArray(0)
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 24, ctypes.c_void_p(12)); glEnableVertexAttribArray(1)
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, glGenBuffers(1))
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, np.array([0, 1, 2, 0, 2, 3], np.uint16), GL_STATIC_DRAW)
+        glUseProgram(prog)
+        glUniformMatrix2x3fv(glGetUniformLocation(prog, "lift"), 1, GL_FALSE, [1.0, 0.1, 0.0, 0.2, 0.9, 0.0])
+        glUniformMatrix3x2fv(glGetUniformLocation(prog, "squash"), 1, GL_TRUE,
+                             np.array([[0.9, 0.0, 0.3], [0.1, 1.0, 0.0]], np.float32))
+        lift = np.zeros(6, np.float32)
+        glGetUniformfv(prog, glGetUniformLocation(prog, "lift"), lift)
+        record("lift", [round(float(v), 3) for v in lift])
+        glClearColor(0.1, 0.1, 0.1, 1); glClear(GL_COLOR_BUFFER_BIT)
+        glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, None)
+        glDrawElementsBaseVertex(GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, None, 4)
+    ''',
 }
 
 

@@ -261,7 +261,7 @@ def glDrawElements(mode, count, type, indices):
     _draw_elements(current(), mode, count, type, indices, 1, "glDrawElements")
 
 
-def _draw_elements(ctx, mode, count, type, indices, instances, function):
+def _draw_elements(ctx, mode, count, type, indices, instances, function, base_vertex=0):
     mode = _check_draw(ctx, mode, count, function)
     dtype = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_UNSIGNED_SHORT: np.uint16, E.GL_UNSIGNED_INT: np.uint32}.get(int(type))
     if dtype is None:
@@ -271,7 +271,7 @@ def _draw_elements(ctx, mode, count, type, indices, instances, function):
     if not _has_positions(ctx) or int(count) == 0:
         return
     indices = bound_pointer(ctx, E.GL_ELEMENT_ARRAY_BUFFER, indices)  # an offset while a buffer is bound
-    order = np.frombuffer(_as_bytes(indices, dtype), dtype=dtype)[:int(count)].astype(np.int64)
+    order = np.frombuffer(_as_bytes(indices, dtype), dtype=dtype)[:int(count)].astype(np.int64) + int(base_vertex)
     _instances(ctx, int(instances), lambda instance: _submit(ctx, _with_generic(
         ctx, Batch.from_primitive(mode, *_gather(ctx, order), indexed=True), order, instance)))
 
@@ -292,6 +292,12 @@ def _instances(ctx, count, draw):
 def glDrawElementsInstanced(mode, count, type, indices, instancecount):
     """GL 3.1 (ARB_draw_instanced)."""
     _draw_elements(current(), mode, count, type, indices, instancecount, "glDrawElementsInstanced")
+
+
+@_entry
+def glDrawElementsBaseVertex(mode, count, type, indices, basevertex):
+    """GL 3.2 (ARB_draw_elements_base_vertex): every index plus `basevertex`."""
+    _draw_elements(current(), mode, count, type, indices, 1, "glDrawElementsBaseVertex", basevertex)
 
 
 @_entry

@@ -430,10 +430,13 @@ def glGetActiveAttrib(program, index, *unused):
 _FLOAT_TYPES = {E.GL_FLOAT: 1, E.GL_FLOAT_VEC2: 2, E.GL_FLOAT_VEC3: 3, E.GL_FLOAT_VEC4: 4}
 _INT_TYPES = {E.GL_INT: 1, E.GL_INT_VEC2: 2, E.GL_INT_VEC3: 3, E.GL_INT_VEC4: 4}
 _BOOL_TYPES = {E.GL_BOOL: 1, E.GL_BOOL_VEC2: 2, E.GL_BOOL_VEC3: 3, E.GL_BOOL_VEC4: 4}
-_MATRIX_TYPES = {E.GL_FLOAT_MAT2: 2, E.GL_FLOAT_MAT3: 3, E.GL_FLOAT_MAT4: 4}
+# matrix uniform type -> (columns, rows), GL 2.0's square ones and GL 2.1's others
+_MATRIX_TYPES = {E.GL_FLOAT_MAT2: (2, 2), E.GL_FLOAT_MAT3: (3, 3), E.GL_FLOAT_MAT4: (4, 4),
+                 E.GL_FLOAT_MAT2x3: (2, 3), E.GL_FLOAT_MAT2x4: (2, 4), E.GL_FLOAT_MAT3x2: (3, 2),
+                 E.GL_FLOAT_MAT3x4: (3, 4), E.GL_FLOAT_MAT4x2: (4, 2), E.GL_FLOAT_MAT4x3: (4, 3)}
 
 
-def _set_uniform(ctx, function, location, count, values, components, integer, matrix=0, transpose=False):
+def _set_uniform(ctx, function, location, count, values, components, integer, matrix=None, transpose=False):
     """Mesa's _mesa_uniform / _mesa_uniform_matrix checks, in its order, then the store."""
     p = objects(ctx).objects.get(ctx.state.program)
     if not isinstance(p, Program):
@@ -449,7 +452,7 @@ def _set_uniform(ctx, function, location, count, values, components, integer, ma
     info, element = entry
     if matrix:
         if _MATRIX_TYPES.get(info.gl_type) != matrix:
-            _fail(E.GL_INVALID_OPERATION, function, f"`{info.name}' is not a mat{matrix}")
+            _fail(E.GL_INVALID_OPERATION, function, f"`{info.name}' is not a mat{matrix[0]}x{matrix[1]}")
     elif info.gl_type in SAMPLER_TARGETS:
         if not integer or components != 1:
             _fail(E.GL_INVALID_OPERATION, function, f"sampler `{info.name}' takes glUniform1i only")
@@ -462,16 +465,15 @@ def _set_uniform(ctx, function, location, count, values, components, integer, ma
             _fail(E.GL_INVALID_OPERATION, function, f"`{info.name}' is not of the type {function} sets")
     if count > 1 and info.size == 1:
         _fail(E.GL_INVALID_OPERATION, function, f"`{info.name}' is not an array (count {count})")
-    per = matrix * matrix if matrix else components
+    per = matrix[0] * matrix[1] if matrix else components
     data = np.asarray(values, dtype=np.float64).ravel()
     if data.size < count * per:
         raise TypeError(f"{function}: expected {count * per} values, got {data.size}")
     data = data[:count * per]
     if matrix:
         # GL reads column-major (or row-major with transpose); store as GLSL's column-major
-        data = data.reshape(count, matrix, matrix)
-        if transpose:
-            data = np.swapaxes(data, 1, 2)
+        columns, rows = matrix
+        data = np.swapaxes(data.reshape(count, rows, columns), 1, 2) if transpose else data
         data = data.reshape(-1)
     if info.gl_type in SAMPLER_TARGETS and ((data < 0) | (data >= MAX_TEXTURE_IMAGE_UNITS)).any():
         _fail(E.GL_INVALID_VALUE, function, "sampler value out of range")
@@ -495,11 +497,12 @@ def _make_uniform(components, integer, vector):
     return _recorded(apply)
 
 
-def _make_matrix(size):
-    name = f"glUniformMatrix{size}fv"
+def _make_matrix(columns, rows):
+    name = f"glUniformMatrix{columns}fv" if columns == rows else f"glUniformMatrix{columns}x{rows}fv"
 
     def apply(ctx, location, count, transpose, value):
-        _set_uniform(ctx, name, location, int(count), value, size * size, False, size, bool(transpose))
+        _set_uniform(ctx, name, location, int(count), value, columns * rows, False, (columns, rows),
+                     bool(transpose))
     apply.__name__ = apply.__qualname__ = name
     return _recorded(apply)
 
@@ -510,8 +513,8 @@ for _components in (1, 2, 3, 4):
             _fn = _make_uniform(_components, _integer, _vector)
             globals()[_fn.__name__] = _fn
             __all__.append(_fn.__name__)
-for _size in (2, 3, 4):
-    _fn = _make_matrix(_size)
+for _columns, _rows in _MATRIX_TYPES.values():
+    _fn = _make_matrix(_columns, _rows)
     globals()[_fn.__name__] = _fn
     __all__.append(_fn.__name__)
 
