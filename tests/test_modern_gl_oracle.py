@@ -378,3 +378,76 @@ def test_frag_data_locations_are_mesas(needs_oracle):
     assert ours.error is None, ours.error
     assert ours.records == mesa.records
     assert mesa.records["outColor"] == 0 and mesa.records["bind-bad-color"] == 0x501
+
+
+UNIFORM_BLOCKS = '''
+    vs = """#version 330 core
+    layout(location = 0) in vec2 p;
+    layout(std140) uniform Camera { mat4 mvp; vec4 tint; };
+    layout(std140) uniform Light { vec3 direction; float strength; } light;
+    out vec3 c;
+    void main() {
+        c = tint.rgb * (0.4 + light.strength * max(dot(normalize(vec3(p, 0.6)), light.direction), 0.0));
+        gl_Position = mvp * vec4(p, 0.0, 1.0);
+    }"""
+    fs = """#version 330 core
+    in vec3 c;
+    out vec4 color;
+    void main() { color = vec4(c, 1.0); }"""
+    prog = program(vs, fs)
+    camera, light = glGetUniformBlockIndex(prog, "Camera"), glGetUniformBlockIndex(prog, "Light")
+    record("indices", sorted([int(camera), int(light)]))
+    record("missing", int(glGetUniformBlockIndex(prog, "Nothing")))
+    def block_parameter(index, pname):
+        out = np.zeros(1, np.int32)
+        glGetActiveUniformBlockiv(prog, index, pname, out)
+        return int(out[0])
+    record("size", block_parameter(camera, GL_UNIFORM_BLOCK_DATA_SIZE))
+    record("mvp-location", glGetUniformLocation(prog, "mvp"))
+    glUniformBlockBinding(prog, camera, 2)
+    glUniformBlockBinding(prog, light, 5)
+    record("binding", block_parameter(light, GL_UNIFORM_BLOCK_BINDING))
+    code("binding-too-big", lambda: glUniformBlockBinding(prog, camera, 90))
+    code("bad-block", lambda: glUniformBlockBinding(prog, 7, 0))
+    code("base-bad-target", lambda: glBindBufferBase(GL_ARRAY_BUFFER + 99, 0, 0))
+    code("base-bad-index", lambda: glBindBufferBase(GL_UNIFORM_BUFFER, 90, 0))
+    ubo = glGenBuffers(1)
+    code("range-unaligned", lambda: glBindBufferRange(GL_UNIFORM_BUFFER, 2, ubo, 4, 80))
+    code("range-zero-size", lambda: glBindBufferRange(GL_UNIFORM_BUFFER, 2, ubo, 0, 0))
+    scale = np.diag([0.8, 0.6, 1.0, 1.0]).astype(np.float32)
+    scale[3, 0] = 0.1  # column-major: a shift right
+    block = np.concatenate([scale.ravel(), np.array([1.0, 0.6, 0.3, 1.0], np.float32)])
+    lights = np.array([0.0, 0.0, 1.0, 0.8], np.float32)  # the Light block, at offset 256 of the same buffer
+    glBindBuffer(GL_UNIFORM_BUFFER, ubo)
+    glBufferData(GL_UNIFORM_BUFFER, 512, None, GL_DYNAMIC_DRAW)
+    glBufferSubData(GL_UNIFORM_BUFFER, 0, block.nbytes, block)
+    glBufferSubData(GL_UNIFORM_BUFFER, 256, 16, lights)
+    glBindBufferRange(GL_UNIFORM_BUFFER, 2, ubo, 0, block.nbytes)
+    glBindBufferRange(GL_UNIFORM_BUFFER, 5, ubo, 256, 16)
+    record("generic-binding", int(glGetIntegerv(GL_UNIFORM_BUFFER_BINDING)))
+    quad = np.array([(-0.9, -0.9), (0.9, -0.9), (0.9, 0.9), (-0.9, 0.9)], np.float32)
+    glEnableVertexAttribArray(0)
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, quad)
+    glClearColor(0.1, 0.1, 0.1, 1); glClear(GL_COLOR_BUFFER_BIT)
+    glUseProgram(prog)
+    glDrawArrays(GL_TRIANGLE_FAN, 0, 4)
+    # new bytes in the buffer reach the next draw
+    glBufferSubData(GL_UNIFORM_BUFFER, 64, 16, np.array([0.2, 0.5, 1.0, 1.0], np.float32))
+    small = np.array([(-0.3, -0.3), (0.3, -0.3), (0.3, 0.3), (-0.3, 0.3)], np.float32)
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, small)
+    glDrawArrays(GL_TRIANGLE_FAN, 0, 4)
+    record("error-at-end", int(glGetError()))
+'''
+
+
+def test_uniform_blocks_match_mesa(needs_oracle, tmp_path):
+    comparison = O.compare_programs(source(UNIFORM_BLOCKS), W, H, error_checking=False)
+    assert comparison.oracle.error is None, comparison.oracle.error
+    assert comparison.glenv.error is None, comparison.glenv.error
+    assert comparison.glenv.records == comparison.oracle.records
+    assert comparison.oracle.records["size"] == 80 and comparison.oracle.records["binding-too-big"] == 0x501
+    frame = comparison.glenv.frame
+    # the background and the two tints (the second from the rewritten buffer), none black
+    colors = {tuple(c) for c in np.unique(frame[..., :3].reshape(-1, 3), axis=0)}
+    assert len(colors) == 3 and (0, 0, 0) not in colors
+    comparison.assert_close(name="modern-uniform-blocks", output_dir=tmp_path)

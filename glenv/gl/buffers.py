@@ -15,7 +15,8 @@ from ._entry import _entry, _entry_zero, _fail, _gen_names, _into, _names, _outp
 
 np = lazy_numpy(__name__)
 
-TARGETS = {E.GL_ARRAY_BUFFER: "array", E.GL_ELEMENT_ARRAY_BUFFER: "element"}
+TARGETS = {E.GL_ARRAY_BUFFER: "array", E.GL_ELEMENT_ARRAY_BUFFER: "element", E.GL_UNIFORM_BUFFER: "uniform"}
+MAX_UNIFORM_BUFFER_BINDINGS, UNIFORM_BUFFER_OFFSET_ALIGNMENT = 90, 16  # llvmpipe's
 USAGES = (E.GL_STREAM_DRAW, E.GL_STREAM_READ, E.GL_STREAM_COPY, E.GL_STATIC_DRAW, E.GL_STATIC_READ,
           E.GL_STATIC_COPY, E.GL_DYNAMIC_DRAW, E.GL_DYNAMIC_READ, E.GL_DYNAMIC_COPY)
 ACCESS = (E.GL_READ_ONLY, E.GL_WRITE_ONLY, E.GL_READ_WRITE)
@@ -47,7 +48,8 @@ class Buffers:
         self.objects = {}  # name -> BufferObject, made when first bound (Mesa's compatibility rule)
         self.generated = set()  # names from glGenBuffers not bound yet
         self.next_name = 1
-        self.bound = {"array": 0, "element": 0}
+        self.bound = {"array": 0, "element": 0, "uniform": 0}
+        self.uniform_bindings = {}  # GL 3.1 indexed GL_UNIFORM_BUFFER points: index -> (name, offset, size or None)
 
     def bound_object(self, target):
         return self.objects.get(self.bound[TARGETS[target]])
@@ -137,11 +139,47 @@ def glBindBuffer(target, buffer):
     target = _target("glBindBuffer", target)
     registry = buffers(ctx)
     name = int(buffer)
+    _bind_name(registry, name)
+    registry.bound[TARGETS[target]] = name
+
+
+def _bind_name(registry, name):
     if name and name not in registry.objects:  # the compatibility profile binds any name
         registry.objects[name] = BufferObject(name)
         registry.generated.discard(name)
         registry.next_name = max(registry.next_name, name + 1)
-    registry.bound[TARGETS[target]] = name
+
+
+def _bind_indexed(function, target, index, buffer, offset=0, size=None):
+    """glBindBufferBase / Range: an indexed GL_UNIFORM_BUFFER point (and the generic binding
+    too, as GL says); Mesa's checks in its order: target, index, then the range."""
+    ctx = current()
+    _outside_begin(ctx, function)
+    if int(target) != E.GL_UNIFORM_BUFFER:  # glenv has no transform-feedback or storage buffers
+        _fail(E.GL_INVALID_ENUM, function, f"{int(target):#x} is not GL_UNIFORM_BUFFER")
+    if not 0 <= int(index) < MAX_UNIFORM_BUFFER_BINDINGS:
+        _fail(E.GL_INVALID_VALUE, function, f"index {int(index)} >= GL_MAX_UNIFORM_BUFFER_BINDINGS")
+    name = int(buffer)
+    if size is not None and name:
+        if int(size) <= 0:
+            _fail(E.GL_INVALID_VALUE, function, "size must be positive")
+        if int(offset) < 0 or int(offset) % UNIFORM_BUFFER_OFFSET_ALIGNMENT:
+            _fail(E.GL_INVALID_VALUE, function, f"offset {int(offset)} is not a multiple of "
+                                                f"{UNIFORM_BUFFER_OFFSET_ALIGNMENT}")
+    registry = buffers(ctx)
+    _bind_name(registry, name)
+    registry.bound["uniform"] = name
+    registry.uniform_bindings[int(index)] = (name, int(offset), None if size is None else int(size))
+
+
+@_entry
+def glBindBufferBase(target, index, buffer):
+    _bind_indexed("glBindBufferBase", target, index, buffer)
+
+
+@_entry
+def glBindBufferRange(target, index, buffer, offset, size):
+    _bind_indexed("glBindBufferRange", target, index, buffer, offset, size)
 
 
 def _data_arguments(args):
@@ -274,6 +312,9 @@ def glDeleteBuffers(*args):
         for point, bound in registry.bound.items():
             if bound == name:
                 registry.bound[point] = 0
+        for index, (bound, _, _) in list(registry.uniform_bindings.items()):
+            if bound == name:
+                registry.uniform_bindings[index] = (0, 0, None)
         # arrays sourcing from it report binding 0, as after Mesa's unbind (their data stay
         # readable here, where GL would take the offset for a client address)
         for array in ctx.client_arrays.values():
@@ -319,6 +360,12 @@ def binding_query(ctx, pname):
         return (registry.bound["array"] if registry else 0,)
     if pname == E.GL_ELEMENT_ARRAY_BUFFER_BINDING:
         return (registry.bound["element"] if registry else 0,)
+    if pname == E.GL_UNIFORM_BUFFER_BINDING:
+        return (registry.bound["uniform"] if registry else 0,)
+    if pname == E.GL_MAX_UNIFORM_BUFFER_BINDINGS:
+        return (MAX_UNIFORM_BUFFER_BINDINGS,)
+    if pname == E.GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT:
+        return (UNIFORM_BUFFER_OFFSET_ALIGNMENT,)
     if pname == E.GL_VERTEX_ARRAY_BINDING:  # glenv.gl.vao's
         return (getattr(ctx.vertex_arrays, "bound", 0) if getattr(ctx, "vertex_arrays", None) else 0,)
     kind = _ARRAY_BINDINGS.get(pname)

@@ -14,6 +14,7 @@ from ..context import current
 from ..glsl.program import (GL_FRAGMENT_SHADER, GL_VERTEX_SHADER, MAX_VERTEX_ATTRIBS, SAMPLER_TARGETS, Program,
                             Shader, compile_shader, link_program)
 from ._entry import _entry, _entry_zero, _fail, _into, _outside_begin, _recorded
+from .buffers import MAX_UNIFORM_BUFFER_BINDINGS
 from .drawbuffer import MAX_DRAW_BUFFERS
 
 np = lazy_numpy(__name__)
@@ -276,6 +277,47 @@ def glGetFragDataLocation(program, name):
     if not p.linked:
         _fail(E.GL_INVALID_OPERATION, "glGetFragDataLocation", f"program {p.name} is not linked")
     return p.frag_data.get(_text(name), -1)
+
+
+@_export
+@_entry
+def glGetUniformBlockIndex(program, uniformBlockName):
+    """GL 3.1: a uniform block's index, GL_INVALID_INDEX if the linked program has none so named."""
+    p = _program(current(), program, "glGetUniformBlockIndex")
+    name = _text(uniformBlockName)
+    return next((i for i, block in enumerate(p.blocks) if block[0] == name), E.GL_INVALID_INDEX)
+
+
+def _block(ctx, program, index, function):
+    p = _program(ctx, program, function)
+    if not 0 <= int(index) < len(p.blocks):
+        _fail(E.GL_INVALID_VALUE, function, f"{int(index)} is not a uniform block of program {p.name}")
+    return p, int(index)
+
+
+@_export
+@_entry
+def glUniformBlockBinding(program, uniformBlockIndex, uniformBlockBinding):
+    ctx = current()
+    p, index = _block(ctx, program, uniformBlockIndex, "glUniformBlockBinding")
+    if not 0 <= int(uniformBlockBinding) < MAX_UNIFORM_BUFFER_BINDINGS:
+        _fail(E.GL_INVALID_VALUE, "glUniformBlockBinding", "binding >= GL_MAX_UNIFORM_BUFFER_BINDINGS")
+    p.block_bindings[index] = int(uniformBlockBinding)
+
+
+@_export
+@_entry
+def glGetActiveUniformBlockiv(program, uniformBlockIndex, pname, params=None):
+    """GL_UNIFORM_BLOCK_DATA_SIZE and GL_UNIFORM_BLOCK_BINDING (the sizes are the driver's std140 / shared ones)."""
+    ctx = current()
+    p, index = _block(ctx, program, uniformBlockIndex, "glGetActiveUniformBlockiv")
+    values = {E.GL_UNIFORM_BLOCK_DATA_SIZE: p.blocks[index][2], E.GL_UNIFORM_BLOCK_BINDING: p.block_bindings[index]}
+    if int(pname) not in values:
+        _fail(E.GL_INVALID_ENUM, "glGetActiveUniformBlockiv", f"{int(pname):#x} is not a block parameter glenv has")
+    if params is not None:
+        _out(np.int32(values[int(pname)]), params)
+        return params
+    return np.int32(values[int(pname)])
 
 
 @_export

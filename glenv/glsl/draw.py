@@ -58,6 +58,7 @@ def draw(renderer, state, batch, program):
             if written.get(name) != data:
                 mp[name].write(data)
                 written[name] = data
+    _bind_uniform_blocks(renderer, program, mp)
     if INSTANCE_UNIFORM in present:  # gl_InstanceID of an instanced draw (glenv.gl.arrays._instances)
         mp[INSTANCE_UNIFORM].value = getattr(ctx, "instance_id", 0)
     if variant.key.stage_key.alpha_func and "u_alpha_ref" in present:
@@ -105,6 +106,43 @@ def draw(renderer, state, batch, program):
                         lambda on: renderer._enable(E.GL_PROGRAM_POINT_SIZE, on))
     vao.render(renderer.mode_of(batch), vertices=gpu.count)
     renderer.draw_calls += 1
+
+
+def _bind_uniform_blocks(renderer, program, mp):
+    """GL 3.1 uniform blocks: each reads its binding point's buffer range, uploaded to one
+    driver buffer per binding point (rewritten only when the bytes changed)."""
+    if not program.blocks:
+        return
+    ctx = renderer.context
+    uploads = renderer.__dict__.setdefault("_uniform_blocks", {})  # binding -> (driver buffer, bytes)
+    for index, (_, glsl, size) in enumerate(program.blocks):
+        binding = program.block_bindings.get(index, 0)
+        data = uniform_block_bytes(ctx, binding)
+        if data is None:
+            continue  # nothing bound: the driver's zeros (GL leaves it undefined)
+        data = data[:size] + bytes(max(0, size - len(data)))
+        buffer, written = uploads.get(binding, (None, None))
+        if buffer is None or buffer.size < size:
+            if buffer is not None:
+                buffer.release()
+            buffer, written = renderer.mgl.buffer(reserve=max(size, 16)), None
+        if written != data:
+            buffer.write(data)
+        uploads[binding] = (buffer, data)
+        buffer.bind_to_uniform_block(binding)
+        mp[glsl].binding = binding
+
+
+def uniform_block_bytes(ctx, binding):
+    """The bytes of the buffer range at indexed GL_UNIFORM_BUFFER point `binding` (glenv.gl.buffers
+    keeps them on ctx.buffers), or None when no buffer is there."""
+    registry = ctx.buffers
+    name, offset, size = registry.uniform_bindings.get(binding, (0, 0, None)) if registry else (0, 0, None)
+    obj = registry.objects.get(name) if name else None
+    if obj is None:
+        return None
+    data = obj.view()[offset:]
+    return data if size is None else data[:size]
 
 
 def _feeds(variant, program, gpu):

@@ -80,6 +80,8 @@ class Program:
         self.values = {}  # glsl base name -> np array (size, components)
         self.attributes = {}  # user name -> (index, gl type)
         self.frag_data = {}  # fragment output name -> colour number (glGetFragDataLocation)
+        self.blocks = []  # GL 3.1 uniform blocks: (user name, glsl name, data size), by index
+        self.block_bindings = {}  # block index -> binding point (glUniformBlockBinding; 0 after a link)
         self.builtin_uniforms = []  # gl_ uniforms the shaders read (active in GL, location -1)
         self.values_version = 0
         self.variants = {}
@@ -200,7 +202,7 @@ def _attribute_type():
 
 
 _EXECUTABLE = ("sources", "uniforms", "locations", "values", "attributes", "builtin_uniforms", "values_version",
-               "variants")
+               "variants", "frag_data", "blocks", "block_bindings")
 
 
 def link_program(mgl, cache, program):
@@ -276,6 +278,11 @@ def _link(mgl, cache, program):
     for name, attribute in sorted(generic, key=lambda item: item[1].location):
         if name not in program.attributes:
             program.attributes[name] = (next(free), attribute.gl_type)
+    block_type = type(None) if not hasattr(moderngl, "UniformBlock") else moderngl.UniformBlock
+    blocks = sorted((variant.program[n] for n in variant.program if isinstance(variant.program[n], block_type)),
+                    key=lambda block: block.index)
+    program.blocks = [(user_name(block.name), block.name, block.size) for block in blocks]
+    program.block_bindings = {index: 0 for index in range(len(blocks))}
     program.frag_data = _frag_data(program.sources.get(FRAGMENT, ""), program.bound_frag_data)
     program.builtin_uniforms = _active_builtins(variant)
     program.variants[(StageKey(), None)] = variant  # link-time variant, keyed as variant_for_draw keys
