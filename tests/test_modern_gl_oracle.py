@@ -451,3 +451,40 @@ def test_uniform_blocks_match_mesa(needs_oracle, tmp_path):
     colors = {tuple(c) for c in np.unique(frame[..., :3].reshape(-1, 3), axis=0)}
     assert len(colors) == 3 and (0, 0, 0) not in colors
     comparison.assert_close(name="modern-uniform-blocks", output_dir=tmp_path)
+
+
+BUFFER_RANGES = '''
+    a, b = glGenBuffers(2)
+    glBindBuffer(GL_ARRAY_BUFFER, a)
+    glBufferData(GL_ARRAY_BUFFER, np.arange(16, dtype=np.float32), GL_DYNAMIC_DRAW)
+    code("map-negative", lambda: glMapBufferRange(GL_ARRAY_BUFFER, -4, 8, GL_MAP_WRITE_BIT))
+    code("map-bad-bits", lambda: glMapBufferRange(GL_ARRAY_BUFFER, 0, 8, 0x400 | GL_MAP_WRITE_BIT))
+    code("map-no-access", lambda: glMapBufferRange(GL_ARRAY_BUFFER, 0, 8, GL_MAP_INVALIDATE_RANGE_BIT))
+    code("map-read-invalidate", lambda: glMapBufferRange(GL_ARRAY_BUFFER, 0, 8, GL_MAP_READ_BIT | GL_MAP_INVALIDATE_RANGE_BIT))
+    code("map-flush-read", lambda: glMapBufferRange(GL_ARRAY_BUFFER, 0, 8, GL_MAP_READ_BIT | GL_MAP_FLUSH_EXPLICIT_BIT))
+    code("map-past-end", lambda: glMapBufferRange(GL_ARRAY_BUFFER, 60, 8, GL_MAP_WRITE_BIT))
+    code("flush-unmapped", lambda: glFlushMappedBufferRange(GL_ARRAY_BUFFER, 0, 4))
+    pointer = glMapBufferRange(GL_ARRAY_BUFFER, 8, 16, GL_MAP_WRITE_BIT | GL_MAP_FLUSH_EXPLICIT_BIT)
+    address = pointer if isinstance(pointer, int) else ctypes.cast(pointer, ctypes.c_void_p).value
+    ctypes.memmove(address, np.array([-1, -2, -3, -4], np.float32).tobytes(), 16)
+    glFlushMappedBufferRange(GL_ARRAY_BUFFER, 0, 16)
+    record("mapped", int(glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_MAPPED)))
+    code("map-twice", lambda: glMapBufferRange(GL_ARRAY_BUFFER, 0, 4, GL_MAP_READ_BIT))
+    glUnmapBuffer(GL_ARRAY_BUFFER)
+    glBindBuffer(GL_COPY_WRITE_BUFFER, b)
+    glBufferData(GL_COPY_WRITE_BUFFER, 32, None, GL_STATIC_DRAW)
+    code("copy-past-end", lambda: glCopyBufferSubData(GL_ARRAY_BUFFER, GL_COPY_WRITE_BUFFER, 48, 0, 32))
+    code("copy-overlap", lambda: glCopyBufferSubData(GL_ARRAY_BUFFER, GL_ARRAY_BUFFER, 0, 8, 16))
+    glCopyBufferSubData(GL_ARRAY_BUFFER, GL_COPY_WRITE_BUFFER, 4, 0, 32)
+    record("copied", [float(v) for v in np.frombuffer(bytes(glGetBufferSubData(GL_COPY_WRITE_BUFFER, 0, 32)), np.float32)])
+    record("error-at-end", int(glGetError()))
+'''
+
+
+def test_buffer_ranges_are_mesas(needs_oracle):
+    text = source(BUFFER_RANGES)
+    mesa = O.run_oracle(text, 8, 8, error_checking=False).check()
+    ours = O.run_glenv(text, 8, 8, error_checking=False)
+    assert ours.error is None, ours.error
+    assert ours.records == mesa.records
+    assert mesa.records["copied"][:4] == [1.0, -1.0, -2.0, -3.0]

@@ -15,7 +15,8 @@ from ._entry import _entry, _entry_zero, _fail, _gen_names, _into, _names, _outp
 
 np = lazy_numpy(__name__)
 
-TARGETS = {E.GL_ARRAY_BUFFER: "array", E.GL_ELEMENT_ARRAY_BUFFER: "element", E.GL_UNIFORM_BUFFER: "uniform"}
+TARGETS = {E.GL_ARRAY_BUFFER: "array", E.GL_ELEMENT_ARRAY_BUFFER: "element", E.GL_UNIFORM_BUFFER: "uniform",
+           E.GL_COPY_READ_BUFFER: "copy_read", E.GL_COPY_WRITE_BUFFER: "copy_write"}
 MAX_UNIFORM_BUFFER_BINDINGS, UNIFORM_BUFFER_OFFSET_ALIGNMENT = 90, 16  # llvmpipe's
 USAGES = (E.GL_STREAM_DRAW, E.GL_STREAM_READ, E.GL_STREAM_COPY, E.GL_STATIC_DRAW, E.GL_STATIC_READ,
           E.GL_STATIC_COPY, E.GL_DYNAMIC_DRAW, E.GL_DYNAMIC_READ, E.GL_DYNAMIC_COPY)
@@ -48,7 +49,7 @@ class Buffers:
         self.objects = {}  # name -> BufferObject, made when first bound (Mesa's compatibility rule)
         self.generated = set()  # names from glGenBuffers not bound yet
         self.next_name = 1
-        self.bound = {"array": 0, "element": 0, "uniform": 0}
+        self.bound = {"array": 0, "element": 0, "uniform": 0, "copy_read": 0, "copy_write": 0}
         self.uniform_bindings = {}  # GL 3.1 indexed GL_UNIFORM_BUFFER points: index -> (name, offset, size or None)
 
     def bound_object(self, target):
@@ -284,6 +285,71 @@ def glMapBuffer(target, access):
         _fail(E.GL_INVALID_OPERATION, "glMapBuffer", "the buffer is mapped already")
     obj.mapped, obj.access = True, int(access)
     return ctypes.addressof(obj.store) if obj.size else None
+
+
+_MAP_BITS = (E.GL_MAP_READ_BIT | E.GL_MAP_WRITE_BIT | E.GL_MAP_INVALIDATE_RANGE_BIT | E.GL_MAP_INVALIDATE_BUFFER_BIT
+             | E.GL_MAP_FLUSH_EXPLICIT_BIT | E.GL_MAP_UNSYNCHRONIZED_BIT)
+
+
+@_entry
+def glMapBufferRange(target, offset, length, access):
+    """GL 3.0: the address of bytes [offset, offset + length) of the store (written through
+    directly: glenv's store is client memory, so flushes and invalidation need no work)."""
+    ctx = current()
+    _outside_begin(ctx, "glMapBufferRange")
+    obj = _bound(ctx, "glMapBufferRange", target)
+    offset, length, access = int(offset), int(length), int(access)
+    # Mesa's map_buffer_range checks, in its order
+    if offset < 0 or length < 0:
+        _fail(E.GL_INVALID_VALUE, "glMapBufferRange", "negative offset or length")
+    if access & ~_MAP_BITS:
+        _fail(E.GL_INVALID_VALUE, "glMapBufferRange", f"access {access:#x} has unknown bits")
+    if not access & (E.GL_MAP_READ_BIT | E.GL_MAP_WRITE_BIT):
+        _fail(E.GL_INVALID_OPERATION, "glMapBufferRange", "access has neither GL_MAP_READ_BIT nor GL_MAP_WRITE_BIT")
+    if access & E.GL_MAP_READ_BIT and access & (E.GL_MAP_INVALIDATE_RANGE_BIT | E.GL_MAP_INVALIDATE_BUFFER_BIT
+                                                 | E.GL_MAP_UNSYNCHRONIZED_BIT):
+        _fail(E.GL_INVALID_OPERATION, "glMapBufferRange", "a read mapping cannot invalidate or be unsynchronized")
+    if access & E.GL_MAP_FLUSH_EXPLICIT_BIT and not access & E.GL_MAP_WRITE_BIT:
+        _fail(E.GL_INVALID_OPERATION, "glMapBufferRange", "GL_MAP_FLUSH_EXPLICIT_BIT needs GL_MAP_WRITE_BIT")
+    if obj.mapped:
+        _fail(E.GL_INVALID_OPERATION, "glMapBufferRange", "the buffer is mapped already")
+    if offset + length > obj.size:
+        _fail(E.GL_INVALID_VALUE, "glMapBufferRange", f"the range ends past the buffer's {obj.size} bytes")
+    obj.mapped = True
+    obj.access = {E.GL_MAP_READ_BIT: E.GL_READ_ONLY, E.GL_MAP_WRITE_BIT: E.GL_WRITE_ONLY}.get(
+        access & (E.GL_MAP_READ_BIT | E.GL_MAP_WRITE_BIT), E.GL_READ_WRITE)
+    return ctypes.addressof(obj.store) + offset if obj.size else None
+
+
+@_entry
+def glFlushMappedBufferRange(target, offset, length):
+    """GL 3.0: nothing to flush (the mapping is the store itself); Mesa's checks kept."""
+    ctx = current()
+    _outside_begin(ctx, "glFlushMappedBufferRange")
+    obj = _bound(ctx, "glFlushMappedBufferRange", target)
+    if int(offset) < 0 or int(length) < 0:
+        _fail(E.GL_INVALID_VALUE, "glFlushMappedBufferRange", "negative offset or length")
+    if not obj.mapped:
+        _fail(E.GL_INVALID_OPERATION, "glFlushMappedBufferRange", "the buffer is not mapped")
+
+
+@_entry
+def glCopyBufferSubData(readTarget, writeTarget, readOffset, writeOffset, size):
+    """GL 3.1: bytes from one bound buffer to another (GL_COPY_READ/WRITE_BUFFER are targets too)."""
+    ctx = current()
+    _outside_begin(ctx, "glCopyBufferSubData")
+    source = _bound(ctx, "glCopyBufferSubData", readTarget)
+    dest = _bound(ctx, "glCopyBufferSubData", writeTarget)
+    read, write, size = int(readOffset), int(writeOffset), int(size)
+    if source.mapped or dest.mapped:
+        _fail(E.GL_INVALID_OPERATION, "glCopyBufferSubData", "a buffer is mapped")
+    if read < 0 or write < 0 or size < 0:
+        _fail(E.GL_INVALID_VALUE, "glCopyBufferSubData", "negative offset or size")
+    if read + size > source.size or write + size > dest.size:
+        _fail(E.GL_INVALID_VALUE, "glCopyBufferSubData", "the range ends past a buffer")
+    if source is dest and read < write + size and write < read + size:
+        _fail(E.GL_INVALID_VALUE, "glCopyBufferSubData", "overlapping ranges in one buffer")
+    ctypes.memmove(ctypes.addressof(dest.store) + write, source.view()[read:read + size], size)
 
 
 @_entry_zero
