@@ -59,11 +59,12 @@ class GpuBatch:
         self.vaos = {}
         self.mgl = mgl
 
-    def _buffer(self, name):
-        entry = self.buffers.get(name)
+    def _buffer(self, name, kind="f"):
+        entry = self.buffers.get((name, kind))
         if entry is None:
-            array = np.ascontiguousarray(self.sources[name](), _F32)
-            entry = self.buffers[name] = (self.mgl.buffer(array.tobytes()), array.shape[1])
+            dtype = {"f": _F32, "i": np.int32, "u": np.uint32}[kind]
+            array = np.ascontiguousarray(self.sources[name](), dtype)
+            entry = self.buffers[(name, kind)] = (self.mgl.buffer(array.tobytes()), array.shape[1])
         return entry
 
     def vao(self, program, feeds=None):
@@ -74,8 +75,12 @@ class GpuBatch:
             used = program.extra["uniforms"]
             if feeds is None:
                 feeds = {name: name for name in self.sources if name in used}
-            content = [(*self._buffer(source), name) for name, source in feeds.items()]
-            content = [(buffer, f"{size}f", name) for buffer, size, name in content]
+            content = []
+            for name, source in feeds.items():
+                # an int / uint GLSL input reads integers (glVertexAttribIPointer's arrays)
+                kind = {"i": "i", "I": "u"}.get(getattr(program[name], "shape", "f"), "f")
+                buffer, size = self._buffer(source, kind)
+                content.append((buffer, f"{size}{kind}", name))
             vao = self.mgl.vertex_array(program, content, index_buffer=self.index, index_element_size=4)
             self.vaos[key] = vao
         return vao

@@ -488,3 +488,50 @@ def test_buffer_ranges_are_mesas(needs_oracle):
     assert ours.error is None, ours.error
     assert ours.records == mesa.records
     assert mesa.records["copied"][:4] == [1.0, -1.0, -2.0, -3.0]
+
+
+INTEGER_ATTRIBUTES = '''
+    vs = """#version 330 core
+    layout(location = 0) in vec2 p;
+    layout(location = 1) in ivec2 cell;
+    layout(location = 2) in uint shade;
+    flat out vec3 c;
+    void main() {
+        c = vec3(float(cell.x) / 4.0, float(cell.y) / 3.0, float(shade & 7u) / 7.0);
+        gl_Position = vec4(p, 0.0, 1.0);
+    }"""
+    fs = """#version 330 core
+    flat in vec3 c;
+    out vec4 color;
+    void main() { color = vec4(c, 1.0); }"""
+    prog = program(vs, fs)
+    corners, cells, shades = [], [], []
+    for j in range(3):
+        for i in range(4):
+            x, y = -0.9 + 0.45 * i, -0.9 + 0.6 * j
+            for dx, dy in ((0, 0), (0.4, 0), (0.4, 0.5), (0, 0), (0.4, 0.5), (0, 0.5)):
+                corners.append((x + dx, y + dy)); cells.append((i, j)); shades.append(i * 3 + j + 8)
+    # client arrays kept alive here: PyOpenGL keeps no reference for glVertexAttribIPointer
+    corners, cells, shades = np.array(corners, np.float32), np.array(cells, np.int16), np.array(shades, np.uint32)
+    glEnableVertexAttribArray(0)
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, corners)
+    glEnableVertexAttribArray(1)
+    glVertexAttribIPointer(1, 2, GL_SHORT, 0, cells)
+    glEnableVertexAttribArray(2)
+    glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, 0, shades)
+    code("float-type", lambda: glVertexAttribIPointer(1, 2, GL_FLOAT, 0, np.zeros(4, np.float32)))
+    record("size", int(np.ravel(glGetVertexAttribiv(1, GL_VERTEX_ATTRIB_ARRAY_SIZE))[0]))
+    glClearColor(0.1, 0.1, 0.1, 1); glClear(GL_COLOR_BUFFER_BIT)
+    glUseProgram(prog)
+    glDrawArrays(GL_TRIANGLES, 0, len(corners))
+'''
+
+
+def test_integer_attributes_match_mesa(needs_oracle, tmp_path):
+    comparison = O.compare_programs(source(INTEGER_ATTRIBUTES), W, H, error_checking=False)
+    assert comparison.oracle.error is None, comparison.oracle.error
+    assert comparison.glenv.error is None, comparison.glenv.error
+    assert comparison.glenv.records == comparison.oracle.records == {"float-type": 0x500, "size": 2}
+    frame = comparison.glenv.frame
+    assert len(np.unique(frame[..., :3].reshape(-1, 3), axis=0)) == 13  # twelve cells and the background
+    comparison.assert_close(name="modern-integer-attributes", output_dir=tmp_path)

@@ -661,6 +661,20 @@ def glVertexAttribPointer(index, size, type, normalized, stride, pointer):
 
 @_export
 @_entry
+def glVertexAttribIPointer(index, size, type, stride, pointer):
+    """GL 3.0: integer data for an int / uint input (read as integers, never normalized)."""
+    ctx = current()
+    index = _attrib_index(index, "glVertexAttribIPointer")
+    if int(size) not in (1, 2, 3, 4):
+        _fail(E.GL_INVALID_VALUE, "glVertexAttribIPointer", f"size {int(size)} is not 1-4")
+    from .arrays import _pointer
+    _pointer(("generic", index), size, type, stride, pointer, "glVertexAttribIPointer", (1, 2, 3, 4),
+             (E.GL_BYTE, E.GL_UNSIGNED_BYTE, E.GL_SHORT, E.GL_UNSIGNED_SHORT, E.GL_INT, E.GL_UNSIGNED_INT))
+    ctx.generic_normalized = {**ctx.generic_normalized, index: False}
+
+
+@_export
+@_entry
 def glEnableVertexAttribArray(index):
     ctx = current()
     ctx.client_enables.add(("generic", _attrib_index(index, "glEnableVertexAttribArray")))
