@@ -106,6 +106,7 @@ class TextureObject:
         self.base_level, self.max_level = 0, 1000
         self.lod_bias = 0.0
         self.generate_mipmap = False
+        self.immutable_levels = 0  # glTexStorage's level count (0: a mutable texture)
         self.priority = 1.0
         self.max_anisotropy = 1.0  # EXT_texture_filter_anisotropic
         self.glo = 0
@@ -186,7 +187,7 @@ class TextureObject:
         level = self.base_level
         for face in range(self.faces):
             w, h, d, lv = width, height, depth, level
-            while (w > 1 or h > 1 or d > 1) and lv < self.max_level:
+            while (w > 1 or h > 1 or d > 1) and lv < self.last_level:
                 w, h, d, lv = max(1, w // 2), max(1, h // 2), max(1, d // 2), lv + 1
                 self.images[(face, lv)] = LevelImage(w, h if self.target != E.GL_TEXTURE_1D else 1,
                                                      base.internal_format, base.base_format, 0, d)
@@ -229,6 +230,12 @@ class TextureObject:
         return True
 
     @property
+    def last_level(self):
+        """GL_TEXTURE_MAX_LEVEL as sampling uses it: an immutable texture stops at its last level
+        (Mesa's _MaxLevel clamp to ImmutableLevels - 1)."""
+        return min(self.max_level, self.immutable_levels - 1) if self.immutable_levels else self.max_level
+
+    @property
     def complete(self):
         """GL's texture completeness (as Mesa's _mesa_test_texobj_completeness)."""
         if self.base_level > self.max_level or not self.base_complete():
@@ -238,7 +245,7 @@ class TextureObject:
         first = self.images[(0, self.base_level)]
         width, height, depth = first.width, first.height, first.depth
         levels = max(width, height, depth).bit_length() - 1  # log2 of the largest dimension
-        last = min(self.base_level + levels, self.max_level)
+        last = min(self.base_level + levels, self.last_level)
         for face in range(self.faces):
             w, h, d = width, height, depth
             for level in range(self.base_level + 1, last + 1):
@@ -278,7 +285,7 @@ class TextureObject:
         raw.glTexParameterf(target, E.GL_TEXTURE_MIN_LOD, self.min_lod)
         raw.glTexParameterf(target, E.GL_TEXTURE_MAX_LOD, self.max_lod)
         raw.glTexParameteri(target, E.GL_TEXTURE_BASE_LEVEL, self.base_level)
-        raw.glTexParameteri(target, E.GL_TEXTURE_MAX_LEVEL, self.max_level)
+        raw.glTexParameteri(target, E.GL_TEXTURE_MAX_LEVEL, self.last_level)
         raw.glTexParameterf(target, E.GL_TEXTURE_LOD_BIAS, self.lod_bias)
         raw.glTexParameterf(target, E.GL_TEXTURE_MAX_ANISOTROPY, self.max_anisotropy)
         self._applied_bias = self.lod_bias

@@ -535,3 +535,45 @@ def test_integer_attributes_match_mesa(needs_oracle, tmp_path):
     frame = comparison.glenv.frame
     assert len(np.unique(frame[..., :3].reshape(-1, 3), axis=0)) == 13  # twelve cells and the background
     comparison.assert_close(name="modern-integer-attributes", output_dir=tmp_path)
+
+
+TEX_STORAGE = '''
+    code("default-object", lambda: glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, 8, 8))
+    tex = glGenTextures(1)
+    glBindTexture(GL_TEXTURE_2D, tex)
+    code("bad-target", lambda: glTexStorage2D(GL_TEXTURE_3D, 1, GL_RGBA8, 8, 8))
+    code("unsized", lambda: glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA, 8, 8))
+    code("zero-levels", lambda: glTexStorage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 8, 8))
+    code("too-many-levels", lambda: glTexStorage2D(GL_TEXTURE_2D, 5, GL_RGBA8, 8, 8))
+    code("zero-width", lambda: glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, 0, 8))
+    record("immutable-before", int(glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_IMMUTABLE_FORMAT)))
+    glTexStorage2D(GL_TEXTURE_2D, 3, GL_RGBA8, 32, 16)
+    record("immutable", [int(glGetTexParameteriv(GL_TEXTURE_2D, p)) for p in (GL_TEXTURE_IMMUTABLE_FORMAT, GL_TEXTURE_IMMUTABLE_LEVELS)])
+    record("level2", [int(glGetTexLevelParameteriv(GL_TEXTURE_2D, 2, p)) for p in (GL_TEXTURE_WIDTH, GL_TEXTURE_HEIGHT)])
+    record("level3", int(glGetTexLevelParameteriv(GL_TEXTURE_2D, 3, GL_TEXTURE_WIDTH)))
+    code("again", lambda: glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, 8, 8))
+    code("teximage", lambda: glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 32, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, None))
+    # levels filled by glTexSubImage2D, three levels only: complete under the default mipmap filter
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 32, 16, GL_RGBA, GL_UNSIGNED_BYTE, checker(32, (250, 60, 0, 255), (0, 60, 250, 255), 4)[:16])
+    glTexSubImage2D(GL_TEXTURE_2D, 1, 0, 0, 16, 8, GL_RGBA, GL_UNSIGNED_BYTE, np.full((8, 16, 4), (40, 200, 40, 255), np.uint8))
+    glTexSubImage2D(GL_TEXTURE_2D, 2, 0, 0, 8, 4, GL_RGBA, GL_UNSIGNED_BYTE, np.full((4, 8, 4), (200, 200, 40, 255), np.uint8))
+    glClearColor(0.1, 0.1, 0.1, 1); glClear(GL_COLOR_BUFFER_BIT)
+    glEnable(GL_TEXTURE_2D)
+    for x0, x1, scale in ((-0.95, 0.35, 1.0), (0.4, 0.95, 2.0), (-0.95, -0.6, 8.0)):
+        glBegin(GL_QUADS)
+        for s, t, x, y in ((0, 0, x0, -0.9), (scale, 0, x1, -0.9), (scale, scale, x1, 0.9), (0, scale, x0, 0.9)):
+            glTexCoord2f(s, t); glVertex2f(x, y)
+        glEnd()
+    record("error-at-end", int(glGetError()))
+'''
+
+
+def test_tex_storage_matches_mesa(needs_oracle, tmp_path):
+    comparison = O.compare_programs(source(TEX_STORAGE), W, H, error_checking=False)
+    assert comparison.oracle.error is None, comparison.oracle.error
+    assert comparison.glenv.error is None, comparison.glenv.error
+    assert comparison.glenv.records == comparison.oracle.records
+    assert comparison.oracle.records["immutable"] == [1, 3] and comparison.oracle.records["unsized"] == 0x500
+    frame = comparison.glenv.frame
+    assert len(np.unique(frame[..., :3].reshape(-1, 3), axis=0)) > 20  # textured through its levels
+    comparison.assert_close(name="modern-tex-storage", output_dir=tmp_path)

@@ -222,6 +222,8 @@ def _checked_tex_image(ctx, function, targets, target, level, internalformat, wi
     check_height = height if targets != (E.GL_TEXTURE_1D,) else 1 + 2 * int(border)
     target, level, border, _ = _validate_image(ctx, function, target, targets, level, internalformat, width,
                                                check_height, border, (fmt, gl_type))
+    if _bound(ctx, target).immutable_levels:  # glTexStorage's levels cannot be redefined
+        _fail(E.GL_INVALID_OPERATION, function, "the texture is immutable (glTexStorage)")
     _define(ctx, function, target, level, internalformat, int(width), int(height), border, rgba)
 
 
@@ -659,6 +661,7 @@ def _get_tex_parameter(function, target, pname):
         E.GL_TEXTURE_MAX_LEVEL: obj.max_level, E.GL_GENERATE_MIPMAP: int(obj.generate_mipmap),
         E.GL_TEXTURE_PRIORITY: obj.priority, E.GL_TEXTURE_LOD_BIAS: obj.lod_bias,
         E.GL_TEXTURE_RESIDENT: 1, E.GL_TEXTURE_MAX_ANISOTROPY: obj.max_anisotropy,
+        E.GL_TEXTURE_IMMUTABLE_FORMAT: int(bool(obj.immutable_levels)), E.GL_TEXTURE_IMMUTABLE_LEVELS: obj.immutable_levels,
     }
     if pname not in table:
         _fail(E.GL_INVALID_ENUM, function, f"{pname:#x} is not a texture parameter")
@@ -699,4 +702,43 @@ def glGenerateMipmap(target):
     if base.base_format == E.GL_DEPTH_STENCIL:  # Mesa's _mesa_is_depthstencil_format (plain depth is fine)
         _fail(E.GL_INVALID_OPERATION, "glGenerateMipmap", "invalid internal format (depth-stencil)")
     obj.generate_levels()
+    obj.touch()
+
+
+# unsized internal formats: glTexStorage takes sized ones only (Mesa's _mesa_is_legal_tex_storage_format)
+_UNSIZED = frozenset((1, 2, 3, 4, E.GL_ALPHA, E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA, E.GL_INTENSITY, E.GL_RGB,
+                      E.GL_RGBA, E.GL_RED, E.GL_RG, E.GL_DEPTH_COMPONENT, E.GL_DEPTH_STENCIL))
+
+
+@_entry
+def glTexStorage2D(target, levels, internalformat, width, height):
+    """GL 4.2 (ARB_texture_storage): all `levels` levels of a 2D or cube texture allocated at once
+    and made immutable; Mesa's checks in its order (texstorage.c)."""
+    ctx = current()
+    _outside_begin(ctx, "glTexStorage2D")
+    target = _enum(target, (E.GL_TEXTURE_2D, E.GL_TEXTURE_CUBE_MAP), "glTexStorage2D", "texture target")
+    if int(internalformat) in _UNSIZED or int(internalformat) not in BASE_FORMATS:
+        _fail(E.GL_INVALID_ENUM, "glTexStorage2D", f"{int(internalformat):#x} is not a sized internal format")
+    width, height, levels = int(width), int(height), int(levels)
+    if width < 1 or height < 1:
+        _fail(E.GL_INVALID_VALUE, "glTexStorage2D", "width and height must be at least 1")
+    if levels < 1:
+        _fail(E.GL_INVALID_VALUE, "glTexStorage2D", "levels must be at least 1")
+    if levels > MAX_TEXTURE_LEVELS or levels > max(width, height).bit_length():
+        _fail(E.GL_INVALID_OPERATION, "glTexStorage2D", f"{levels} levels for a {width}x{height} image")
+    if target == E.GL_TEXTURE_CUBE_MAP and width != height:
+        _fail(E.GL_INVALID_VALUE, "glTexStorage2D", "cube map faces must be square")
+    if width > MAX_SIZE or height > MAX_SIZE:
+        _fail(E.GL_INVALID_VALUE, "glTexStorage2D", "size beyond GL_MAX_TEXTURE_SIZE")
+    obj = _bound(ctx, target)
+    if obj.name == 0:
+        _fail(E.GL_INVALID_OPERATION, "glTexStorage2D", "the default texture object cannot be immutable")
+    if obj.immutable_levels:
+        _fail(E.GL_INVALID_OPERATION, "glTexStorage2D", "the texture is immutable already")
+    base = BASE_FORMATS[int(internalformat)]
+    faces = CUBE_FACES if target == E.GL_TEXTURE_CUBE_MAP else (target,)
+    for level in range(levels):
+        for face in faces:
+            obj.upload(face, level, max(1, width >> level), max(1, height >> level), None, int(internalformat), base)
+    obj.immutable_levels = levels
     obj.touch()
