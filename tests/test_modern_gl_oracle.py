@@ -174,7 +174,9 @@ SCENES = {
         glUseProgram(p)
         glUniformMatrix3fv(glGetUniformLocation(p, "warp"), 1, GL_TRUE,
                            [[0.9, 0.2, 0.05], [0.0, 0.7, -0.1], [0, 0, 1]])
-        glUniformMatrix2fv(glGetUniformLocation(p, "spin"), 1, GL_FALSE, np.array([[0.8, 0.6], [-0.6, 0.8]], np.float32))
+        spin = np.array([[0.8, 0.6], [-0.6, 0.8]], np.float32)  # through a C pointer, as PyGLM's value_ptr gives
+        glUniformMatrix2fv(glGetUniformLocation(p, "spin"), 1, GL_FALSE,
+                           ctypes.cast(spin.ctypes.data, ctypes.POINTER(ctypes.c_float)))
         glClearColor(0.1, 0.1, 0.1, 1); glClear(GL_COLOR_BUFFER_BIT)
         glDrawArrays(GL_TRIANGLE_FAN, 0, 4)
     ''',

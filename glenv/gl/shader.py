@@ -7,6 +7,7 @@ function). Errors follow Mesa's: a name of the wrong kind is GL_INVALID_OPERATIO
 unknown one GL_INVALID_VALUE; glUseProgram and glUniform* are compiled into display lists
 (Mesa's save_UseProgram, save_Uniform*), the object commands are not.
 """
+import ctypes
 
 from .. import enums as E
 from .._lazy import lazy_numpy
@@ -508,6 +509,8 @@ def _set_uniform(ctx, function, location, count, values, components, integer, ma
     if count > 1 and info.size == 1:
         _fail(E.GL_INVALID_OPERATION, function, f"`{info.name}' is not an array (count {count})")
     per = matrix[0] * matrix[1] if matrix else components
+    if isinstance(values, ctypes._Pointer):  # a C pointer (PyGLM's value_ptr): GL reads count * per values
+        values = np.ctypeslib.as_array(values, (count * per,))
     data = np.asarray(values, dtype=np.float64).ravel()
     if data.size < count * per:
         raise TypeError(f"{function}: expected {count * per} values, got {data.size}")
