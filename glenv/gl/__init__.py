@@ -59,9 +59,36 @@ for _version, _names in _VERSIONS.items():
 # What `import *` exports: every public name, but not the chapter modules themselves (a
 # program's own `texture` or `lists` variable must not meet them).
 del np  # the chapters' numpy (lazy: glenv._lazy), which PyOpenGL's GL does not export either
-__all__ = sorted(name for name, value in globals().items()
-                 if not name.startswith("_")
-                 and not (isinstance(value, _types.ModuleType) and value.__name__.startswith(__name__ + ".")))
+_OWN = [name for name, value in globals().items()
+        if not name.startswith("_")
+        and not (isinstance(value, _types.ModuleType) and value.__name__.startswith(__name__ + "."))]
+
+
+# The rest of PyOpenGL's OpenGL.GL (null functions, a few constants) comes from glenv/data on
+# first need: a star import asks for __all__, which adds them all at once; a plain
+# `import glenv.gl` never reads the file.
+def _extras():
+    from .extensions import gl_extras
+
+    extras = gl_extras(globals())
+    globals().update(extras)
+    globals()["__all__"] = sorted(_OWN + list(extras))
+    return extras
+
+
+def __getattr__(name):
+    if name == "__all__":
+        _extras()
+        return globals()["__all__"]
+    if name.startswith(("gl", "GL_")) and "__all__" not in globals() and name in _extras():
+        return globals()[name]
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    if "__all__" not in globals():
+        _extras()
+    return sorted(globals())
 
 
 class _Package(_types.ModuleType):

@@ -8,7 +8,18 @@ are null (false, and calling one raises NullFunctionError naming the extension).
 glGetString(GL_EXTENSIONS) lists exactly the EMULATED ones.
 
 The names are those PyOpenGL's modules define (besides the GL types every one of them has).
+
+Every other module PyOpenGL ships (OpenGL.GL.EXT.framebuffer_object, .NV.fog_distance, and
+families without a package here, NV, ATI, APPLE…) is made on its first import by the finder
+below, from the names tools/pyopengl_names.py recorded in glenv/data: PyOpenGL's constants
+with their values, null functions, glInit…() False. The same data gives `from glenv.gl import *`
+the rest of OpenGL.GL's names (gl_extras). Both files are read on first need only, never by
+`import glenv.gl`.
 """
+import functools
+import importlib.abc
+import importlib.util
+import os
 import re
 import sys
 import types
@@ -408,12 +419,13 @@ def _init_name(extension):
 
 
 def _resolve(api, name):
-    """The glenv.gl object a PyOpenGL name stands for, or None."""
+    """The glenv.gl object a PyOpenGL name stands for, or None (glenv's own names only, not
+    the null functions gl_extras adds)."""
+    own = vars(api)
     for candidate in (name, RENAMED.get(name), _SUFFIX.sub("", name)):
-        if candidate and hasattr(api, candidate):
-            value = getattr(api, candidate)
-            if not isinstance(value, types.ModuleType):
-                return value
+        value = own.get(candidate) if candidate else None
+        if value is not None and not isinstance(value, types.ModuleType):
+            return value
     return None
 
 
@@ -464,3 +476,119 @@ def install(package, api):
         child = _module(f"{package}.{short}", namespace, f"PyOpenGL's OpenGL.GL.{family}.{short}, in glenv")
         sys.modules[child.__name__] = child
         setattr(module, short, child)
+
+
+# -- the rest of PyOpenGL's modules, from glenv/data (tools/pyopengl_names.py writes it) -------
+_DATA = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "data")
+
+
+@functools.cache
+def pyopengl_names(part):
+    """glenv/data/pyopengl_<part>.json.gz: part "gl" is OpenGL.GL's namespace, "extensions"
+    every OpenGL.GL.<FAMILY>.<name> module (the formats: tools/pyopengl_names.py)."""
+    import gzip
+    import json
+
+    with gzip.open(os.path.join(_DATA, f"pyopengl_{part}.json.gz"), "rt", encoding="utf-8") as f:
+        return json.load(f)
+
+
+def gl_extras(own):
+    """The names of PyOpenGL's OpenGL.GL missing from `own` (glenv.gl's globals): a null
+    function naming its GL version (or extension) for each function, PyOpenGL's value for each
+    constant."""
+    data = pyopengl_names("gl")
+    extras = {name: value for name, value in data["constants"].items() if name not in own}
+    for feature, names in data["functions"].items():
+        for name in names.split():
+            if name not in own:
+                available = _available(name)
+                extras[name] = NullFunction(name, feature) if available is None else _init_function(name, available)
+    return extras
+
+
+_VERSION_INIT = re.compile(r"glInitGl(\d)(\d)VERSION$")
+_EXTENSION_INIT = re.compile(r"glInit\w+[A-Z0-9]{2,}$")  # glInitImagingARB (not glInitNames)
+
+
+def _available(name):
+    """For a glInit…() name: whether glenv has that version or extension; None for any other."""
+    version = _VERSION_INIT.match(name)
+    if version:
+        return (int(version[1]), int(version[2])) <= VERSION
+    if _EXTENSION_INIT.match(name):
+        return any(_init_name(extension) == name for extension in EMULATED)
+    return None
+
+
+def _init_function(name, available):
+    def init():
+        return available
+    init.__name__ = init.__qualname__ = name
+    return init
+
+
+def _constant(name):
+    constants = pyopengl_names("gl")["constants"]
+    return constants[name] if name in constants else pyopengl_names("extensions")["constants"][name]
+
+
+def data_namespace(api, family, short):
+    """PyOpenGL's OpenGL.GL.<family>.<short> from the recorded names, or None if PyOpenGL has no
+    such module: for a VERSION module glenv's entry points where it has them (null otherwise)
+    and glInit…() whether glenv's version reaches it; for an extension, null functions and
+    glInit…() False."""
+    names = pyopengl_names("extensions")["modules"].get(f"{family}.{short}")
+    if names is None:
+        return None
+    if family == "VERSION":
+        major, minor = (int(part) for part in short.split("_")[1:3])
+        feature, supported = f"GL {major}.{minor}", (major, minor) <= VERSION
+    else:
+        feature, supported = f"GL_{family}_{short}", False
+    namespace = {}
+    for name in names.split():
+        if name.startswith("GL_"):
+            namespace[name] = _constant(name)
+        elif _available(name) is not None:
+            namespace[name] = _init_function(name, supported)
+        else:
+            value = _resolve(api, name) if family == "VERSION" else None
+            namespace[name] = value if value is not None else NullFunction(name, feature)
+    return namespace
+
+
+class _Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
+    """glenv.gl.<FAMILY> and glenv.gl.<FAMILY>.<name> for the modules PyOpenGL has and the
+    tables above do not (asked last, after the ARB/EXT/SGIS/VERSION packages' own)."""
+    prefix = __name__.rsplit(".", 1)[0] + "."  # "glenv.gl."
+
+    def find_spec(self, fullname, path=None, target=None):
+        if not fullname.startswith(self.prefix):
+            return None
+        parts = fullname[len(self.prefix):].split(".")
+        if len(parts) == 1:
+            modules = pyopengl_names("extensions")["modules"]
+            if parts[0].startswith("_") or not any(m.startswith(parts[0] + ".") for m in modules):
+                return None
+            return importlib.util.spec_from_loader(fullname, self, is_package=True)
+        if len(parts) == 2 and f"{parts[0]}.{parts[1]}" in pyopengl_names("extensions")["modules"]:
+            return importlib.util.spec_from_loader(fullname, self, is_package=False)
+        return None
+
+    def create_module(self, spec):
+        parts = spec.name[len(self.prefix):].split(".")
+        if len(parts) == 1:
+            module = types.ModuleType(spec.name, f"PyOpenGL's OpenGL.GL.{parts[0]}, in glenv")
+            module.__path__ = []
+            return module
+        api = sys.modules[self.prefix[:-1]]
+        return _module(spec.name, data_namespace(api, *parts), f"PyOpenGL's OpenGL.GL.{parts[0]}.{parts[1]}, "
+                       "in glenv (not emulated)")
+
+    def exec_module(self, module):
+        pass  # made whole by create_module
+
+
+if not any(isinstance(finder, _Finder) for finder in sys.meta_path):
+    sys.meta_path.append(_Finder())
