@@ -740,7 +740,9 @@ class Renderer:
         """Framebuffer pixels, bottom row first, as (height, width, channels)."""
         channels = {E.GL_RGBA: 4, E.GL_RGB: 3, E.GL_RED: 1, E.GL_GREEN: 1, E.GL_BLUE: 1, E.GL_ALPHA: 1,
                     E.GL_LUMINANCE: 1, E.GL_DEPTH_COMPONENT: 1, E.GL_STENCIL_INDEX: 1}[fmt]
-        gl_type = {np.uint8: E.GL_UNSIGNED_BYTE, np.float32: E.GL_FLOAT, np.uint32: E.GL_UNSIGNED_INT}[dtype]
+        gl_type = {np.uint8: E.GL_UNSIGNED_BYTE, np.float32: E.GL_FLOAT, np.uint32: E.GL_UNSIGNED_INT,
+                   np.int8: E.GL_BYTE, np.int16: E.GL_SHORT, np.int32: E.GL_INT,
+                   np.uint16: E.GL_UNSIGNED_SHORT}[np.dtype(dtype).type]
         read_format = E.GL_RED if fmt == E.GL_LUMINANCE else fmt
         out = np.empty((height, width, channels), dtype=dtype)
         self.raw.glReadPixels(x, y, width, height, read_format, gl_type, out.ctypes.data_as(ctypes.c_void_p))

@@ -45,6 +45,7 @@ from .eval import *  # noqa: F401,F403
 from .blend import *  # noqa: F401,F403
 from .drawbuffer import *  # noqa: F401,F403
 from .colorsum import *  # noqa: F401,F403
+from .typed import *  # noqa: F401,F403  (glReadPixelsub, glTexImage2Df…: PyOpenGL's typed image functions)
 from .datatypes import ArrayDatatype, GLenumArray, GLintArray  # noqa: F401 (PyOpenGL's GL has these)
 
 # Every other GL 1.0-2.0 entry point PyOpenGL has is a null function, as PyOpenGL's are on a

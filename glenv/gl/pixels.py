@@ -189,13 +189,12 @@ def glReadPixels(x, y, width, height, format, type, array=None):
     ctx = current()
     _outside_begin(ctx, "glReadPixels")
     fmt = _enum(format, _READ_FORMATS, "glReadPixels", "format")
-    gl_type = _enum(type, (E.GL_UNSIGNED_BYTE, E.GL_FLOAT, E.GL_UNSIGNED_INT), "glReadPixels", "type")
+    gl_type = _enum(type, tuple(_TYPES), "glReadPixels", "type")  # Mesa converts each, as for glGetTexImage
     if width < 0 or height < 0:
         _fail(E.GL_INVALID_VALUE, "glReadPixels", "negative width or height")
     if fmt not in (E.GL_DEPTH_COMPONENT, E.GL_STENCIL_INDEX):
         check_read_colour(ctx, "glReadPixels")
-    dtype = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_FLOAT: np.float32, E.GL_UNSIGNED_INT: np.uint32}[gl_type]
-    pixels = ctx.renderer.read_pixels(int(x), int(y), int(width), int(height), fmt, dtype)
+    pixels = ctx.renderer.read_pixels(int(x), int(y), int(width), int(height), fmt, np.dtype(_TYPES[gl_type][0]))
     if array is not None:  # PyOpenGL's output array, filled row by row from the bottom
         return _into(array, pixels)
     if gl_type == E.GL_UNSIGNED_BYTE:
@@ -203,13 +202,6 @@ def glReadPixels(x, y, width, height, format, type, array=None):
     channels = pixels.shape[2]
     shape = (int(width), int(height)) + ((channels,) if channels > 1 else ())
     return pixels.reshape(shape)
-
-
-glReadPixelsub = glReadPixels
-
-
-def glReadPixelsf(x, y, width, height, format):
-    return glReadPixels(x, y, width, height, format, E.GL_FLOAT)
 
 
 # -- pixel zoom, transfer and maps (Mesa's pixel.c) ------------------------------------------
