@@ -28,6 +28,10 @@ GLint64, GLuint64, GLintptr, GLsizeiptr = ctypes.c_int64, ctypes.c_uint64, ctype
 GLhandleARB, GLfixed, GLclampx, GLhalfNV, GLulong = (ctypes.c_uint, ctypes.c_int32, ctypes.c_int32, ctypes.c_ushort,
                                                       ctypes.c_ulong)
 GLvoidp = ctypes.c_void_p
+# the other spellings PyOpenGL's OpenGL.GL exports (extension suffixes, opaque handles)
+GLhalfARB, GLhandle, GLint64EXT, GLuint64EXT = GLhalfNV, GLhandleARB, GLint64, GLuint64
+GLintptrARB, GLsizeiptrARB, GLvdpauSurfaceNV = GLintptr, GLsizeiptr, GLintptr
+GLsync = GLeglImageOES = GLeglClientBufferEXT = ctypes.c_void_p
 # PyOpenGL's fixed-size ctypes arrays (OpenGL.raw.GL._types)
 GLfloat_2, GLfloat_3, GLfloat_4 = GLfloat * 2, GLfloat * 3, GLfloat * 4
 GLdouble_2, GLdouble_3, GLdouble_4 = GLdouble * 2, GLdouble * 3, GLdouble * 4
@@ -35,7 +39,8 @@ GLubyte_3 = GLubyte * 3
 CTYPES = ("GLboolean", "GLbyte", "GLubyte", "GLshort", "GLushort", "GLint", "GLuint", "GLsizei", "GLenum",
           "GLbitfield", "GLfloat", "GLclampf", "GLdouble", "GLclampd", "GLvoid", "GLchar", "GLcharARB", "GLint64",
           "GLuint64", "GLintptr", "GLsizeiptr", "GLhandleARB", "GLfixed", "GLclampx", "GLhalfNV", "GLulong",
-          "GLvoidp", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3", "GLdouble_4", "GLubyte_3")
+          "GLvoidp", "GLhalfARB", "GLhandle", "GLint64EXT", "GLuint64EXT", "GLintptrARB", "GLsizeiptrARB",
+          "GLvdpauSurfaceNV", "GLsync", "GLeglImageOES", "GLeglClientBufferEXT", "GLfloat_2", "GLfloat_3", "GLfloat_4", "GLdouble_2", "GLdouble_3", "GLdouble_4", "GLubyte_3")
 
 error_checking = True  # False: errors are kept for glGetError, as plain GL does
 
