@@ -479,6 +479,7 @@ def install(package, api):
 
 
 # -- the rest of PyOpenGL's modules, from glenv/data (tools/pyopengl_names.py writes it) -------
+_FAMILIES = {"DFX": "3DFX"}  # PyOpenGL's package names that are not the GL one (GL_3DFX_tbuffer)
 _DATA = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "data")
 
 
@@ -486,11 +487,11 @@ _DATA = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 def pyopengl_names(part):
     """glenv/data/pyopengl_<part>.json.gz: part "gl" is OpenGL.GL's namespace, "extensions"
     every OpenGL.GL.<FAMILY>.<name> module (the formats: tools/pyopengl_names.py)."""
-    import gzip
     import json
+    import zlib  # not gzip: its import costs more than this file's reading
 
-    with gzip.open(os.path.join(_DATA, f"pyopengl_{part}.json.gz"), "rt", encoding="utf-8") as f:
-        return json.load(f)
+    with open(os.path.join(_DATA, f"pyopengl_{part}.json.gz"), "rb") as f:
+        return json.loads(zlib.decompress(f.read(), 16 + zlib.MAX_WBITS))
 
 
 def gl_extras(own):
@@ -517,8 +518,13 @@ def _available(name):
     if version:
         return (int(version[1]), int(version[2])) <= VERSION
     if _EXTENSION_INIT.match(name):
-        return any(_init_name(extension) == name for extension in EMULATED)
+        return name in _emulated_inits()
     return None
+
+
+@functools.cache
+def _emulated_inits():
+    return frozenset(_init_name(extension) for extension in EMULATED)
 
 
 def _init_function(name, available):
@@ -545,7 +551,7 @@ def data_namespace(api, family, short):
         major, minor = (int(part) for part in short.split("_")[1:3])
         feature, supported = f"GL {major}.{minor}", (major, minor) <= VERSION
     else:
-        feature, supported = f"GL_{family}_{short}", False
+        feature, supported = f"GL_{_FAMILIES.get(family, family)}_{short}", False
     namespace = {}
     for name in names.split():
         if name.startswith("GL_"):
