@@ -90,6 +90,17 @@ def test_import_forms_and_package_modules_made_on_demand():
     assert "glenv.gl.NV" in sys.modules and sys.modules["glenv.gl.NV"].__path__ == []
 
 
+def test_pyopengl_helper_modules_give_glenvs_names():
+    with pyopengl_modules():
+        from OpenGL.GL.framebufferobjects import (GL_FRAMEBUFFER, glBindFramebuffer, glGenFramebuffersEXT,
+                                                  glInitFramebufferObjectEXT)
+        from OpenGL.GL.images import glReadPixelsub
+    assert GL_FRAMEBUFFER == 0x8D40 and glInitFramebufferObjectEXT() is False
+    assert glBindFramebuffer is gl.glBindFramebuffer and glReadPixelsub is gl.glReadPixelsub
+    with pytest.raises(NullFunctionError, match="glGenFramebuffersEXT: .*OpenGL.GL.framebufferobjects"):
+        glGenFramebuffersEXT(1)
+
+
 @pytest.mark.parametrize("name", ["OpenGL.GL.NV.no_such_extension", "OpenGL.GL.EXT.no_such_extension",
                                   "OpenGL.GL.NOFAMILY", "OpenGL.GL.NOFAMILY.thing", "OpenGL.GL.NV.fog_distance.x"])
 def test_a_name_pyopengl_does_not_have_is_still_not_a_module(name):

@@ -13,8 +13,9 @@ constants. The files hold the union over the PyOpenGLs given:
      "constants": {"GL_FOO": value, ...},
      "functions": {"GL 3.0": "glBindFramebuffer ...", "GL_ARB_imaging": "...", "PyOpenGL": "..."}}
 
-    pyopengl_extensions.json.gz, every OpenGL.GL.<FAMILY>.<name> module (read on the first
-    import of one glenv.gl.extensions does not table):
+    pyopengl_extensions.json.gz, every OpenGL.GL.<FAMILY>.<name> module, and OpenGL.GL's
+    helper modules as "GL.<name>" (read on the first import of one glenv.gl.extensions does
+    not table):
     {"versions": [...], "constants": {the constants OpenGL.GL lacks},
      "modules": {"NV.fog_distance": "glInitFogDistanceNV GL_FOG_DISTANCE_MODE_NV ...", ...}}
 
@@ -50,6 +51,12 @@ def names(module):
 
 out = {"version": version.__version__, "GL": names(GL), "modules": {}}
 base = os.path.dirname(GL.__file__)
+# OpenGL.GL's own helper modules (framebufferobjects, images, pointers…), as "GL.<name>"
+for file in sorted(os.listdir(base)):
+    if file.endswith(".py") and file != "__init__.py":
+        found = names(importlib.import_module(f"OpenGL.GL.{file[:-3]}"))
+        if found:
+            out["modules"][f"GL.{file[:-3]}"] = found
 for family in sorted(os.listdir(base)):
     folder = os.path.join(base, family)
     if not (os.path.isdir(folder) and os.path.exists(os.path.join(folder, "__init__.py"))):
@@ -113,7 +120,7 @@ def merge(dumps):
     # each OpenGL.GL function by the feature it belongs to: the first core version with it, else
     # the first extension, else PyOpenGL itself (its own helpers, e.g. glReadPixelsub)
     order = sorted((m for m in modules if m.startswith("VERSION.")), key=_version_key)
-    order += sorted(m for m in modules if not m.startswith("VERSION."))
+    order += sorted(m for m in modules if not m.startswith(("VERSION.", "GL.")))
     owner = {}
     for module in order:
         for name in modules[module]:

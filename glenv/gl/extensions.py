@@ -564,6 +564,20 @@ def data_namespace(api, family, short):
     return namespace
 
 
+def helper_namespace(api, short):
+    """The gl/GL_ names of PyOpenGL's helper module OpenGL.GL.<short> (framebufferobjects,
+    images, pointers…): glenv.gl's where it has them (its null functions included), else
+    PyOpenGL's constants and null functions naming the module."""
+    namespace = {}
+    for name in pyopengl_names("extensions")["modules"][f"GL.{short}"].split():
+        available = _available(name)
+        value = getattr(api, name, None) if available is None else _init_function(name, available)
+        if value is None:
+            value = _constant(name) if name.startswith("GL_") else NullFunction(name, f"OpenGL.GL.{short}")
+        namespace[name] = value
+    return namespace
+
+
 class _Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
     """glenv.gl.<FAMILY> and glenv.gl.<FAMILY>.<name> for the modules PyOpenGL has and the
     tables above do not (asked last, after the ARB/EXT/SGIS/VERSION packages' own)."""
@@ -574,8 +588,12 @@ class _Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
             return None
         parts = fullname[len(self.prefix):].split(".")
         if len(parts) == 1:
+            if parts[0].startswith("_"):
+                return None
             modules = pyopengl_names("extensions")["modules"]
-            if parts[0].startswith("_") or not any(m.startswith(parts[0] + ".") for m in modules):
+            if f"GL.{parts[0]}" in modules:  # OpenGL.GL.framebufferobjects and the like
+                return importlib.util.spec_from_loader(fullname, self, is_package=False)
+            if not any(m.startswith(parts[0] + ".") for m in modules):
                 return None
             return importlib.util.spec_from_loader(fullname, self, is_package=True)
         if len(parts) == 2 and f"{parts[0]}.{parts[1]}" in pyopengl_names("extensions")["modules"]:
@@ -584,11 +602,14 @@ class _Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
 
     def create_module(self, spec):
         parts = spec.name[len(self.prefix):].split(".")
+        api = sys.modules[self.prefix[:-1]]
+        if len(parts) == 1 and spec.submodule_search_locations is None:
+            return _module(spec.name, helper_namespace(api, parts[0]), f"PyOpenGL's OpenGL.GL.{parts[0]}'s GL names, "
+                           "in glenv")
         if len(parts) == 1:
             module = types.ModuleType(spec.name, f"PyOpenGL's OpenGL.GL.{parts[0]}, in glenv")
             module.__path__ = []
             return module
-        api = sys.modules[self.prefix[:-1]]
         return _module(spec.name, data_namespace(api, *parts), f"PyOpenGL's OpenGL.GL.{parts[0]}.{parts[1]}, "
                        "in glenv (not emulated)")
 
