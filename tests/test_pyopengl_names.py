@@ -2,6 +2,7 @@
 glenv/data/pyopengl_*.json.gz): unemulated extensions import as on a driver without them,
 a star import of glenv.gl has all of OpenGL.GL's names, and the typed image functions
 (glenv/gl/typed.py) behave as PyOpenGL's on Mesa."""
+import gzip
 import importlib
 import importlib.util
 import json
@@ -165,6 +166,26 @@ def test_module_names_and_constants_equal_pyopengls():
         assert sorted(ours) == sorted(names), module
         assert {n: v for n, v in names.items() if v is not None and n != "GL_TIMEOUT_IGNORED"} == \
             {n: ours[n] for n, v in names.items() if v is not None and n != "GL_TIMEOUT_IGNORED"}, module
+
+
+@needs_pyopengl
+def test_the_recorded_names_cover_the_installed_pyopengl(tmp_path):
+    """tools/pyopengl_names.py run on this PyOpenGL: every name and value it finds is in the
+    checked-in files (which hold the union with the other versions recorded)."""
+    done = subprocess.run([sys.executable, str(ROOT / "tools" / "pyopengl_names.py"), "--out-dir", str(tmp_path)],
+                          capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert done.returncode == 0, done.stderr
+    for part in ("gl", "extensions"):
+        fresh = json.loads(gzip.decompress((tmp_path / f"pyopengl_{part}.json.gz").read_bytes()))
+        stored = extensions.pyopengl_names(part)
+        assert set(fresh["versions"]) <= set(stored["versions"])
+        constants = {**extensions.pyopengl_names("gl")["constants"],
+                     **extensions.pyopengl_names("extensions")["constants"]}
+        assert {n: v for n, v in fresh["constants"].items() if n != "GL_TIMEOUT_IGNORED"} == \
+            {n: constants[n] for n in fresh["constants"] if n != "GL_TIMEOUT_IGNORED"}
+        for key in ("functions", "modules"):
+            for group, names in fresh.get(key, {}).items():
+                assert group in stored[key] and set(names.split()) <= set(stored[key][group].split()), group
 
 
 def test_the_data_files_ship_in_the_package_data():

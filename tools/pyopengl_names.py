@@ -68,7 +68,8 @@ for family in sorted(os.listdir(base)):
         try:
             module = importlib.import_module(f"OpenGL.GL.{family}.{short}")
         except Exception as exc:  # a module PyOpenGL itself cannot import is left out, and said so
-            print(f"PyOpenGL {version.__version__}: skipped OpenGL.GL.{family}.{short}: {type(exc).__name__}: {exc}", file=sys.stderr)
+            print(f"PyOpenGL {version.__version__}: skipped OpenGL.GL.{family}.{short}: {type(exc).__name__}: {exc}",
+                  file=sys.stderr)
             continue
         out["modules"][f"{family}.{short}"] = names(module)
 json.dump(out, sys.stdout)
