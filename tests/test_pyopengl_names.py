@@ -45,7 +45,10 @@ def _pyopengl_dump(modules):
         import importlib, json, sys
         out = {}
         for name in ["OpenGL.GL"] + [f"OpenGL.GL.{m}" for m in json.loads(sys.argv[1])]:
-            module = importlib.import_module(name)
+            try:
+                module = importlib.import_module(name)
+            except RuntimeError:  # 3.1.10's ARB.vertex_array_object: "Double wrapping of output parameter"
+                continue
             # the functions and the constants (not PyOpenGL's glget module, nor GL_CHAR's type)
             out[name] = {n: (int(v) if n.startswith("GL_") else None) for n, v in vars(module).items()
                          if n.startswith("gl") and callable(v) or n.startswith("GL_") and isinstance(v, int)}
@@ -158,12 +161,16 @@ def test_star_import_has_every_gl_name_pyopengl_has_with_its_values():
 @needs_pyopengl
 def test_module_names_and_constants_equal_pyopengls():
     pyopengl = _pyopengl_dump(list(UNEMULATED) + ["VERSION.GL_3_3"])
+    assert len(pyopengl) >= len(UNEMULATED)  # at most one module PyOpenGL itself cannot import
     for module in UNEMULATED + ("VERSION.GL_3_3",):
-        names = pyopengl[f"OpenGL.GL.{module}"]
+        names = pyopengl.get(f"OpenGL.GL.{module}")
+        if names is None:
+            continue
         with pyopengl_modules():
             ours = {n: v for n, v in vars(importlib.import_module(f"OpenGL.GL.{module}")).items()
                     if n.startswith(("gl", "GL_"))}
-        assert sorted(ours) == sorted(names), module
+        # the recorded names are the union over PyOpenGL 3.1.10 and 4.0.0: this one's, or more
+        assert not set(names) - set(ours), (module, sorted(set(names) - set(ours)))
         assert {n: v for n, v in names.items() if v is not None and n != "GL_TIMEOUT_IGNORED"} == \
             {n: ours[n] for n, v in names.items() if v is not None and n != "GL_TIMEOUT_IGNORED"}, module
 
