@@ -88,7 +88,8 @@ def test_import_forms_and_package_modules_made_on_demand():
         assert OpenGL.GL.NV.fog_distance is fog_distance is sys.modules["glenv.gl.NV.fog_distance"]
         assert fog_distance.GL_EYE_RADIAL_NV == 0x855B and not fog_distance.glInitFogDistanceNV()
         assert framebuffer_object.GL_FRAMEBUFFER_EXT == 0x8D40
-        assert not gl30.glInitGl30VERSION() and not gl30.glGenerateMipmap  # glenv reports GL 2.0
+        assert not gl30.glInitGl30VERSION() and not gl30.glBeginConditionalRender  # glenv reports GL 2.0
+        assert gl30.glGenerateMipmap is gl.glGenerateMipmap  # the GL 3.0 calls glenv.gl has
         import OpenGL.GL.VERSION.GL_2_1 as gl21  # not in the tables either: from the data
         assert not gl21.glInitGl21VERSION() and gl21.GL_SRGB == 0x8C40
     assert "glenv.gl.NV" in sys.modules and sys.modules["glenv.gl.NV"].__path__ == []
