@@ -322,6 +322,16 @@ INSTANCED_ERRORS = '''
     code("divisor-bad-index", lambda: glVertexAttribDivisor(16, 1))
     record("divisor-unchanged", int(np.ravel(glGetVertexAttribiv(3, GL_VERTEX_ATTRIB_ARRAY_DIVISOR))[0]))
     code("begin-end", lambda: (glBegin(GL_POINTS), glVertexAttribDivisor(1, 1), glEnd()))
+    # while a list compiles, instanced draws fail at once (Mesa's save_ functions); a base-vertex
+    # draw is compiled
+    for mode in (GL_COMPILE, GL_COMPILE_AND_EXECUTE):
+        glNewList(1, mode)
+        code(f"list-{mode:#x}-arrays", lambda: glDrawArraysInstanced(GL_TRIANGLES, 0, 3, 2))
+        code(f"list-{mode:#x}-elements", lambda: glDrawElementsInstanced(GL_TRIANGLES, 3, GL_UNSIGNED_BYTE, index, 2))
+        code(f"list-{mode:#x}-base-vertex", lambda: glDrawElementsBaseVertex(GL_TRIANGLES, 3, GL_UNSIGNED_BYTE, index, 0))
+        glEndList()
+        code(f"list-{mode:#x}-end", lambda: None)
+    code("list-call", lambda: glCallList(1))
 '''
 
 
@@ -341,7 +351,7 @@ def test_instanced_errors_are_mesas(needs_oracle):
     ours = O.run_glenv(text, 8, 8, error_checking=False)
     assert ours.error is None, ours.error
     assert ours.records == mesa.records
-    assert mesa.records["arrays-negative-instances"] == 0x501
+    assert mesa.records["arrays-negative-instances"] == 0x501 and mesa.records["list-0x1300-arrays"] == 0x502
 
 
 FRAG_DATA = '''

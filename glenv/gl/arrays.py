@@ -261,7 +261,16 @@ def glDrawElements(mode, count, type, indices):
     _draw_elements(current(), mode, count, type, indices, 1, "glDrawElements")
 
 
+def _not_compiled(ctx, function):
+    """Mesa's save_DrawArraysInstanced / save_DrawElementsInstanced: an instanced draw while a list
+    is being compiled (either mode) is GL_INVALID_OPERATION at once, drawn and recorded nowhere."""
+    if ctx.compiler is not None:
+        _fail(E.GL_INVALID_OPERATION, function, "not allowed while a display list is being compiled")
+
+
 def _draw_elements(ctx, mode, count, type, indices, instances, function, base_vertex=0):
+    if function == "glDrawElementsInstanced":
+        _not_compiled(ctx, function)
     mode = _check_draw(ctx, mode, count, function)
     dtype = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_UNSIGNED_SHORT: np.uint16, E.GL_UNSIGNED_INT: np.uint32}.get(int(type))
     if dtype is None:
@@ -305,6 +314,7 @@ def glDrawArraysInstanced(mode, first, count, instancecount):
     """GL 3.1 (ARB_draw_instanced): glDrawArrays once per instance, validated as Mesa's
     validate_draw_arrays (counts, then the mode; a negative first is GL_INVALID_VALUE here)."""
     ctx = current()
+    _not_compiled(ctx, "glDrawArraysInstanced")
     _outside_begin(ctx, "glDrawArraysInstanced")
     if int(first) < 0:
         _fail(E.GL_INVALID_VALUE, "glDrawArraysInstanced", "negative first")
