@@ -217,6 +217,7 @@ class Context:
         self.client_arrays = {}
         self.client_enables = set()
         self.client_attrib_stack = []  # glPushClientAttrib's saved groups
+        self.array_lock = (0, 0)  # glLockArraysEXT's (first, count); count 0: unlocked
         # glRenderMode (glenv/gl/feedback.py): the selection and feedback state, made on first use,
         # and while GL_SELECT or GL_FEEDBACK the one of them that the renderer hands draws to
         self.render_modes = None

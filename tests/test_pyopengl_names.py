@@ -24,9 +24,9 @@ from glenv.imagediff import load_png
 
 ROOT = Path(__file__).resolve().parent.parent
 # the modules real programs import, none of them emulated (each failed with ModuleNotFoundError)
-UNEMULATED = ("EXT.framebuffer_object", "ARB.framebuffer_object", "EXT.compiled_vertex_array", "ARB.vertex_program",
-              "ARB.vertex_array_object", "NV.fog_distance", "ARB.imaging", "ARB.occlusion_query",
-              "ARB.texture_compression", "ARB.window_pos", "EXT.stencil_wrap", "ARB.depth_texture", "ARB.shadow",
+UNEMULATED = ("EXT.framebuffer_object", "ARB.framebuffer_object", "ARB.vertex_program",
+              "NV.fog_distance", "ARB.imaging", "ARB.occlusion_query",
+              "ARB.texture_compression", "ARB.depth_texture", "ARB.shadow",
               "EXT.framebuffer_blit", "ATI.texture_float", "APPLE.vertex_array_object", "SGIX.shadow",
               "MESA.window_pos", "KHR.debug", "IBM.rasterpos_clip")
 HAS_PYOPENGL = importlib.util.find_spec("OpenGL") is not None
@@ -123,6 +123,20 @@ def test_emulated_extensions_keep_their_behaviour_and_the_extension_string():
     assert glInitImagingARB() is False and from_gl() is False
     assert glInitGl20VERSION() is True and glInitGl21VERSION() is False
     assert extensions.extension_string() == " ".join(sorted(extensions.EMULATED)).encode()
+
+
+@pytest.mark.parametrize("module,init,function,core", [
+    ("EXT.compiled_vertex_array", "glInitCompiledVertexArrayEXT", "glLockArraysEXT", "glLockArraysEXT"),
+    ("ARB.window_pos", "glInitWindowPosARB", "glWindowPos3fARB", "glWindowPos3f"),
+    ("ARB.vertex_array_object", "glInitVertexArrayObjectARB", "glBindVertexArray", "glBindVertexArray"),
+    ("EXT.stencil_wrap", "glInitStencilWrapEXT", "GL_INCR_WRAP_EXT", "GL_INCR_WRAP"),
+])
+def test_extensions_glenv_emulates_resolve_to_its_entry_points(module, init, function, core):
+    with pyopengl_modules():
+        namespace = _star(f"OpenGL.GL.{module}")
+    assert namespace[init]() is True
+    assert namespace[function] is getattr(gl, core)
+    assert f"GL_{module.replace('.', '_')}" in extensions.EMULATED
 
 
 def test_star_import_adds_null_functions_naming_their_gl_version():

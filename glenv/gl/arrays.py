@@ -481,3 +481,29 @@ def glInterleavedArrays(format, stride, pointer):
     if normal:
         place("normal", 3, np.float32, 12)
     place("vertex", vert, np.float32, vert * 4)
+
+
+# -- EXT_compiled_vertex_array (Mesa's varray.c) --------------------------------------------------
+# Locking promises the arrays in [first, first + count) stay as they are until unlocked; glenv
+# reads the arrays at each draw anyway, so what remains is Mesa's checks and the queryable range.
+# Client state: executed at once, never compiled into a list.
+@_entry
+def glLockArraysEXT(first, count):
+    ctx = current()
+    _outside_begin(ctx, "glLockArraysEXT")
+    if first < 0:
+        _fail(E.GL_INVALID_VALUE, "glLockArraysEXT", f"first {first} < 0")
+    if count <= 0:
+        _fail(E.GL_INVALID_VALUE, "glLockArraysEXT", f"count {count} <= 0")
+    if ctx.array_lock[1]:
+        _fail(E.GL_INVALID_OPERATION, "glLockArraysEXT", "the arrays are locked already")
+    ctx.array_lock = (int(first), int(count))
+
+
+@_entry
+def glUnlockArraysEXT():
+    ctx = current()
+    _outside_begin(ctx, "glUnlockArraysEXT")
+    if not ctx.array_lock[1]:
+        _fail(E.GL_INVALID_OPERATION, "glUnlockArraysEXT", "the arrays are not locked")
+    ctx.array_lock = (0, 0)

@@ -25,7 +25,7 @@ def glPushClientAttrib(mask):
         bound = ctx.buffers.bound if ctx.buffers is not None else {"array": 0, "element": 0}
         saved["arrays"] = (dict(ctx.client_arrays), set(ctx.client_enables), ctx.state.client_active_texture,
                            bound["array"], registry(ctx).bound, dict(ctx.generic_normalized),
-                           bound["element"], dict(ctx.generic_divisors))
+                           bound["element"], dict(ctx.generic_divisors), ctx.array_lock)
     stack.append(saved)
 
 
@@ -43,8 +43,9 @@ def glPopClientAttrib():
         ctx.textures.pack.clear()
         ctx.textures.pack.update(pack)
     if "arrays" in saved:
-        arrays, enables, unit, buffer, vao, normalized, element, divisors = saved["arrays"]
+        arrays, enables, unit, buffer, vao, normalized, element, divisors, lock = saved["arrays"]
         ctx.state.client_active_texture = unit
+        ctx.array_lock = lock  # Mesa's copy_array_attrib restores the lock before the VAO
         # as Mesa: popping a VAO deleted since cannot recreate it (nothing of the arrays comes
         # back); otherwise it is bound again with its arrays, and the buffer bindings come back
         # where those buffers still exist

@@ -220,6 +220,21 @@ EXTENSIONS = {
         glSecondaryColor3uiEXT glSecondaryColor3uivEXT glSecondaryColor3usEXT
         glSecondaryColor3usvEXT glSecondaryColorPointerEXT
     """,
+    "GL_EXT_compiled_vertex_array": """
+        GL_ARRAY_ELEMENT_LOCK_COUNT_EXT GL_ARRAY_ELEMENT_LOCK_FIRST_EXT glLockArraysEXT glUnlockArraysEXT
+    """,
+    "GL_ARB_window_pos": """
+        glWindowPos2dARB glWindowPos2dvARB glWindowPos2fARB glWindowPos2fvARB glWindowPos2iARB
+        glWindowPos2ivARB glWindowPos2sARB glWindowPos2svARB glWindowPos3dARB glWindowPos3dvARB
+        glWindowPos3fARB glWindowPos3fvARB glWindowPos3iARB glWindowPos3ivARB glWindowPos3sARB
+        glWindowPos3svARB
+    """,
+    "GL_ARB_vertex_array_object": """
+        GL_VERTEX_ARRAY_BINDING glBindVertexArray glDeleteVertexArrays glGenVertexArrays glIsVertexArray
+    """,
+    "GL_EXT_stencil_wrap": """
+        GL_DECR_WRAP_EXT GL_INCR_WRAP_EXT
+    """,
     "GL_EXT_blend_color": """
         GL_BLEND_COLOR_EXT GL_CONSTANT_ALPHA_EXT GL_CONSTANT_COLOR_EXT
         GL_ONE_MINUS_CONSTANT_ALPHA_EXT GL_ONE_MINUS_CONSTANT_COLOR_EXT glBlendColorEXT
@@ -269,7 +284,8 @@ EMULATED = frozenset({
     "GL_ARB_point_sprite", "GL_ARB_shader_objects", "GL_ARB_vertex_shader", "GL_ARB_fragment_shader",
     "GL_EXT_secondary_color", "GL_EXT_blend_color", "GL_EXT_blend_minmax", "GL_EXT_blend_subtract",
     "GL_EXT_blend_func_separate", "GL_EXT_multi_draw_arrays", "GL_ARB_draw_buffers", "GL_EXT_blend_equation_separate",
-    "GL_ARB_multisample", "GL_EXT_separate_specular_color",
+    "GL_ARB_multisample", "GL_EXT_separate_specular_color", "GL_EXT_compiled_vertex_array", "GL_ARB_window_pos",
+    "GL_EXT_stencil_wrap", "GL_ARB_vertex_array_object",
 })
 # the others, by the feature a program using them misses
 MISSING = {

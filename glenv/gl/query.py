@@ -61,6 +61,8 @@ def glGetString(name):
 
 
 _QUERIES = {  # glGet pname -> f(ctx, state): its value as a tuple (or a 4x4 matrix)
+    E.GL_ARRAY_ELEMENT_LOCK_FIRST_EXT: lambda ctx, state: (ctx.array_lock[0],),
+    E.GL_ARRAY_ELEMENT_LOCK_COUNT_EXT: lambda ctx, state: (ctx.array_lock[1],),
     E.GL_MODELVIEW_MATRIX: lambda ctx, state: M.to_gl(state.modelview.top),
     E.GL_PROJECTION_MATRIX: lambda ctx, state: M.to_gl(state.projection.top),
     E.GL_TEXTURE_MATRIX: lambda ctx, state: M.to_gl(state.texture_matrices[state.active_texture].top),
