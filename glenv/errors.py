@@ -43,5 +43,14 @@ class NullFunctionError(Error, NotImplementedError):
     the driver lacks); the message names the missing feature."""
 
 
+class GLUError(Error, ValueError):
+    """A GLU error, as PyOpenGL's OpenGL.error.GLUError (glenv's NURBS raise it for a bad order,
+    knot sequence or control array, as PyOpenGL's do)."""
+
+
+class GLUTError(Error):
+    """A GLUT error, as PyOpenGL's OpenGL.error.GLUTError."""
+
+
 class ContextError(RuntimeError):
     """No usable GL context: none current, closed, owned by another thread, or no backend."""

@@ -277,3 +277,28 @@ def test_tessellator_callbacks_match_libglu():
                                        atol=2e-4, err_msg=key)
         else:
             assert got == expected, key
+
+
+def test_glu_errors_are_pyopengls_classes_wherever_a_program_names_them():
+    """A bad NURBS order raises the one GLUError that OpenGL.error, OpenGL.GLU's star import
+    (GLUerror) and glenv.errors all name, so `except GLUerror:` in a program catches it."""
+    from glenv import errors, glu
+    from glenv.pyopengl import error
+
+    assert glu.GLUerror is error.GLUerror is error.GLUError is errors.GLUError
+    assert glu.GLUTerror is glu.GLUTError is error.GLUTError is errors.GLUTError
+    assert glu.GLU_TESS_MAX_COORD == 1.0e150
+    namespace = {}
+    exec("from glenv.glu import *", namespace)
+    assert {"GLUerror", "GLUTerror", "GLUTError", "GLU_TESS_MAX_COORD"} <= set(namespace)
+    import glenv
+    import glenv.enums
+
+    ctx = glenv.Context(8, 8)
+    try:
+        nurb = glu.gluNewNurbsRenderer()
+        glu.gluBeginCurve(nurb)
+        with pytest.raises(namespace["GLUerror"], match="decreasing knot"):
+            glu.gluNurbsCurve(nurb, [0.0, 0.0, 1.0, 0.5], [[0, 0, 0], [1, 1, 0]], glenv.enums.GL_MAP1_VERTEX_3)
+    finally:
+        ctx.close()

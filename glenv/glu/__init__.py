@@ -800,6 +800,10 @@ del _name
 from .tess import *  # noqa: E402,F401,F403
 
 # ---------------------------------------------------------------------------------------
+# PyOpenGL's GLU namespace also carries its error classes and libGLU's coordinate bound
+from ..errors import GLUError as GLUerror, GLUTError, GLUTError as GLUTerror  # noqa: E402,F401
+GLU_TESS_MAX_COORD = 1.0e150  # libGLU's glu.h
+
 # NURBS (glenv.glu.nurbs), drawn through the same GL module as the quadrics
 from . import nurbs as _nurbs  # noqa: E402
 from .nurbs import *  # noqa: E402,F401,F403

@@ -34,6 +34,7 @@ import numpy as np
 
 from .. import bezier
 from .. import enums as E
+from ..errors import GLUError
 from . import tess as _tess
 
 __all__ = [
@@ -53,10 +54,6 @@ _gl_getter = None
 
 def _GL():
     return _gl_getter()
-
-
-class GLUError(ValueError):
-    """What PyOpenGL raises (OpenGL.error.GLUError) for a bad order or knot sequence."""
 
 
 _CURVE_TYPES = {E.GL_MAP1_VERTEX_3: 3, E.GL_MAP1_VERTEX_4: 4, E.GL_MAP1_INDEX: 1, E.GL_MAP1_COLOR_4: 4,

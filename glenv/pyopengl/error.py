@@ -1,5 +1,5 @@
 """`OpenGL.error`: PyOpenGL's exception classes; GLError is glenv's own (`.err` is the GL code)."""
-from ..errors import Error, GLError, NullFunctionError  # noqa: F401
+from ..errors import Error, GLError, GLUError, GLUTError, NullFunctionError  # noqa: F401
 
 
 class NoContext(Error):
@@ -8,14 +8,6 @@ class NoContext(Error):
 
 class CopyError(Error):
     """PyOpenGL's ERROR_ON_COPY refusal (glenv never raises it)."""
-
-
-class GLUError(Error):
-    """A GLU error."""
-
-
-class GLUTError(Error):
-    """A GLUT error."""
 
 
 GLerror, GLUerror, GLUTerror = GLError, GLUError, GLUTError
