@@ -68,7 +68,7 @@ def stages(mgl, data, src, dst, size):
     fbo.viewport = (0, 0, dw, dh)
     tex.use(gpu.SOURCE_UNIT)
 
-    def draw():
+    def draw(prog=prog, vao=vao):
         for face in range(dst.faces):
             if "dst_face" in prog:
                 prog["dst_face"].value = face
@@ -81,8 +81,15 @@ def stages(mgl, data, src, dst, size):
 
     sampling, readback = best(draw, mgl), best(read, mgl)
     vao.release()
-    floors_sampling = [best(lambda: draw_with(mgl, shader, dst.faces), mgl)
-                       for shader in (FLOOR_WRITE, FLOOR_FETCH_CUBE if src.faces == 6 else FLOOR_FETCH_2D)]
+    floors_sampling = []
+    for shader in (FLOOR_WRITE, FLOOR_FETCH_CUBE if src.faces == 6 else FLOOR_FETCH_2D):
+        floor_prog = mgl.program(vertex_shader=gpu.load_source("convert.vert"), fragment_shader=shader)
+        if "src" in floor_prog:
+            floor_prog["src"].value = gpu.SOURCE_UNIT
+        floor_vao = mgl.vertex_array(floor_prog, [])
+        floors_sampling.append(best(lambda: draw(floor_prog, floor_vao), mgl))  # compiled before, not timed
+        floor_vao.release()
+        floor_prog.release()
     # The floor: the same bytes into a plain float texture of as many texels, and out of a
     # float framebuffer of the output face size, as many times as there are faces.
     f, h, w, _ = data.shape
@@ -103,18 +110,6 @@ FLOOR_FETCH_2D = ("#version 330\nuniform sampler2D src; out vec4 color;\n"
                   "void main() { color = texture(src, gl_FragCoord.xy / vec2(textureSize(src, 0))); }\n")
 FLOOR_FETCH_CUBE = ("#version 330\nuniform samplerCube src; out vec4 color;\n"
                     "void main() { color = texture(src, vec3(gl_FragCoord.xy / vec2(textureSize(src, 0)) - 1.0, 1.0)); }\n")
-
-
-def draw_with(mgl, fragment_shader, faces):
-    prog = mgl.program(vertex_shader=gpu.load_source("convert.vert"), fragment_shader=fragment_shader)
-    if "src" in prog:
-        prog["src"].value = gpu.SOURCE_UNIT
-    vao = mgl.vertex_array(prog, [])
-    for _ in range(faces):
-        vao.render(mode=mgl.TRIANGLES, vertices=3)
-        mgl.finish()  # as the converter's readback after each face
-    vao.release()
-    prog.release()
 
 
 def print_stages(mgl, label, data, src, dst, size, theirs_cpu=None):
