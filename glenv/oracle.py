@@ -767,12 +767,26 @@ class Comparison:
         failure, see imagediff.assert_images_close); returns the DiffStats."""
         from .imagediff import assert_images_close
 
+        self._assert_both_ran()
+        return assert_images_close(self.glenv.frame, self.oracle.frame, name=name,
+                                   output_dir=output_dir, **self.tolerances)
+
+    def assert_same_records(self):
+        """Raise AssertionError unless both ran and glenv's record() calls gave what Mesa's did
+        (names, order of first use and values); returns Mesa's records, for the values a test pins."""
+        self._assert_both_ran()
+        if self.glenv.records != self.oracle.records:
+            differ = {name: (self.glenv.records.get(name), self.oracle.records.get(name))
+                      for name in {*self.glenv.records, *self.oracle.records}
+                      if self.glenv.records.get(name, object()) != self.oracle.records.get(name, object())}
+            raise AssertionError(f"records differ (name: (glenv, Mesa)): {differ}")
+        return self.oracle.records
+
+    def _assert_both_ran(self):
         failures = [f"{side} raised:\n{result.error}" for side, result in
                     (("Mesa (oracle)", self.oracle), ("glenv", self.glenv)) if result.error]
         if failures:
             raise AssertionError("\n".join(failures))
-        return assert_images_close(self.glenv.frame, self.oracle.frame, name=name,
-                                   output_dir=output_dir, **self.tolerances)
 
     def __str__(self):
         if self.stats is None:

@@ -163,8 +163,5 @@ ERRORS = '''
 
 def test_buffer_errors_are_mesas(oracle):
     source = program(ERRORS, quad=False)
-    mesa = O.run_oracle(source, 8, 8, error_checking=False).check()
-    ours = O.run_glenv(source, 8, 8, error_checking=False)
-    assert ours.error is None, ours.error
-    assert ours.records == mesa.records
-    assert mesa.records["data-nothing-bound"] == 0x502 and mesa.records["sub-past-end"] == 0x501
+    mesa = O.compare_programs(source, 8, 8, error_checking=False).assert_same_records()
+    assert mesa["data-nothing-bound"] == 0x502 and mesa["sub-past-end"] == 0x501

@@ -57,10 +57,8 @@ def draw():
 
 def test_compiled_vertex_arrays_are_mesas(needs_oracle):
     source = textwrap.dedent(PROGRAM)
-    mesa = O.run_oracle(source, 32, 24, error_checking=False).check()
-    ours = O.run_glenv(source, 32, 24, error_checking=False)
-    assert ours.error is None, ours.error
-    assert ours.records == mesa.records
-    assert mesa.records["first-negative"] == 0x501 and mesa.records["lock-again"] == 0x502
-    assert mesa.records["locked"] == (1, 3) and mesa.records["after-pop"] == (1, 3)
-    O.compare_programs(source, 32, 24, error_checking=False).assert_close(name="cva-quad")
+    comparison = O.compare_programs(source, 32, 24, error_checking=False)
+    mesa = comparison.assert_same_records()
+    assert mesa["first-negative"] == 0x501 and mesa["lock-again"] == 0x502
+    assert mesa["locked"] == (1, 3) and mesa["after-pop"] == (1, 3)
+    comparison.assert_close(name="cva-quad")

@@ -68,11 +68,8 @@ MIPMAP_ERRORS = '''
 
 def test_generate_mipmap_errors_are_mesas(needs_oracle):
     text = source(MIPMAP_ERRORS)
-    mesa = O.run_oracle(text, 8, 8, error_checking=False).check()
-    ours = O.run_glenv(text, 8, 8, error_checking=False)
-    assert ours.error is None, ours.error
-    assert ours.records == mesa.records
-    assert mesa.records["no-base-image"] == 0x502 and mesa.records["level4"] == [1, 1]
+    mesa = O.compare_programs(text, 8, 8, error_checking=False).assert_same_records()
+    assert mesa["no-base-image"] == 0x502 and mesa["level4"] == [1, 1]
 
 
 SCENES = {
@@ -347,11 +344,8 @@ def test_instanced_draws_match_mesa(needs_oracle, tmp_path):
 
 def test_instanced_errors_are_mesas(needs_oracle):
     text = source(INSTANCED_ERRORS)
-    mesa = O.run_oracle(text, 8, 8, error_checking=False).check()
-    ours = O.run_glenv(text, 8, 8, error_checking=False)
-    assert ours.error is None, ours.error
-    assert ours.records == mesa.records
-    assert mesa.records["arrays-negative-instances"] == 0x501 and mesa.records["list-0x1300-arrays"] == 0x502
+    mesa = O.compare_programs(text, 8, 8, error_checking=False).assert_same_records()
+    assert mesa["arrays-negative-instances"] == 0x501 and mesa["list-0x1300-arrays"] == 0x502
 
 
 FRAG_DATA = '''
@@ -385,11 +379,8 @@ FRAG_DATA = '''
 
 def test_frag_data_locations_are_mesas(needs_oracle):
     text = source(FRAG_DATA)
-    mesa = O.run_oracle(text, 8, 8, error_checking=False).check()
-    ours = O.run_glenv(text, 8, 8, error_checking=False)
-    assert ours.error is None, ours.error
-    assert ours.records == mesa.records
-    assert mesa.records["outColor"] == 0 and mesa.records["bind-bad-color"] == 0x501
+    mesa = O.compare_programs(text, 8, 8, error_checking=False).assert_same_records()
+    assert mesa["outColor"] == 0 and mesa["bind-bad-color"] == 0x501
 
 
 UNIFORM_BLOCKS = '''
@@ -495,11 +486,8 @@ BUFFER_RANGES = '''
 
 def test_buffer_ranges_are_mesas(needs_oracle):
     text = source(BUFFER_RANGES)
-    mesa = O.run_oracle(text, 8, 8, error_checking=False).check()
-    ours = O.run_glenv(text, 8, 8, error_checking=False)
-    assert ours.error is None, ours.error
-    assert ours.records == mesa.records
-    assert mesa.records["copied"][:4] == [1.0, -1.0, -2.0, -3.0]
+    mesa = O.compare_programs(text, 8, 8, error_checking=False).assert_same_records()
+    assert mesa["copied"][:4] == [1.0, -1.0, -2.0, -3.0]
 
 
 INTEGER_ATTRIBUTES = '''

@@ -377,3 +377,15 @@ def test_comparison_reports_a_program_error_on_either_side(monkeypatch):
     assert str(comparison) == "no frame comparison (oracle ran, glenv raised)"
     with pytest.raises(AssertionError, match="glenv raised:\nTraceback: boom"):
         comparison.assert_close()
+
+
+def test_assert_same_records_names_what_differs_and_who_raised():
+    """Comparison.assert_same_records passes only when both sides ran and recorded alike."""
+    same = O.OracleResult(frame=None, records={"a": 1, "b": [2]}, error=None)
+    other = O.OracleResult(frame=None, records={"a": 1, "b": [3]}, error=None)
+    failed = O.OracleResult(frame=None, records={}, error="Traceback: boom")
+    assert O.Comparison(same, same, None).assert_same_records() == {"a": 1, "b": [2]}
+    with pytest.raises(AssertionError, match=r"'b': \(\[3\], \[2\]\)"):
+        O.Comparison(same, other, None).assert_same_records()
+    with pytest.raises(AssertionError, match="glenv raised:\nTraceback: boom"):
+        O.Comparison(same, failed, None).assert_same_records()

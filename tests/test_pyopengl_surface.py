@@ -207,11 +207,8 @@ def draw():
 def test_new_entry_points_agree_with_mesa(oracle):
     from glenv import oracle as O
 
-    mesa = O.run_oracle(MESA_VALUES, 8, 8, error_checking=False).check()
-    ours = O.run_glenv(MESA_VALUES, 8, 8, error_checking=False)
-    assert ours.error is None, ours.error
-    assert ours.records == mesa.records
-    assert mesa.records["modelview"][12:15] == [5.0, 6.0, 7.0] and mesa.records["anisotropy-below-one"] == 0x501
+    mesa = O.compare_programs(MESA_VALUES, 8, 8, error_checking=False).assert_same_records()
+    assert mesa["modelview"][12:15] == [5.0, 6.0, 7.0] and mesa["anisotropy-below-one"] == 0x501
 
 
 def test_glenv_run_runs_a_shader_program(tmp_path, capsys):

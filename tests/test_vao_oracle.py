@@ -121,14 +121,11 @@ STATE = '''
 
 def test_vao_state_and_errors_are_mesas(needs_oracle):
     source = program(STATE)
-    mesa = O.run_oracle(source, 8, 8, error_checking=False).check()
-    ours = O.run_glenv(source, 8, 8, error_checking=False)
-    assert ours.error is None, ours.error
-    assert ours.records == mesa.records
+    mesa = O.compare_programs(source, 8, 8, error_checking=False).assert_same_records()
     # the cases that pin something, as Mesa answered them
-    assert mesa.records["bind-unknown"] == 0x502 and mesa.records["gen-negative"] == 0x501
-    assert mesa.records["is-before-bind"] == 0 and mesa.records["is-after-bind"] == 1
-    assert mesa.records["a-element"] != mesa.records["b-element-again"]
+    assert mesa["bind-unknown"] == 0x502 and mesa["gen-negative"] == 0x501
+    assert mesa["is-before-bind"] == 0 and mesa["is-after-bind"] == 1
+    assert mesa["a-element"] != mesa["b-element-again"]
 
 
 SCENES = {
